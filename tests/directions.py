@@ -1,0 +1,37 @@
+"""Direction-coloured test images: every pixel's colour is its own direction.
+
+A conversion is right when every output pixel decodes to the direction that
+pixel should look along. Errors are reported in pixels of the source faces.
+"""
+
+import numpy as np
+
+from tour import CubeMap
+from tour import geometry as g
+
+
+def unit(d):
+    d = np.asarray(d, dtype=np.float64)
+    return d / np.linalg.norm(d, axis=-1, keepdims=True)
+
+
+def direction_cube(n: int) -> CubeMap:
+    """A float32 cube whose pixels hold their own unit directions."""
+    return CubeMap({f: unit(g.face_directions(f, n)).astype(np.float32) for f in g.FACES})
+
+
+def direction_equirect(width: int) -> np.ndarray:
+    return unit(g.equirect_directions(width)).astype(np.float32)
+
+
+def angle(a, b):
+    """Angle in radians between direction arrays (robust for tiny angles)."""
+    a, b = unit(a), unit(b)
+    return 2 * np.arcsin(np.clip(np.linalg.norm(a - b, axis=-1) / 2, 0, 1))
+
+
+def error_px(image, expected, n: int) -> float:
+    """Largest angle between decoded and expected directions, in face pixels:
+    the mean angular size of a pixel of an n×n face, (π/2)/n. (A pixel at a
+    face centre subtends 2/n, 1.27 times more, so this unit is the strict one.)"""
+    return float(angle(image, expected).max() / (np.pi / 2 / n))

@@ -1,0 +1,178 @@
+"""The CubeMap: six square faces seen from one eye, in canonical orientation."""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from typing import Mapping, Sequence
+
+import cv2
+import numpy as np
+
+from . import geometry as g
+from . import sampling
+from .errors import TourError
+
+
+class CubeMap:
+    """Six N×N faces (uint8 RGB or float32 HDR), named px nx py ny pz nz.
+
+    Faces follow DESIGN.md §2: face ``px`` looks along +x with −y to its
+    right and +z up, and so on. Build one from arrays, from files
+    (``CubeMap.load``) or from a panorama (``CubeMap.from_equirect``).
+
+    >>> import numpy as np
+    >>> cube = CubeMap({f: np.zeros((64, 64, 3), np.uint8) for f in FACES})
+    >>> cube.size
+    64
+    """
+
+    def __init__(self, faces: Mapping[str, np.ndarray] | Sequence[np.ndarray]):
+        if not isinstance(faces, Mapping):
+            if len(faces) != 6:
+                raise TourError(f"a cube map needs six faces, not {len(faces)}")
+            faces = dict(zip(g.FACES, faces))
+        missing = [f for f in g.FACES if f not in faces]
+        if missing:
+            raise TourError(f"a cube map needs all six faces; missing {', '.join(missing)}")
+        arrays = {f: np.asarray(faces[f]) for f in g.FACES}
+        first = arrays["px"]
+        for f, a in arrays.items():
+            if a.ndim not in (2, 3) or a.shape[0] != a.shape[1]:
+                raise TourError(f"face {f} is {a.shape[1]}×{a.shape[0]}, not square; "
+                                "every face must be N×N")
+            if a.shape != first.shape or a.dtype != first.dtype:
+                raise TourError(f"face {f} is {a.shape} {a.dtype} but px is "
+                                f"{first.shape} {first.dtype}; all faces must match")
+        self.faces: dict[str, np.ndarray] = arrays
+        self._stack: np.ndarray | None = None
+        self._atlas: np.ndarray | None = None
+
+    # --- properties -------------------------------------------------------
+
+    @property
+    def size(self) -> int:
+        """Edge length N of every face, in pixels."""
+        return int(self.faces["px"].shape[0])
+
+    @property
+    def dtype(self) -> np.dtype:
+        return self.faces["px"].dtype
+
+    @property
+    def hdr(self) -> bool:
+        """True for floating-point (high dynamic range) faces."""
+        return np.issubdtype(self.dtype, np.floating)
+
+    @property
+    def channels(self) -> int:
+        a = self.faces["px"]
+        return 1 if a.ndim == 2 else a.shape[2]
+
+    def __getitem__(self, face: str) -> np.ndarray:
+        return self.faces[face]
+
+    def __repr__(self) -> str:
+        return f"CubeMap({self.size}², {self.channels} channels, {self.dtype})"
+
+    def stack(self) -> np.ndarray:
+        """The faces as one (6, N, N[, C]) array in canonical order."""
+        if self._stack is None:
+            self._stack = np.stack([self.faces[f] for f in g.FACES])
+        return self._stack
+
+    def atlas(self) -> np.ndarray:
+        """The padded atlas that sampling reads (see tour.sampling)."""
+        if self._atlas is None:
+            self._atlas = sampling.atlas(self.stack())
+        return self._atlas
+
+    # --- sampling ---------------------------------------------------------
+
+    def sample(self, directions: np.ndarray, interpolation: str = "bilinear") -> np.ndarray:
+        """The colour seen along each direction of an (h, w, 3) array."""
+        mx, my = sampling.cube_map_coords(directions, self.size)
+        return sampling.remap(self.atlas(), mx, my, interpolation)
+
+    def view(self, yaw: float = 0.0, pitch: float = 0.0, roll: float = 0.0,
+             fov: float = 90.0, size: tuple[int, int] = (1280, 720),
+             interpolation: str = "bilinear") -> np.ndarray:
+        """A rectilinear view, computed on the CPU: the reference rendering.
+
+        ``size`` is (width, height); ``fov`` the vertical field of view.
+        """
+        w, h = size
+        return self.sample(g.view_directions(w, h, yaw, pitch, roll, fov), interpolation)
+
+    def to_equirect(self, width: int | None = None, interpolation: str = "bilinear") -> np.ndarray:
+        """An equirectangular panorama W×W/2 (default W = 4N)."""
+        width = 4 * self.size if width is None else int(width)
+        if width < 2 or width % 2:
+            raise TourError(f"an equirectangular width must be even and positive, not {width}")
+        mx, my = _to_equirect_maps(self.size, width, interpolation)
+        return sampling.remap(self.atlas(), mx, my, interpolation)
+
+    @classmethod
+    def from_equirect(cls, image: np.ndarray, size: int | None = None,
+                      interpolation: str = "bilinear") -> "CubeMap":
+        """Six faces of edge ``size`` (default W/4) sampled from a panorama."""
+        image = np.asarray(image)
+        h, w = image.shape[:2]
+        if w != 2 * h:
+            raise TourError(f"an equirectangular panorama is 2:1; this one is {w}×{h}")
+        size = w // 4 if size is None else int(size)
+        if size < 1:
+            raise TourError(f"a face size must be positive, not {size}")
+        mx, my = _from_equirect_maps(w, h, size, interpolation)
+        tall = sampling.remap(sampling.continued_equirect(image), mx, my,
+                              interpolation, cv2.BORDER_WRAP)
+        return cls(tall.reshape((6, size, size) + tall.shape[2:]))
+
+    def resized(self, size: int) -> "CubeMap":
+        """The same cube at another face size (area filter when shrinking)."""
+        if size == self.size:
+            return self
+        mode = cv2.INTER_AREA if size < self.size else cv2.INTER_LINEAR
+        return CubeMap({f: _resize(a, size, mode) for f, a in self.faces.items()})
+
+    # --- files (tour.faceio does the work) --------------------------------
+
+    @classmethod
+    def load(cls, source, naming: str | None = None, layout: str | None = None,
+             convention: str | None = None) -> "CubeMap":
+        """Read a cube map: a folder, a pattern with ``{face}``, six paths or
+        one layout image. ``naming``, ``layout`` and ``convention`` override
+        what is detected from the names and the image shape."""
+        from .faceio import load_cube
+
+        return load_cube(source, naming=naming, layout=layout, convention=convention)
+
+    def save(self, path, layout: str | None = None, naming: str | None = None,
+             convention: str | None = None, exposure: float = 0.0) -> list:
+        """Write the cube: six files (a pattern with ``{face}`` or a folder) or
+        one layout image; returns the paths written."""
+        from .faceio import save_cube
+
+        return save_cube(self, path, layout=layout, naming=naming,
+                         convention=convention, exposure=exposure)
+
+
+def _resize(a: np.ndarray, size: int, mode: int) -> np.ndarray:
+    out = cv2.resize(a, (size, size), interpolation=mode)
+    return out[..., None] if a.ndim == 3 and out.ndim == 2 else out
+
+
+@lru_cache(maxsize=16)
+def _from_equirect_maps(w: int, h: int, n: int, interpolation: str):
+    """Maps from a continued panorama to the six faces stacked as (6n, n)."""
+    d = np.concatenate([g.face_directions(f, n) for f in g.FACES])
+    mx, my = sampling.equirect_coords(d, w, h)
+    return sampling.fixed_point(mx, my, interpolation)
+
+
+@lru_cache(maxsize=16)
+def _to_equirect_maps(n: int, width: int, interpolation: str):
+    mx, my = sampling.cube_map_coords(g.equirect_directions(width, width // 2), n)
+    return sampling.fixed_point(mx, my, interpolation)
+
+
+FACES = g.FACES
