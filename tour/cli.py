@@ -1,0 +1,197 @@
+"""The `tour` command: parse, call one function, print, set the exit code.
+
+Errors a user can meet are TourError: one line on stderr and exit 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from .errors import TourError
+
+
+def _size(text: str) -> tuple[int, int]:
+    try:
+        w, h = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"size must be WIDTHxHEIGHT, like 1280x720, not {text!r}")
+    if w < 1 or h < 1:
+        raise argparse.ArgumentTypeError(f"size must be positive, not {text!r}")
+    return w, h
+
+
+def _view_options(p: argparse.ArgumentParser) -> None:
+    g = p.add_argument_group("view (degrees; default: the node's initial view)")
+    g.add_argument("--yaw", type=float, help="clockwise from north (+y)")
+    g.add_argument("--pitch", type=float, help="up from the horizon, -90..90")
+    g.add_argument("--roll", type=float, help="positive turns the camera's up to its right")
+    g.add_argument("--fov", type=float, help="vertical field of view")
+
+
+def _view_args(a) -> dict:
+    return {k: getattr(a, k) for k in ("yaw", "pitch", "roll", "fov") if getattr(a, k) is not None}
+
+
+def parser() -> argparse.ArgumentParser:
+    top = argparse.ArgumentParser(
+        prog="tour", description="Walk through precomputed cube-map renderings.")
+    top.add_argument("--version", action="version", version=_version())
+    sub = top.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    p = sub.add_parser("run", help="open a tour in a window")
+    p.add_argument("tour")
+    p.add_argument("--node", help="node to start at (default: the tour's start)")
+    _view_options(p)
+    p.add_argument("--size", type=_size, default=(1280, 720), help="window WxH (default 1280x720)")
+    p.add_argument("--fullscreen", action="store_true")
+    p.add_argument("--construction", action="store_true", help="draw the cube's edges")
+    p.add_argument("--step", type=float, default=5.0, help="degrees per arrow key (default 5)")
+    p.add_argument("--transition", choices=("fade", "none"), default="fade")
+    p.add_argument("--cache-mb", type=int, default=1024, help="decoded-face cache (default 1024)")
+
+    p = sub.add_parser("validate", help="check a tour's structure, assets and seams")
+    p.add_argument("tour")
+
+    p = sub.add_parser("info", help="nodes, links, face sizes and floors of a tour")
+    p.add_argument("tour")
+
+    sub.add_parser("schema", help="print the JSON Schema of tour files")
+
+    p = sub.add_parser("convert", help="convert between cube layouts, namings and panoramas")
+    p.add_argument("inputs", nargs="+", metavar="IN",
+                   help="a folder, a pattern with {face}, six files or one image")
+    p.add_argument("-o", "--output", required=True, metavar="OUT",
+                   help="a folder, a pattern with {face}, or one image file")
+    p.add_argument("--from", dest="from_layout", metavar="LAYOUT", help="input layout (default: detected)")
+    p.add_argument("--to", dest="to_layout", metavar="LAYOUT", help="output layout (default: from OUT)")
+    p.add_argument("--size", type=int, help="face size N of the output (default: the input's)")
+    p.add_argument("--naming", help="input file naming (default: detected)")
+    p.add_argument("--to-naming", help="output file naming (default px nx py ny pz nz)")
+    p.add_argument("--convention", help="orientation convention of the input faces")
+    p.add_argument("--to-convention", help="orientation convention of the output faces")
+    p.add_argument("--exposure", type=float, default=0.0, help="EV added when writing HDR as 8 bits")
+    p.add_argument("--interpolation", choices=("nearest", "bilinear", "bicubic"), default="bilinear")
+
+    p = sub.add_parser("bake", help="render the six faces of every node from a 3D model")
+    p.add_argument("scene", help="a model file (.glb .obj .3ds .wrl .ply .stl .vtp), .pov or .rad/.oct")
+    p.add_argument("-o", "--output", required=True, metavar="DIR")
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--tour", help="place nodes as in this tour file")
+    where.add_argument("--grid", type=float, metavar="SPACING", help="place nodes on a grid (metres)")
+    p.add_argument("--eye", type=float, default=1.6, metavar="HEIGHT", help="eye height (default 1.6 m)")
+    p.add_argument("--size", type=int, default=1024, help="face size N (default 1024)")
+    p.add_argument("--renderer", choices=("vtk", "povray", "radiance"), help="default: by file type")
+    p.add_argument("--up", choices=("y", "z"), default="z", help="the model's up axis (default z)")
+    scale = p.add_mutually_exclusive_group()
+    scale.add_argument("--workers", type=int, help="local processes (default: all cores)")
+    scale.add_argument("--scheduler", metavar="ADDRESS", help="a Dask scheduler, like tcp://host:8786")
+    p.add_argument("--force", action="store_true", help="render faces already done again")
+    p.add_argument("--option", action="append", default=[], metavar="ARG",
+                   help="pass an option through to the renderer (repeatable)")
+
+    p = sub.add_parser("snapshot", help="export views of a tour, headless")
+    p.add_argument("tour")
+    which = p.add_mutually_exclusive_group()
+    which.add_argument("--node")
+    which.add_argument("--all", action="store_true", help="one file per node, named by its id")
+    _view_options(p)
+    p.add_argument("--size", type=_size, default=(1920, 1080))
+    p.add_argument("--projection", choices=("rectilinear", "fisheye", "equirect", "cross"),
+                   default="rectilinear")
+    p.add_argument("--overlays", action="store_true", help="draw the plan inset and hotspots")
+    p.add_argument("--exposure", type=float, default=0.0, metavar="EV")
+    p.add_argument("-o", "--output", required=True, metavar="PATH")
+
+    p = sub.add_parser("movie", help="a 360° pan at a node, or a walk along nodes")
+    p.add_argument("tour")
+    p.add_argument("--node")
+    p.add_argument("--path", help="comma-separated node ids to walk through")
+    p.add_argument("--turns", type=float, default=1.0)
+    p.add_argument("--seconds", type=float, default=12.0)
+    p.add_argument("--fps", type=float, default=30.0)
+    p.add_argument("--size", type=_size, default=(1280, 720))
+    _view_options(p)
+    p.add_argument("-o", "--output", required=True, metavar="OUT", help="OUT.mp4, OUT.gif or DIR/")
+    return top
+
+
+def _version() -> str:
+    from . import __version__
+
+    return f"tour {__version__}"
+
+
+def dispatch(a) -> int:
+    """Run one parsed command; return its exit status."""
+    if a.command == "validate":
+        from .validate import validate
+
+        problems = validate(a.tour)
+        for line in problems:
+            print(line, file=sys.stderr)
+        return 2 if problems else 0
+    if a.command == "info":
+        from .info import info
+
+        print(info(a.tour))
+        return 0
+    if a.command == "schema":
+        import json
+
+        from .schema import schema
+
+        print(json.dumps(schema(), indent=2))
+        return 0
+    if a.command == "convert":
+        from .convert import convert
+
+        convert(a.inputs, a.output, from_layout=a.from_layout, to_layout=a.to_layout,
+                size=a.size, naming=a.naming, to_naming=a.to_naming,
+                convention=a.convention, to_convention=a.to_convention,
+                exposure=a.exposure, interpolation=a.interpolation)
+        return 0
+    if a.command == "run":
+        from .viewer import run
+
+        run(a.tour, node=a.node, view=_view_args(a), size=a.size, fullscreen=a.fullscreen,
+            construction=a.construction, step=a.step, transition=a.transition,
+            cache_mb=a.cache_mb)
+        return 0
+    if a.command == "bake":
+        from .bake import bake
+
+        bake(a.scene, a.output, tour=a.tour, grid=a.grid, eye=a.eye, size=a.size,
+             renderer=a.renderer, up=a.up, workers=a.workers, scheduler=a.scheduler,
+             force=a.force, options=a.option)
+        return 0
+    if a.command == "snapshot":
+        from .export import snapshot_command
+
+        snapshot_command(a.tour, a.output, node=a.node, every=a.all, view=_view_args(a),
+                         size=a.size, projection=a.projection, overlays=a.overlays,
+                         exposure=a.exposure)
+        return 0
+    if a.command == "movie":
+        from .export import movie_command
+
+        movie_command(a.tour, a.output, node=a.node, path=a.path, turns=a.turns,
+                      seconds=a.seconds, fps=a.fps, size=a.size, view=_view_args(a))
+        return 0
+    raise AssertionError(a.command)
+
+
+def main(argv: list[str] | None = None) -> int:
+    a = parser().parse_args(argv)
+    try:
+        return dispatch(a)
+    except TourError as e:
+        print(f"tour {a.command}: {e}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"tour {a.command}: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,122 @@
+"""The tour as data: nodes with their faces, links between them, floors with
+their plans. ``tour.tourfile`` reads and writes it as YAML; everything else
+(viewer, bake, exports) works on these objects.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .errors import TourError
+
+
+@dataclass
+class View:
+    """A view direction and aperture (DESIGN.md §2): degrees throughout."""
+
+    yaw: float = 0.0
+    pitch: float = 0.0
+    roll: float = 0.0
+    fov: float = 90.0
+
+
+@dataclass
+class Link:
+    """An edge of the tour graph: from a node toward ``target``."""
+
+    target: str
+    one_way: bool = False
+
+
+@dataclass
+class Floor:
+    """A storey: its plan image and the world rectangle the image covers.
+
+    ``extent`` is (xmin, ymin, xmax, ymax) in metres: the image's left edge
+    is xmin, its top edge ymax (north up). ``z`` is the floor's height.
+    """
+
+    id: str
+    name: str = ""
+    plan: Path | None = None
+    extent: tuple[float, float, float, float] | None = None
+    z: float = 0.0
+
+
+@dataclass
+class Node:
+    """An eye position and the six faces seen from it.
+
+    ``faces`` is the source as written in the tour file (a folder, a pattern
+    with ``{face}``, a list of six paths or one layout image), already made
+    absolute. ``yaw_offset`` is the world yaw that the faces' own yaw 0 looks
+    along (photographs rarely face north): world yaw = face yaw + yaw_offset.
+    """
+
+    id: str
+    x: float
+    y: float
+    z: float | None = None
+    faces: str | Path | list[Path] | None = None
+    title: str = ""
+    view: View | None = None
+    yaw_offset: float = 0.0
+    floor: str | None = None
+    links: list[Link] = field(default_factory=list)
+    naming: str | None = None
+    layout: str | None = None
+    convention: str | None = None
+
+    def label(self) -> str:
+        return self.title or self.id
+
+    def load_cube(self):
+        """Read this node's faces (uncached; the viewer keeps its own cache)."""
+        from .cubemap import CubeMap
+
+        if self.faces is None:
+            raise TourError(f"node {self.id}: has no faces; add 'faces:' to the node")
+        return CubeMap.load(self.faces, naming=self.naming, layout=self.layout,
+                            convention=self.convention)
+
+
+@dataclass
+class Tour:
+    """A graph of nodes over one or more floors, read from ``path``."""
+
+    name: str
+    nodes: dict[str, Node]
+    start: str
+    eye_height: float = 1.6
+    floors: dict[str, Floor] = field(default_factory=dict)
+    path: Path | None = None
+
+    def node(self, node_id: str) -> Node:
+        try:
+            return self.nodes[node_id]
+        except KeyError:
+            where = f"{self.path}: " if self.path else ""
+            raise TourError(f"{where}no node {node_id!r}; nodes are "
+                            f"{', '.join(sorted(self.nodes))}") from None
+
+    def neighbours(self, node_id: str) -> list[str]:
+        """Ids a node links to, in the order written, including the reverse
+        of other nodes' two-way links to it."""
+        out = [link.target for link in self.nodes[node_id].links]
+        for other in self.nodes.values():
+            for link in other.links:
+                if link.target == node_id and not link.one_way and other.id not in out:
+                    out.append(other.id)
+        return out
+
+    def eye(self, node_id: str) -> tuple[float, float, float]:
+        """World position of a node's eye (z from the node, else floor + eye height)."""
+        n = self.nodes[node_id]
+        if n.z is not None:
+            return (n.x, n.y, n.z)
+        floor_z = self.floors[n.floor].z if n.floor in self.floors else 0.0
+        return (n.x, n.y, floor_z + self.eye_height)
+
+    def floor_of(self, node_id: str) -> str | None:
+        return self.nodes[node_id].floor
