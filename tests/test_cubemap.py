@@ -80,3 +80,13 @@ def test_bad_cubes_are_refused_with_a_reason():
         CubeMap({"px": np.zeros((4, 4, 3))})
     with pytest.raises(TourError, match="2:1"):
         CubeMap.from_equirect(np.zeros((10, 10, 3)))
+
+
+@pytest.mark.parametrize("interpolation,bound", [("bilinear", 0.05), ("bicubic", 0.15)])
+def test_from_equirect_is_exact_over_the_poles(interpolation, bound):
+    # With an odd face size the centre pixels of pz and nz look exactly at
+    # the poles, where the filter must reach across to the opposite column.
+    eq = direction_equirect(256)
+    cube = CubeMap.from_equirect(eq, 63, interpolation)
+    for face in ("pz", "nz"):
+        assert error_px(cube[face], g.face_directions(face, 63), 63) < bound, face

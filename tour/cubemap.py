@@ -122,9 +122,15 @@ class CubeMap:
         size = w // 4 if size is None else int(size)
         if size < 1:
             raise TourError(f"a face size must be positive, not {size}")
-        mx, my = _from_equirect_maps(w, h, size, interpolation)
-        tall = sampling.remap(sampling.continued_equirect(image), mx, my,
-                              interpolation, cv2.BORDER_WRAP)
+        (mx, my), fixes = _from_equirect_maps(w, h, size, interpolation)
+        tall = sampling.remap(image, mx, my, interpolation, cv2.BORDER_WRAP)
+        # The few pixels whose filter reaches over a pole, from a thin band
+        # continued across it (copying the whole panorama would cost more).
+        for rows, where, fx, fy in fixes:
+            band = sampling.continued_equirect(image, slice(*rows))
+            tall.reshape((-1,) + tall.shape[2:])[where] = sampling.remap(
+                band, fx, fy, interpolation, cv2.BORDER_WRAP).reshape(
+                (-1,) + tall.shape[2:])[:where.size]
         return cls(tall.reshape((6, size, size) + tall.shape[2:]))
 
     def resized(self, size: int) -> "CubeMap":
@@ -163,10 +169,20 @@ def _resize(a: np.ndarray, size: int, mode: int) -> np.ndarray:
 
 @lru_cache(maxsize=16)
 def _from_equirect_maps(w: int, h: int, n: int, interpolation: str):
-    """Maps from a continued panorama to the six faces stacked as (6n, n)."""
+    """Maps from a panorama to the six faces stacked as (6n, n), and for the
+    pixels near the poles, maps into thin bands continued over each pole."""
     d = np.concatenate([g.face_directions(f, n) for f in g.FACES])
-    mx, my = sampling.equirect_coords(d, w, h)
-    return sampling.fixed_point(mx, my, interpolation)
+    col, row = g.equirect_pixel(d, w, h)
+    main = sampling.fixed_point(col.astype(np.float32), row.astype(np.float32), interpolation)
+    reach = sampling.PAD - 1  # how far a filter reaches beyond its sample
+    fixes = []
+    for near, rows in ((row.ravel() < reach, (0, 2 * sampling.PAD)),
+                       (row.ravel() > h - 1 - reach, (h - 2 * sampling.PAD, h))):
+        where = np.flatnonzero(near)
+        if where.size:
+            fx, fy = sampling.equirect_coords(d.reshape(-1, 3)[where], w, h, slice(*rows))
+            fixes.append((rows, where, sampling.rows_of(fx), sampling.rows_of(fy)))
+    return main, fixes
 
 
 @lru_cache(maxsize=16)

@@ -70,7 +70,7 @@ def _border_sources(n: int):
         ys.append(rows + oy)
         xs.append(cols + ox)
     # OpenCV wants maps under 32767 on a side: lay the list out in rows.
-    coords = [_rows_of(np.concatenate([m[s][c] for m in maps]).astype(np.float32))
+    coords = [rows_of(np.concatenate([m[s][c] for m in maps]).astype(np.float32))
               for s in (0, 1) for c in (0, 1)]
     return np.concatenate(ys), np.concatenate(xs), coords
 
@@ -84,7 +84,8 @@ def _face_sample_coords(d: np.ndarray, n: int):
     return np.clip(px, 0, n - 1) + sx + PAD, np.clip(py, 0, n - 1) + sy + PAD
 
 
-def _rows_of(v: np.ndarray, width: int = 1024) -> np.ndarray:
+def rows_of(v: np.ndarray, width: int = 1024) -> np.ndarray:
+    """A list of map values laid out as rows (OpenCV maps stay under 32767 a side)."""
     out = np.zeros(-(-v.size // width) * width, dtype=v.dtype)
     out[:v.size] = v
     return out.reshape(-1, width)
