@@ -85,3 +85,8 @@ def test_fisheye_rim_is_half_the_fov_from_the_axis():
     assert np.allclose(d[50, 50], [0, 0, 1])
     assert abs(d[50, 0] @ [0, 0, 1]) < 0.02  # at the rim: horizontal
     assert inside[50, 0] and not inside[0, 0]
+
+
+def test_turn_yaw_adds_to_the_yaw():
+    d = g.turn_yaw(g.direction(10, 20), 35)
+    assert g.yaw_pitch(d) == pytest.approx((45, 20))

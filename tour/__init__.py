@@ -1,8 +1,32 @@
-"""tour: walk through high-quality precomputed renderings (cube maps)."""
+"""tour: walk through high-quality precomputed renderings (cube maps).
+
+>>> import tour
+>>> t = tour.load("tours/house.yaml")          # doctest: +SKIP
+>>> cube = t.node(t.start).load_cube()         # doctest: +SKIP
+>>> image = cube.view(yaw=90, fov=75, size=(640, 360))  # doctest: +SKIP
+
+The heavy parts (VTK for the viewer and exports) load only when used.
+"""
 
 from .cubemap import CubeMap
 from .errors import TourError
 from .geometry import FACES
 
-__all__ = ["CubeMap", "TourError", "FACES"]
+__all__ = ["CubeMap", "TourError", "FACES", "load", "Viewer", "snapshot", "movie"]
 __version__ = "0.1.0"
+
+_LAZY = {
+    "load": ("tour.tourfile", "load"),
+    "Viewer": ("tour.viewer", "Viewer"),
+    "snapshot": ("tour.export", "snapshot"),
+    "movie": ("tour.export", "movie"),
+}
+
+
+def __getattr__(name):
+    if name in _LAZY:
+        import importlib
+
+        module, attr = _LAZY[name]
+        return getattr(importlib.import_module(module), attr)
+    raise AttributeError(f"module 'tour' has no attribute {name!r}")

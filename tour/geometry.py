@@ -82,6 +82,20 @@ def view_directions(width: int, height: int, yaw: float, pitch: float,
     return f + xs[None, :, None] * r + ys[:, None, None] * u
 
 
+def turn_yaw(d: np.ndarray, degrees: float) -> np.ndarray:
+    """Directions turned about +z by ``degrees`` of yaw (clockwise from above).
+
+    A node's faces whose own yaw 0 looks along world yaw ``yaw_offset`` are
+    sampled along ``turn_yaw(world_directions, -yaw_offset)``.
+    """
+    if degrees == 0:
+        return d
+    t = np.radians(degrees)
+    c, s = np.cos(t), np.sin(t)
+    x, y = d[..., 0], d[..., 1]
+    return np.stack([x * c + y * s, y * c - x * s, d[..., 2]], axis=-1)
+
+
 def horizontal_fov(fov: float, width: int, height: int) -> float:
     """Horizontal field of view of a view with vertical ``fov`` and this aspect."""
     return float(np.degrees(2 * np.arctan(np.tan(np.radians(fov) / 2) * width / height)))

@@ -1,0 +1,110 @@
+"""`tour movie`: a 360° pan at a node, or a walk along a path of nodes.
+
+Frames come from the viewer's scene, offscreen. A walk turns toward each
+next node at the pan's angular speed, then cross-fades into it as the
+viewer's transition does (250 ms), keeping the world yaw across the jump.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Iterator
+
+import numpy as np
+
+from ..errors import TourError
+from .snapshot import _tour, initial_view
+from .video import open_writer
+
+FADE_SECONDS = 0.25
+
+
+def _bearing(t, a: str, b: str) -> float:
+    (ax, ay, _), (bx, by, _) = t.eye(a), t.eye(b)
+    return math.degrees(math.atan2(bx - ax, by - ay))
+
+
+def plan_frames(t, node=None, path=None, turns=1.0, seconds=12.0, fps=30.0, view=None):
+    """The movie as a list of (node, view, fade) steps, one per frame.
+
+    ``fade`` is None, or (from node, weight of the new node) during a jump.
+    """
+    if fps <= 0 or seconds <= 0:
+        raise TourError(f"--fps and --seconds must be positive (got {fps} and {seconds})")
+    nodes = [n.strip() for n in path.split(",")] if path else [node or t.start]
+    for n in nodes:
+        t.node(n)
+    v = initial_view(t, nodes[0], view or {})
+    rate = 360.0 * turns / seconds  # degrees per second
+    frames = []
+    if len(nodes) == 1:
+        count = max(1, round(seconds * fps))
+        for k in range(count):
+            frames.append((nodes[0], dict(v, yaw=v["yaw"] + 360.0 * turns * k / count), None))
+        return frames
+    if rate == 0:
+        raise TourError("a walk needs --turns > 0: it turns toward each next node at the pan's speed")
+    fade = max(1, round(FADE_SECONDS * fps))
+    yaw = v["yaw"]
+    for here, there in zip(nodes, nodes[1:]):
+        if there not in t.neighbours(here):
+            raise TourError(f"{t.path or 'tour'}: node {here} has no link to {there}; "
+                            "give a --path along links")
+        turn = (_bearing(t, here, there) - yaw + 180.0) % 360.0 - 180.0
+        steps = max(1, round(abs(turn) / abs(rate) * fps))
+        for k in range(steps):
+            frames.append((here, dict(v, yaw=yaw + turn * k / steps), None))
+        yaw += turn
+        for k in range(fade):
+            frames.append((there, dict(v, yaw=yaw), (here, (k + 1) / (fade + 1))))
+    frames.append((nodes[-1], dict(v, yaw=yaw), None))
+    return frames
+
+
+def movie_frames(tour, node=None, path=None, turns=1.0, seconds=12.0, fps=30.0,
+                 size=(1280, 720), view=None) -> Iterator[np.ndarray]:
+    """Yield the movie's frames (H×W×3 uint8), rendered by the viewer's scene."""
+    from ..viewer import Viewer
+
+    t = _tour(tour)
+    steps = plan_frames(t, node, path, turns, seconds, fps, view)
+    viewer = Viewer(t, size=size, offscreen=True, transition="none")
+    try:
+        for node_id, v, fade in steps:
+            if fade is None:
+                if viewer.state.node != node_id:
+                    viewer.goto(node_id)
+                viewer.look(**v)
+                yield viewer.screenshot()
+                continue
+            before, weight = fade
+            viewer.goto(before)
+            viewer.look(**v)
+            a = viewer.screenshot().astype(np.float32)
+            viewer.goto(node_id)
+            viewer.look(**v)
+            b = viewer.screenshot().astype(np.float32)
+            yield np.rint(a + (b - a) * weight).astype(np.uint8)
+    finally:
+        viewer.close()
+
+
+def movie(tour, output, node=None, path=None, turns=1.0, seconds=12.0, fps=30.0,
+          size=(1280, 720), view=None) -> Path:
+    """Write a movie: ``.mp4`` (H.264), ``.gif`` or a folder of numbered PNGs."""
+    from tqdm import tqdm
+
+    t = _tour(tour)
+    count = len(plan_frames(t, node, path, turns, seconds, fps, view))
+    with open_writer(output, size, fps) as writer:
+        for frame in tqdm(movie_frames(t, node, path, turns, seconds, fps, size, view),
+                          total=count, desc="movie", unit="frame", leave=False, disable=None):
+            writer.write(frame)
+    return writer.path
+
+
+def movie_command(tour_path, output, node=None, path=None, turns=1.0, seconds=12.0,
+                  fps=30.0, size=(1280, 720), view=None) -> Path:
+    return movie(tour_path, output, node=node, path=path, turns=turns, seconds=seconds,
+                 fps=fps, size=size, view=view)
