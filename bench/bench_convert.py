@@ -59,13 +59,16 @@ def main():
     faces = {f: np.ascontiguousarray(a) for f, a in cube.faces.items()}
     theirs = {k: faces[v] for k, v in PY360.items()}
 
+    # py360convert's fastest cube format: "list" skips its dict and dice
+    # rearrangements (checked: dict, dice and horizon are each slower).
+    as_list = [theirs[k] for k in "FRBLUD"]
     rows = [
         ("equirect → cube",
          lambda: CubeMap.from_equirect(eq, 1024),
-         lambda: py360convert.e2c(eq, 1024, mode="bilinear", cube_format="dict")),
+         lambda: py360convert.e2c(eq, 1024, mode="bilinear", cube_format="list")),
         ("cube → equirect",
          lambda: CubeMap(faces).to_equirect(4096),
-         lambda: py360convert.c2e(theirs, 2048, 4096, mode="bilinear", cube_format="dict")),
+         lambda: py360convert.c2e(as_list, 2048, 4096, mode="bilinear", cube_format="list")),
     ]
     print(f"machine: {describe()}")
     print(f"opencv {cv2.__version__} ({cv2.getNumThreads()} threads), "
