@@ -1,0 +1,229 @@
+"""Every other cube-map convention, as a named mapping onto ours (DESIGN.md §2).
+
+A convention is a set of faces, each defined the way its own documentation or
+code defines it: the direction the face looks along, the direction of the
+image's right (increasing column) and up (decreasing row), in that system's
+own world coordinates, plus the matrix taking our world directions to that
+world. From those facts the face permutation and the quarter turns or flips
+between it and ours are derived, so no turn is written down by hand.
+
+The OpenGL specification's cube-map face table (OpenGL 4.6, Table 8.19):
+
+    face   major axis  sc    tc
+    +X     +rx         -rz   -ry
+    -X     -rx         +rz   -ry
+    +Y     +ry         +rx   +rz
+    -Y     -ry         +rx   -rz
+    +Z     +rz         +rx   -ry
+    -Z     -rz         -rx   -ry
+
+with s = (sc/|ma| + 1)/2 growing along a row and t = (tc/|ma| + 1)/2 along
+the rows as stored (t = 0 is the first row uploaded, row 0 of the array). So
+the image right is +sc and the image up is -tc. Viewers that upload through
+this table (Pannellum, three.js, VTK) differ only in the lookup direction
+they hand it, which is each one's world matrix here.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Mapping
+
+import numpy as np
+
+from . import geometry as g
+from .errors import TourError
+
+X, Y, Z = np.eye(3, dtype=int)
+
+#: OpenGL's six slots as (major axis, image right, image up) in lookup space.
+GL_SLOTS = {
+    "+x": (X, -Z, Y),
+    "-x": (-X, Z, Y),
+    "+y": (Y, X, -Z),
+    "-y": (-Y, X, Z),
+    "+z": (Z, X, Y),
+    "-z": (-Z, -X, Y),
+}
+
+
+@dataclass(frozen=True)
+class Convention:
+    """Faces keyed by the convention's own names, in its own order.
+
+    ``frames[key]`` is (forward, right, up) in the convention's world and
+    ``world`` the 3×3 matrix taking our world directions to it.
+    """
+
+    name: str
+    keys: tuple[str, ...]
+    frames: Mapping[str, tuple]
+    world: np.ndarray
+    source: str
+
+    def frame_in_ours(self, key: str) -> np.ndarray:
+        """(forward, right, up) of one of this convention's faces in our world."""
+        m = np.asarray(self.world).T  # orthogonal: the inverse is the transpose
+        return np.array([m @ np.asarray(v) for v in self.frames[key]])
+
+    def our_face(self, key: str) -> str:
+        """Which of our faces this convention's face ``key`` shows."""
+        forward = self.frame_in_ours(key)[0]
+        for face in g.FACES:
+            if np.array_equal(g.frame(face)[0], forward):
+                return face
+        raise AssertionError(f"{self.name}:{key} looks along {forward}")
+
+    def to_ours(self, faces) -> dict[str, np.ndarray]:
+        """Our six faces from this convention's (a dict by key or a list in
+        ``keys`` order)."""
+        faces = self._by_key(faces)
+        out = {}
+        for key in self.keys:
+            ours = self.our_face(key)
+            out[ours] = reorient(faces[key], self.frame_in_ours(key), g.frame(ours))
+        return out
+
+    def from_ours(self, faces: Mapping[str, np.ndarray]) -> dict[str, np.ndarray]:
+        """This convention's faces, keyed by its names, from our six."""
+        out = {}
+        for key in self.keys:
+            ours = self.our_face(key)
+            out[key] = reorient(faces[ours], g.frame(ours), self.frame_in_ours(key))
+        return out
+
+    def _by_key(self, faces) -> dict[str, np.ndarray]:
+        if isinstance(faces, Mapping):
+            missing = [k for k in self.keys if k not in faces]
+            if missing:
+                raise TourError(f"a {self.name} cube needs faces {' '.join(self.keys)}; "
+                                f"missing {' '.join(missing)}")
+            return dict(faces)
+        faces = list(faces)
+        if len(faces) != 6:
+            raise TourError(f"a {self.name} cube needs six faces, not {len(faces)}")
+        return dict(zip(self.keys, faces))
+
+
+def reorient(image: np.ndarray, src: np.ndarray, dst: np.ndarray) -> np.ndarray:
+    """The image of a face with frame ``dst`` from the image of one with frame
+    ``src`` looking the same way: a transpose and flips, as numpy views."""
+    src, dst = np.asarray(src), np.asarray(dst)
+    if not np.array_equal(src[0], dst[0]):
+        raise ValueError("reorient needs two frames looking the same way")
+    # A dst pixel at (a right, y down) looks along a·r_d − y·u_d; in src
+    # coordinates that is a' = (a·r_d − y·u_d)·r_s and y' = −(…)·u_s.
+    m = np.array([[dst[1] @ src[1], -(dst[2] @ src[1])],
+                  [-(dst[1] @ src[2]), dst[2] @ src[2]]])
+    if m[0, 0] != 0:  # columns stay columns
+        out = image
+        if m[0, 0] < 0:
+            out = out[:, ::-1]
+        if m[1, 1] < 0:
+            out = out[::-1]
+        return out
+    # dst column a reads src row y' = m[1, 0]·a; dst row y reads src column
+    # a' = m[0, 1]·y: a transpose with flips.
+    out = image.swapaxes(0, 1)
+    if m[0, 1] < 0:
+        out = out[::-1]
+    if m[1, 0] < 0:
+        out = out[:, ::-1]
+    return out
+
+
+def _gl(name: str, keys: tuple[str, ...], slots: tuple[str, ...], world, source: str) -> Convention:
+    """A convention that uploads face ``keys[i]`` into GL slot ``slots[i]``."""
+    return Convention(name, keys, {k: GL_SLOTS[s] for k, s in zip(keys, slots)},
+                      np.array(world), source)
+
+
+OURS = Convention(
+    "ours", g.FACES, {f: tuple(np.array(v) for v in g.FRAMES[f]) for f in g.FACES},
+    np.eye(3, dtype=int),
+    "DESIGN.md §2: what Radiance rpict writes with -vu 0 0 1 for the sides, "
+    "-vu 0 1 0 for pz and nz.")
+
+CONVENTIONS: dict[str, Convention] = {c.name: c for c in [
+    OURS,
+    # Lookup space y-up, right-handed, our north is -z (the default camera).
+    _gl("opengl", tuple(GL_SLOTS), tuple(GL_SLOTS),
+        [[1, 0, 0], [0, 0, 1], [0, -1, 0]],
+        "The OpenGL 4.6 specification, Table 8.19, in a y-up right-handed world "
+        "whose -z is our north; array row 0 is t = 0."),
+    # vtkSkybox (vtk >= 9.6) negates z before the lookup; our world is z-up.
+    _gl("vtk", tuple(GL_SLOTS), tuple(GL_SLOTS),
+        [[1, 0, 0], [0, 1, 0], [0, 0, -1]],
+        "OpenGL's table with vtkSkybox's z negation (vtk 9.6) in our z-up "
+        "world; array row 0 is t = 0 (VTK's first image row)."),
+    # libpannellum.js: faces [front right back left up down] go to slots
+    # +Z +X -Z -X +Y -Y; its fragment shader looks along +z at yaw 0 with
+    # +x to the right and +y up, so the lookup is our (x, z, y).
+    _gl("pannellum", ("front", "right", "back", "left", "up", "down"),
+        ("+z", "+x", "-z", "-x", "+y", "-y"),
+        [[1, 0, 0], [0, 0, 1], [0, 1, 0]],
+        "Pannellum's libpannellum.js: cubeMap order front right back left up "
+        "down uploaded to GL slots +Z +X -Z -X +Y -Y, lookup (x, z, y) of ours."),
+    # py360convert.utils.xyzcube: F R B L U D at z=+.5, x=+.5, z=-.5, x=-.5,
+    # y=+.5, y=-.5 of a y-up world whose u = atan2(x, z) is our yaw.
+    Convention(
+        "py360convert", ("F", "R", "B", "L", "U", "D"),
+        {"F": (Z, X, Y), "R": (X, -Z, Y), "B": (-Z, -X, Y),
+         "L": (-X, Z, Y), "U": (Y, X, -Z), "D": (-Y, X, Z)},
+        np.array([[1, 0, 0], [0, 0, 1], [0, 1, 0]]),
+        "py360convert 1.0 utils.xyzcube (faces F R B L U D) and xyz2uv "
+        "(u = atan2(x, z), v up): its world is our (x, z, y)."),
+    # three.js samples a CubeTexture at (-x, y, z) (flipEnvMap = -1 in
+    # backgroundCube.glsl) of a y-up right-handed world, our north = -z.
+    _gl("threejs", ("px", "nx", "py", "ny", "pz", "nz"), tuple(GL_SLOTS),
+        [[-1, 0, 0], [0, 0, 1], [0, -1, 0]],
+        "three.js CubeTextureLoader order px nx py ny pz nz (GL slots) sampled "
+        "at (-x, y, z) (flipEnvMap) in a y-up world whose -z is our north."),
+    # Irrlicht CSkyBoxSceneNode: left-handed y-up, the front face at -z;
+    # frames read off its vertex positions and (u right, v down) coordinates.
+    Convention(
+        "irrlicht", ("ft", "bk", "lf", "rt", "up", "dn"),
+        {"ft": (-Z, -X, Y), "bk": (Z, X, Y), "lf": (X, -Z, Y), "rt": (-X, Z, Y),
+         "up": (Y, -Z, -X), "dn": (-Y, -Z, X)},
+        np.array([[-1, 0, 0], [0, 0, 1], [0, -1, 0]]),
+        "Irrlicht's CSkyBoxSceneNode.cpp vertices and texture coordinates: "
+        "left-handed y-up, front at -z (our north), left at +x (our west)."),
+]}
+
+ALIASES = {"radiance": "ours", "canonical": "ours", "gl": "opengl", "three": "threejs",
+           "py360": "py360convert", "cube2": "irrlicht"}
+
+
+def get(name: str | None) -> Convention:
+    """The named convention (None means ours)."""
+    if name is None:
+        return OURS
+    key = ALIASES.get(name.lower(), name.lower())
+    try:
+        return CONVENTIONS[key]
+    except KeyError:
+        raise TourError(f"unknown convention {name!r}: use one of "
+                        f"{', '.join(CONVENTIONS)}") from None
+
+
+def to_ours(faces, convention: str | None) -> dict[str, np.ndarray]:
+    """Our six faces from faces in the named convention (keyed by its names
+    or by ours, px…nz, meaning the same six files in our order)."""
+    c = get(convention)
+    if isinstance(faces, Mapping) and not all(k in faces for k in c.keys) \
+            and all(f in faces for f in g.FACES):
+        faces = {c.keys[i]: faces[f] for i, f in enumerate(g.FACES)}
+    return c.to_ours(faces)
+
+
+# --- POV-Ray ---------------------------------------------------------------
+
+#: Our world directions to POV-Ray's left-handed y-up world: (x, y, z) ↦ (x, z, y).
+POVRAY_WORLD = np.array([[1, 0, 0], [0, 0, 1], [0, 1, 0]])
+
+
+def povray_camera(face: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(direction, right, up) of a POV-Ray camera that renders our face
+    ``face`` (unit vectors, POV-Ray coordinates). POV-Ray's left-handed frame
+    turns our right-handed face frames into unmirrored pictures."""
+    return tuple(POVRAY_WORLD @ np.asarray(v) for v in g.FRAMES[face])

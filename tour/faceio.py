@@ -1,0 +1,161 @@
+"""Cube maps on disk: six face files or one layout image, in any naming,
+convention and format, to and from a CubeMap.
+
+Sources and targets take four forms: a folder (face names detected, or
+written as px.png … nz.png), a pattern with ``{face}`` (filled with the
+naming's names), a list of six paths (px nx py ny pz nz, or the
+convention's own order), or one image holding a layout. A single output file
+names its layout by a second suffix, ``hall.cross.png`` or ``hall.quarters.exr``
+(any name in tour.layouts.LAYOUTS); without one it is an equirect panorama.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+import numpy as np
+
+from . import conventions, images, layouts, naming as namings
+from .cubemap import CubeMap
+from .errors import TourError
+from . import geometry as g
+
+#: Suffix used for six files when a folder is the target.
+DEFAULT_SUFFIX = ".png"
+
+
+def load_cube(source, naming: str | None = None, layout: str | None = None,
+              convention: str | None = None, interpolation: str = "bilinear",
+              size: int | None = None) -> CubeMap:
+    """Read a cube map from a folder, a ``{face}`` pattern, six paths or one
+    layout image; every problem with the files is a TourError."""
+    if isinstance(source, (list, tuple)):
+        if len(source) == 1:
+            return load_cube(source[0], naming, layout, convention, interpolation, size)
+        if len(source) != 6:
+            raise TourError(f"six face files are needed (px nx py ny pz nz), "
+                            f"not {len(source)}: {' '.join(map(str, source))}")
+        faces = dict(zip(g.FACES, (images.read_image(p) for p in source)))
+        return _cube(faces, convention, [Path(p) for p in source])
+    text = os.fspath(source)
+    if "{face}" in text:
+        n = namings.get(naming)
+        paths = {key: Path(text.replace("{face}", name)) for key, name in zip(n.keys, n.names)}
+        faces = {k: images.read_image(p) for k, p in paths.items()}
+        return _cube(faces, convention or n.convention, list(paths.values()))
+    path = Path(source)
+    if path.is_dir():
+        n, paths = namings.detect(path, naming)
+        faces = {k: images.read_image(p) for k, p in paths.items()}
+        return _cube(faces, convention or n.convention, list(paths.values()))
+    image = images.read_image(path)
+    h, w = image.shape[:2]
+    try:
+        chosen = layout or layouts.detect(w, h, image)
+        faces = layouts.split(image, chosen, size=size, interpolation=interpolation)
+    except TourError as e:
+        raise TourError(f"{path}: {e}") from None
+    return _cube(faces, convention, [path])
+
+
+def _cube(faces: dict, convention: str | None, paths: list[Path]) -> CubeMap:
+    """A CubeMap from faces keyed by a convention's names (or ours)."""
+    where = paths[0].parent if len(paths) > 1 else paths[0]
+    arrays = {k: np.asarray(v) for k, v in faces.items()}
+    for (key, a), p in zip(arrays.items(), paths if len(paths) == 6 else paths * 6):
+        if a.shape[0] != a.shape[1]:
+            raise TourError(f"{p}: face {key} is {a.shape[1]}×{a.shape[0]}, not square; "
+                            "every face must be N×N")
+    if len({a.shape for a in arrays.values()}) > 1 or len({a.dtype for a in arrays.values()}) > 1:
+        listing = ", ".join(f"{p.name} {a.shape[1]}×{a.shape[0]} {a.dtype}"
+                            for p, a in zip(paths, arrays.values()))
+        raise TourError(f"{where}: faces differ in size or depth ({listing}); "
+                        "export all six at the same size and format")
+    try:
+        ours = conventions.to_ours(faces, convention)
+    except TourError as e:
+        raise TourError(f"{where}: {e}") from None
+    return CubeMap({f: np.ascontiguousarray(ours[f]) for f in g.FACES})
+
+
+def layout_of_name(path) -> str | None:
+    """The layout a file name asks for: ``x.cross.png`` is a cross."""
+    parts = Path(path).name.lower().split(".")
+    if len(parts) >= 3 and parts[-2] in layouts.LAYOUTS:
+        return parts[-2]
+    return None
+
+
+def face_paths(path, naming: str | None = None, convention: str | None = None,
+               suffix: str = DEFAULT_SUFFIX) -> dict[str, Path]:
+    """Where save_cube writes six faces for a folder or a pattern, keyed by
+    the convention's face names."""
+    n = namings.get(naming)
+    c = conventions.get(convention or n.convention)
+    # The naming's names stand for the convention's faces in order.
+    names = dict(zip(c.keys, n.names))
+    text = os.fspath(path)
+    if "{face}" in text:
+        return {k: Path(text.replace("{face}", names[k])) for k in c.keys}
+    folder = Path(path)
+    return {k: folder / f"{names[k]}{suffix}" for k in c.keys}
+
+
+def save_cube(cube: CubeMap, path, layout: str | None = None, naming: str | None = None,
+              convention: str | None = None, exposure: float = 0.0,
+              width: int | None = None, interpolation: str = "bilinear") -> list[Path]:
+    """Write a cube: six files (a folder or a ``{face}`` pattern) or one
+    layout image (layout from ``layout``, the name, else equirect). The
+    format follows the suffix; HDR written as 8 bits is tone mapped with
+    ``exposure``. Returns the paths written; on error nothing is left."""
+    text = os.fspath(path)
+    single = "{face}" not in text and Path(text).suffix.lower() in images.WRITE_SUFFIXES \
+        and not Path(text).is_dir()
+    if single and naming is None:
+        target = Path(text)
+        chosen = layout or layout_of_name(target) or "equirect"
+        if chosen not in layouts.LAYOUTS:
+            raise TourError(f"unknown layout {chosen!r}: use one of {', '.join(layouts.LAYOUTS)}")
+        faces = cube.faces
+        if convention not in (None, "ours") and chosen not in ("dice", "horizon", "equirect"):
+            # A layout of another convention's faces keeps our layout's slots.
+            c = conventions.get(convention)
+            theirs = c.from_ours(cube.faces)
+            faces = {f: theirs[k] for f, k in zip(g.FACES, c.keys)}
+        if not target.parent.is_dir():
+            raise TourError(f"{target}: the folder {target.parent} does not exist; create it first")
+        image = layouts.join(faces, chosen, width=width, interpolation=interpolation)
+        return [images.write_image(target, image, exposure=exposure)]
+    if layout is not None:
+        raise TourError(f"{text}: a {layout} layout is one image; name one file "
+                        f"like out.{layout}.png, not a folder or a {{face}} pattern")
+    paths = face_paths(text, naming, convention)
+    for p in paths.values():
+        if p.suffix.lower() not in images.WRITE_SUFFIXES:
+            raise TourError(f"{p}: cannot write {p.suffix or 'files without a suffix'}; "
+                            f"use one of {' '.join(images.WRITE_SUFFIXES)}")
+    n = namings.get(naming)
+    c = conventions.get(convention or n.convention)
+    theirs = c.from_ours(cube.faces)
+    created = None
+    if "{face}" not in text and not Path(text).is_dir():
+        created = Path(text)
+        try:
+            created.mkdir(parents=True)
+        except OSError as e:
+            raise TourError(f"{text}: cannot create the folder ({e.strerror or e})") from None
+    written: list[Path] = []
+    try:
+        for key, p in paths.items():
+            if not p.parent.is_dir():
+                raise TourError(f"{p}: the folder {p.parent} does not exist; create it first")
+            written.append(images.write_image(p, np.ascontiguousarray(theirs[key]),
+                                              exposure=exposure))
+    except BaseException:
+        for p in written:  # all six or none
+            p.unlink(missing_ok=True)
+        if created is not None:
+            created.rmdir()
+        raise
+    return written
+

@@ -1,0 +1,132 @@
+"""Face file namings: which file in a folder holds which face.
+
+A naming lists six name suffixes and the convention (tour.conventions) whose
+faces they name. A file matches a name when its stem ends with it, case
+apart, after a separator (``_ . - space``) or as the whole stem: Radiance's
+make6 writes ``2_3_1.6_p+100.pic``, other tools ``hall_px.jpg`` or ``px.png``.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+from .errors import TourError
+from . import geometry as g
+
+IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".hdr", ".pic", ".rgbe", ".exr",
+                  ".tif", ".tiff", ".bmp", ".webp")
+
+
+@dataclass(frozen=True)
+class Naming:
+    """Six names, each of a face ``keys[i]`` of ``convention``."""
+
+    name: str
+    names: tuple[str, ...]
+    convention: str
+    keys: tuple[str, ...]
+
+    def name_of(self, key: str) -> str:
+        return self.names[self.keys.index(key)]
+
+
+NAMINGS: dict[str, Naming] = {n.name: n for n in [
+    Naming("px", ("px", "nx", "py", "ny", "pz", "nz"), "ours", g.FACES),
+    # Same faces, spelled out as many tools write them (our orientation; say
+    # --convention opengl or threejs for sets made for a GL skybox).
+    Naming("posx", ("posx", "negx", "posy", "negy", "posz", "negz"), "ours", g.FACES),
+    # Radiance make6: -vd 1 0 0 is p+100, and so on (DESIGN.md §2).
+    Naming("make6", ("p+100", "p-100", "p0+10", "p0-10", "p00+1", "p00-1"), "ours", g.FACES),
+    Naming("front", ("front", "right", "back", "left", "top", "bottom"), "pannellum",
+           ("front", "right", "back", "left", "up", "down")),
+    Naming("ft", ("ft", "bk", "lf", "rt", "up", "dn"), "irrlicht",
+           ("ft", "bk", "lf", "rt", "up", "dn")),
+    Naming("0", ("0", "1", "2", "3", "4", "5"), "ours", g.FACES),
+    Naming("1", ("1", "2", "3", "4", "5", "6"), "ours", g.FACES),
+]}
+
+ALIASES = {"posx": "posx", "pos": "posx", "radiance": "make6", "p+100": "make6",
+           "words": "front", "pannellum": "front", "irrlicht": "ft", "cube2": "ft",
+           "ours": "px", "0..5": "0", "1..6": "1"}
+
+# Numbered namings match any digit suffix (frame numbers, node ids), so they
+# are tried only when no word naming matches.
+_NUMBERED = ("0", "1")
+
+
+def get(name: str | None) -> Naming:
+    """The named naming (None means ``px``)."""
+    if name is None:
+        return NAMINGS["px"]
+    key = name if name in NAMINGS else ALIASES.get(name.lower(), name.lower())
+    try:
+        return NAMINGS[key]
+    except KeyError:
+        raise TourError(f"unknown naming {name!r}: use one of {', '.join(NAMINGS)}") from None
+
+
+def _matches(stem: str, face_name: str) -> bool:
+    stem, face_name = stem.lower(), face_name.lower()
+    if stem == face_name:
+        return True
+    return bool(re.search(r"[_.\- ]" + re.escape(face_name) + r"$", stem))
+
+
+def match(files: list[Path], naming: Naming) -> dict[str, list[Path]]:
+    """Files whose stem ends with each of a naming's names, by face key."""
+    return {key: [p for p in files if _matches(p.stem, name)]
+            for key, name in zip(naming.keys, naming.names)}
+
+
+def image_files(folder: Path) -> list[Path]:
+    """Image files directly in a folder, sorted by name."""
+    return sorted(p for p in folder.iterdir()
+                  if p.is_file() and p.suffix.lower() in IMAGE_SUFFIXES)
+
+
+def detect(folder, naming: str | None = None) -> tuple[Naming, dict[str, Path]]:
+    """The naming of the six face files in a folder and the file of each face
+    key. With ``naming`` given, only that one is tried."""
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise TourError(f"{folder}: not a folder of faces; check the path")
+    files = image_files(folder)
+    fix = (f"name the files like px.png … nz.png, or pass --naming "
+           f"({', '.join(NAMINGS)}; in a tour file, naming:)")
+    if not files:
+        raise TourError(f"{folder}: no image files found; {fix}")
+    candidates = [get(naming)] if naming else [n for k, n in NAMINGS.items() if k not in _NUMBERED]
+    complete, partial = [], []
+    for n in candidates:
+        found = match(files, n)
+        if all(found.values()):
+            complete.append((n, found))
+        elif any(found.values()):
+            partial.append((n, found))
+    if not complete and not naming:
+        for k in _NUMBERED:
+            found = match(files, NAMINGS[k])
+            if all(found.values()):
+                complete.append((NAMINGS[k], found))
+    if len(complete) > 1:
+        names = " and ".join(n.name for n, _ in complete)
+        raise TourError(f"{folder}: the files fit more than one naming ({names}); "
+                        f"pass --naming (in a tour file, naming:) to choose one")
+    if not complete:
+        if partial:
+            n, found = max(partial, key=lambda nf: sum(map(bool, nf[1].values())))
+            missing = [n.name_of(k) for k, v in found.items() if not v]
+            raise TourError(f"{folder}: faces named like {n.name} but missing "
+                            f"{', '.join(missing)}; add them, or pass --naming if the "
+                            "files follow another naming")
+        shown = ", ".join(p.name for p in files[:6]) + (" …" if len(files) > 6 else "")
+        raise TourError(f"{folder}: cannot tell which file is which face (found {shown}); {fix}")
+    n, found = complete[0]
+    for key, paths in found.items():
+        if len(paths) > 1:
+            raise TourError(f"{folder}: several files could be face {n.name_of(key)} "
+                            f"({', '.join(p.name for p in paths)}); keep one, or point "
+                            "faces: at a pattern with {face}")
+    return n, {k: v[0] for k, v in found.items()}
