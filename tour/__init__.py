@@ -4,5 +4,12 @@ from .cubemap import CubeMap
 from .errors import TourError
 from .geometry import FACES
 
-__all__ = ["CubeMap", "TourError", "FACES"]
+__all__ = ["CubeMap", "TourError", "FACES", "load"]
 __version__ = "0.1.0"
+
+
+def load(path):
+    """Read a tour file (YAML) into a ``tour.model.Tour`` (see tour.tourfile)."""
+    from .tourfile import load as load_tour
+
+    return load_tour(path)

@@ -1,0 +1,419 @@
+"""Reading and writing tour files (YAML) as ``tour.model.Tour``.
+
+Only YAML's safe subset is read (PyYAML's SafeLoader: no tags that build
+objects), with line numbers kept so that every problem names the file, the
+line, the node and the fix. Keys and types are checked against the one
+description of the format in ``tour.schema``; this module adds what a schema
+cannot say (unique ids, links to real nodes, declared floors, sane extents).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import yaml
+
+from .errors import TourError
+from .model import Floor, Link, Node, Tour, View
+from .schema import INVALID, TOUR, Id, Report, YamlList, YamlMap
+
+#: Tour files larger than this are refused unread (a tour of 10 000 nodes is ~2 MB).
+MAX_BYTES = 16 * 2**20
+#: Limit on YAML nodes after expanding aliases (stops "billion laughs").
+MAX_VALUES = 1_000_000
+#: Limit on nesting (a tour file needs six levels).
+MAX_DEPTH = 50
+
+
+@dataclass
+class Reading:
+    """What reading a tour file gave: the tour (None when unusable), every
+    problem as one line, and the line of each node and floor for later
+    messages."""
+
+    tour: Tour | None
+    problems: list[str]
+    node_lines: dict[str, int] = field(default_factory=dict)
+    floor_lines: dict[str, int] = field(default_factory=dict)
+    shown: str = ""
+
+    def where(self, node: str | None = None, floor: str | None = None) -> str:
+        """The "file:line: node id: " prefix of a message about a node or floor."""
+        if node is not None:
+            line = self.node_lines.get(node)
+            return f"{self.shown}{f':{line}' if line else ''}: node {node}: "
+        if floor is not None:
+            line = self.floor_lines.get(floor)
+            return f"{self.shown}{f':{line}' if line else ''}: floor {floor}: "
+        return f"{self.shown}: "
+
+
+def load(path) -> Tour:
+    """Read a tour file; the first problem found raises TourError."""
+    reading = read(path)
+    if reading.problems:
+        raise TourError(reading.problems[0])
+    return reading.tour
+
+
+def read(path) -> Reading:
+    """Read a tour file, collecting every problem rather than stopping at the
+    first. Nodes and links with problems are left out of the tour."""
+    shown = str(path)
+    try:
+        doc = parse(path)
+    except TourError as e:
+        return Reading(None, [str(e)], shown=shown)
+    report = Report()
+    top = TOUR.check(doc, "", 1, report)
+    reading = Reading(None, [], shown=shown)
+    if top is not INVALID and "nodes" in top:
+        reading.tour = _build(top, doc, Path(path), report, reading)
+    reading.problems = [_render(shown, p) for p in sorted(
+        report.problems, key=lambda p: p[0] or 0)]
+    return reading
+
+
+def _render(shown: str, problem) -> str:
+    line, node, text = problem
+    where = f"{shown}:{line}" if line else shown
+    return f"{where}: node {node}: {text}" if node else f"{where}: {text}"
+
+
+# --- YAML with line numbers ----------------------------------------------------
+
+
+class _Loader(yaml.SafeLoader):
+    """SafeLoader whose mappings and sequences remember their lines."""
+
+
+def _construct_map(loader: _Loader, node: yaml.MappingNode) -> YamlMap:
+    loader.flatten_mapping(node)  # merge keys (<<)
+    out = YamlMap()
+    out.line = node.start_mark.line + 1
+    for key_node, value_node in node.value:
+        key = loader.construct_object(key_node, deep=True)
+        line = key_node.start_mark.line + 1
+        try:
+            hash(key)
+        except TypeError:
+            raise TourError(f"{loader.shown}:{line}: a key must be plain text, not a "
+                            "list or mapping: write 'key: value'") from None
+        if key in out:
+            raise TourError(f"{loader.shown}:{line}: the key '{key}' appears twice in one "
+                            f"mapping (also line {out.lines[key]}): keep one")
+        out[key] = loader.construct_object(value_node, deep=True)
+        out.lines[key] = line
+    return out
+
+
+def _construct_list(loader: _Loader, node: yaml.SequenceNode) -> YamlList:
+    out = YamlList(loader.construct_object(n, deep=True) for n in node.value)
+    out.line = node.start_mark.line + 1
+    out.lines = [n.start_mark.line + 1 for n in node.value]
+    return out
+
+
+_Loader.add_constructor("tag:yaml.org,2002:map", _construct_map)
+_Loader.add_constructor("tag:yaml.org,2002:seq", _construct_list)
+
+
+def parse(path):
+    """The YAML document of a tour file, as plain values (YamlMap, YamlList,
+    str, int, float, bool, None); TourError for a file that is not one."""
+    shown = str(path)
+    text = _read_text(Path(path), shown)
+    loader = _Loader(text)
+    loader.shown = shown
+    try:
+        root = loader.get_single_node()
+        if root is None:
+            raise TourError(f"{shown}: the file is empty: write a tour (name:, nodes:); "
+                            "see 'tour schema'")
+        _check_size(root, shown)
+        return loader.construct_document(root)
+    except yaml.MarkedYAMLError as e:
+        raise TourError(_yaml_message(shown, e, text)) from None
+    except yaml.YAMLError as e:
+        raise TourError(f"{shown}: not valid YAML ({e}): fix the syntax") from None
+    except RecursionError:
+        raise TourError(f"{shown}: nested too deeply to be a tour file: "
+                        "see 'tour schema' for the format") from None
+    finally:
+        loader.dispose()
+
+
+def _read_text(path: Path, shown: str) -> str:
+    if not path.exists():
+        raise TourError(f"{shown}: no such file: check the path of the tour file")
+    if path.is_dir():
+        raise TourError(f"{shown}: is a folder, not a tour file: give the .yaml file inside it")
+    try:
+        size = path.stat().st_size
+        if size > MAX_BYTES:
+            raise TourError(f"{shown}: is {size / 2**20:.0f} MB, too big for a tour file "
+                            f"(the limit is {MAX_BYTES // 2**20} MB): is this the right file?")
+        with open(path, "rb") as f:
+            data = f.read(MAX_BYTES + 1)
+    except OSError as e:
+        raise TourError(f"{shown}: cannot be read ({e.strerror}): check its permissions") from None
+    if len(data) > MAX_BYTES:
+        raise TourError(f"{shown}: too big for a tour file: is this the right file?")
+    try:
+        text = data.decode("utf-8-sig")
+    except UnicodeDecodeError as e:
+        line = data.count(b"\n", 0, e.start) + 1
+        raise TourError(f"{shown}:{line}: not UTF-8 text (byte 0x{data[e.start]:02x}): "
+                        "save the tour file as UTF-8") from None
+    if "\x00" in text:
+        line = text.count("\n", 0, text.index("\x00")) + 1
+        raise TourError(f"{shown}:{line}: contains a NUL byte, so it is not a text file: "
+                        "give the tour's .yaml file")
+    return text
+
+
+def _check_size(root, shown: str) -> None:
+    """Refuse documents that aliases blow up, cycles, and absurd nesting."""
+    sizes: dict[int, int] = {}
+    busy: set[int] = set()
+
+    def size(node, depth) -> int:
+        key = id(node)
+        if key in sizes:
+            return sizes[key]
+        line = node.start_mark.line + 1
+        if key in busy:
+            raise TourError(f"{shown}:{line}: an alias refers to itself: remove the loop")
+        if depth > MAX_DEPTH:
+            raise TourError(f"{shown}:{line}: nested too deeply to be a tour file: "
+                            "see 'tour schema' for the format")
+        busy.add(key)
+        total = 1
+        if isinstance(node, yaml.SequenceNode):
+            total += sum(size(n, depth + 1) for n in node.value)
+        elif isinstance(node, yaml.MappingNode):
+            total += sum(size(k, depth + 1) + size(v, depth + 1) for k, v in node.value)
+        busy.discard(key)
+        if total > MAX_VALUES:
+            raise TourError(f"{shown}:{line}: aliases expand to over {MAX_VALUES:,} values "
+                            "(an alias bomb?): write the values out or use fewer aliases")
+        sizes[key] = total
+        return total
+
+    size(root, 0)
+
+
+def _yaml_message(shown: str, e: yaml.MarkedYAMLError, text: str) -> str:
+    mark = e.problem_mark or e.context_mark
+    line = mark.line + 1 if mark else None
+    where = f"{shown}:{line}" if line else shown
+    problem = (e.problem or e.context or "").strip()
+    if isinstance(e, yaml.constructor.ConstructorError) and "tag" in problem:
+        tag = problem.split("tag", 1)[1].strip(" '")
+        tag = tag.replace("tag:yaml.org,2002:", "!!")
+        return (f"{where}: the tag {tag} is not allowed (tour files are plain YAML and are "
+                "read safely): remove it")
+    source_line = text.splitlines()[mark.line] if mark and mark.line < len(text.splitlines()) else ""
+    if "\t" in source_line[: len(source_line) - len(source_line.lstrip())] or "'\\t'" in problem:
+        return f"{where}: a tab in the indentation: YAML indents with spaces; replace the tab"
+    return f"{where}: not valid YAML ({problem}): fix the syntax there"
+
+
+# --- from checked values to the model --------------------------------------------
+
+
+def _absolute(base: Path, text: str) -> Path:
+    p = Path(os.path.expanduser(text))
+    return Path(os.path.normpath(p if p.is_absolute() else base / p))
+
+
+def _build(top: YamlMap, doc, path: Path, report: Report, reading: Reading) -> Tour | None:
+    base = Path(os.path.abspath(path)).parent
+    floors = {}
+    for fid, f in top.get("floors", {}).items():
+        line = top["floors"].lines[fid]
+        reading.floor_lines[fid] = line
+        extent = f.get("extent")
+        if extent is not None:
+            xmin, ymin, xmax, ymax = extent
+            if not (xmin < xmax and ymin < ymax):
+                report.add(f.lines.get("extent", line),
+                           f"floor {fid}: extent {list(extent)} is empty: write "
+                           "[xmin, ymin, xmax, ymax] with xmin < xmax and ymin < ymax")
+                extent = None
+            else:
+                extent = tuple(extent)
+        floors[fid] = Floor(id=fid, name=f.get("name", ""), z=f.get("z", 0.0),
+                            plan=_absolute(base, f["plan"]) if "plan" in f else None,
+                            extent=extent)
+
+    # Ids first: links are checked against every id the file declares, even
+    # of nodes that have other problems (those already have a message).
+    raw_nodes = doc.get("nodes") if isinstance(doc, dict) else None
+    declared: dict[str, int] = {}
+    for i, raw in enumerate(raw_nodes if isinstance(raw_nodes, list) else []):
+        if isinstance(raw, dict) and Id("").accepts(raw.get("id")):
+            nid = str(raw["id"])
+            line = getattr(raw, "line", None)
+            if nid in declared:
+                report.add(line, f"the id {nid} is used twice (also line {declared[nid]}): "
+                                 "give every node its own id", node=nid)
+            else:
+                declared[nid] = line
+
+    nodes: dict[str, Node] = {}
+    for n in top["nodes"]:
+        node = _node(n, base, floors, declared, report)
+        if node is not None and node.id not in nodes:
+            nodes[node.id] = node
+            reading.node_lines[node.id] = n.line
+    # Nodes that failed their checks still count as declared, for link checks,
+    # but never reach the tour.
+    if "nodes" not in top or not nodes:
+        return None
+    start = top.get("start")
+    if start is not None and start not in declared:
+        report.add(top.lines["start"], f"start {start} is not a node: use one of "
+                                       f"{_some(declared)}")
+    if start is None or start not in nodes:
+        start = next(iter(nodes))
+    return Tour(name=top.get("name", ""), nodes=nodes, start=start,
+                eye_height=top.get("eye_height", 1.6), floors=floors, path=path)
+
+
+def _some(ids) -> str:
+    ids = list(ids)
+    return ", ".join(ids[:8]) + (f" ({len(ids)} nodes)" if len(ids) > 8 else "")
+
+
+def _node(n: YamlMap, base: Path, floors: dict, declared: dict, report: Report) -> Node | None:
+    """A Node from checked values, or None when its id or position is unusable
+    (its floor and links are checked all the same)."""
+    if "id" not in n:
+        return None
+    nid = n["id"]
+    report.node = nid
+    try:
+        floor = n.get("floor")
+        if floor is not None and floor not in floors:
+            known = f"use one of {', '.join(floors)}" if floors else "declare it under floors:"
+            report.add(n.lines["floor"], f"floor {floor} is not declared: {known}")
+            floor = None
+        if floor is None and "floor" not in n and len(floors) == 1:
+            floor = next(iter(floors))
+        links, seen = [], set()
+        for i, link in enumerate(n.get("links", [])):
+            line = n["links"].lines[i]
+            target, one_way = (link["to"], link.get("one_way", False)) if isinstance(link, dict) \
+                else (link, False)
+            if target == nid:
+                report.add(line, f"links to itself: remove {nid} from its links")
+            elif target not in declared:
+                report.add(line, f"links to {target}, which is not a node: use one of "
+                                 f"{_some(declared)} or add node {target}")
+            elif target in seen:
+                report.add(line, f"links to {target} twice: remove one of the two")
+            else:
+                seen.add(target)
+                links.append(Link(target, one_way))
+        faces = n.get("faces")
+        if isinstance(faces, list):
+            faces = [_absolute(base, f) for f in faces]
+        elif faces is not None:
+            faces = _absolute(base, faces)
+        view = View(**n["view"]) if "view" in n else None
+        if "position" not in n:
+            return None
+        position = n["position"]
+        return Node(id=nid, x=position[0], y=position[1],
+                    z=position[2] if len(position) > 2 else None, faces=faces,
+                    title=n.get("title", ""), view=view, yaw_offset=n.get("yaw_offset", 0.0),
+                    floor=floor, links=links, naming=n.get("naming"), layout=n.get("layout"),
+                    convention=n.get("convention"))
+    finally:
+        report.node = None
+
+
+# --- writing -----------------------------------------------------------------------
+
+
+def to_document(tour: Tour, path) -> dict:
+    """The tour as plain values in the tour-file format, paths relative to ``path``'s folder."""
+    base = Path(os.path.abspath(path)).parent
+
+    def rel(p) -> str:
+        p = Path(p)
+        if not p.is_absolute():
+            return p.as_posix()
+        try:
+            return Path(os.path.relpath(p, base)).as_posix()
+        except ValueError:  # another drive
+            return p.as_posix()
+
+    def num(x):
+        x = float(x)
+        if not math.isfinite(x):
+            raise TourError(f"{path}: cannot write {x}: tour files hold finite numbers only")
+        return int(x) if x.is_integer() and abs(x) < 2**53 else x
+
+    doc: dict = {"name": tour.name, "start": tour.start}
+    if tour.eye_height != 1.6:
+        doc["eye_height"] = num(tour.eye_height)
+    if tour.floors:
+        doc["floors"] = {}
+        for fid, f in tour.floors.items():
+            out: dict = {}
+            if f.name:
+                out["name"] = f.name
+            out["z"] = num(f.z)
+            if f.plan is not None:
+                out["plan"] = rel(f.plan)
+            if f.extent is not None:
+                out["extent"] = [num(v) for v in f.extent]
+            doc["floors"][fid] = out
+    doc["nodes"] = []
+    for n in tour.nodes.values():
+        out = {"id": n.id, "position": [num(n.x), num(n.y)] + ([num(n.z)] if n.z is not None else [])}
+        if n.floor is not None:
+            out["floor"] = n.floor
+        if n.title:
+            out["title"] = n.title
+        if n.faces is not None:
+            out["faces"] = [rel(p) for p in n.faces] if isinstance(n.faces, list) else rel(n.faces)
+        for key in ("naming", "layout", "convention"):
+            if getattr(n, key):
+                out[key] = getattr(n, key)
+        if n.view is not None:
+            out["view"] = {k: num(getattr(n.view, k)) for k in ("yaw", "pitch", "roll", "fov")}
+        if n.yaw_offset:
+            out["yaw_offset"] = num(n.yaw_offset)
+        if n.links:
+            out["links"] = [{"to": l.target, "one_way": True} if l.one_way else l.target
+                            for l in n.links]
+        doc["nodes"].append(out)
+    return doc
+
+
+def save(tour: Tour, path) -> Path:
+    """Write a tour file atomically (a temporary file, then a rename), paths
+    relative to the file's folder. Returns the path written."""
+    path = Path(path)
+    text = yaml.safe_dump(to_document(tour, path), sort_keys=False, allow_unicode=True,
+                          default_flow_style=None, width=100)
+    folder = path.parent if str(path.parent) else Path(".")
+    if not folder.is_dir():
+        raise TourError(f"{path}: the folder {folder} does not exist: create it first")
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as f:
+            f.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+    return path
