@@ -15,8 +15,15 @@ from .geometry import FACES
 __all__ = ["CubeMap", "TourError", "FACES", "load", "Viewer", "snapshot", "movie"]
 __version__ = "0.1.0"
 
+
+def load(path):
+    """Read a tour file (YAML) into a ``tour.model.Tour`` (see tour.tourfile)."""
+    from .tourfile import load as load_tour
+
+    return load_tour(path)
+
+
 _LAZY = {
-    "load": ("tour.tourfile", "load"),
     "Viewer": ("tour.viewer", "Viewer"),
     "snapshot": ("tour.export", "snapshot"),
     "movie": ("tour.export", "movie"),
