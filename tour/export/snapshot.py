@@ -69,11 +69,10 @@ def snapshot(tour, node: str | None = None, yaw: float | None = None,
     elif projection == "equirect":
         image = projections.equirect(cube, _even(size[0]), yaw_offset=offset)
     else:
-        from ..layouts import pack
+        from ..layouts import join
 
         world = projections.world_cube(cube, offset)
-        n = max(1, size[0] // 4)
-        image = pack(world.resized(n), "cross")
+        image = join(world.resized(max(1, size[0] // 4)), "cross")
     return _to_8bit(image, exposure)
 
 
