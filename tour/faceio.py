@@ -126,6 +126,10 @@ def save_cube(cube: CubeMap, path, layout: str | None = None, naming: str | None
             raise TourError(f"{target}: the folder {target.parent} does not exist; create it first")
         image = layouts.join(faces, chosen, width=width, interpolation=interpolation)
         return [images.write_image(target, image, exposure=exposure)]
+    if ("{face}" not in text and Path(text).suffix and not Path(text).is_dir()
+            and not text.endswith(("/", os.sep))):
+        raise TourError(f"{text}: cannot write {Path(text).suffix} files; use one of "
+                        f"{' '.join(images.WRITE_SUFFIXES)}, or end a folder name with /")
     if layout is not None:
         raise TourError(f"{text}: a {layout} layout is one image; name one file "
                         f"like out.{layout}.png, not a folder or a {{face}} pattern")

@@ -1,0 +1,163 @@
+"""Image files: every format both ways, tone mapping, and every bad file."""
+
+import os
+import struct
+import time
+import zlib
+
+import numpy as np
+import pytest
+
+from tour import TourError, images
+
+
+def rgb8(h=16, w=24, seed=0):
+    return np.random.default_rng(seed).integers(0, 256, (h, w, 3), dtype=np.uint8)
+
+
+def hdr(h=16, w=24, seed=0):
+    rng = np.random.default_rng(seed)
+    return (rng.random((h, w, 3)) * 10 ** rng.uniform(-3, 3, (h, w, 1))).astype(np.float32)
+
+
+def test_png_round_trip_is_exact(tmp_path):
+    a = rgb8()
+    images.write_image(tmp_path / "a.png", a)
+    b = images.read_image(tmp_path / "a.png")
+    assert b.dtype == np.uint8 and np.array_equal(a, b)
+
+
+def test_jpeg_round_trip_is_close(tmp_path):
+    a = np.full((16, 16, 3), (200, 40, 90), np.uint8)
+    images.write_image(tmp_path / "a.jpg", a)
+    assert np.abs(images.read_image(tmp_path / "a.jpg").astype(int) - a).max() <= 3
+
+
+@pytest.mark.parametrize("suffix", [".hdr", ".pic"])
+def test_radiance_round_trip_keeps_rgbe_precision_and_channel_order(tmp_path, suffix):
+    a = hdr()
+    a[0, 0] = (4.0, 0.5, 0.0625)  # distinct channels: catches an RGB/BGR swap
+    images.write_image(tmp_path / f"a{suffix}", a)
+    assert (tmp_path / f"a{suffix}").read_bytes()[:2] == b"#?"
+    b = images.read_image(tmp_path / f"a{suffix}")
+    assert b.dtype == np.float32
+    # RGBE keeps 8 mantissa bits per channel against the largest of the three.
+    assert np.all(np.abs(b - a) <= a.max(axis=-1, keepdims=True) / 128)
+    assert np.allclose(b[0, 0], (4.0, 0.5, 0.0625), rtol=1 / 128)
+
+
+def test_exr_round_trip_is_exact(tmp_path):
+    a = hdr()
+    images.write_image(tmp_path / "a.exr", a)
+    b = images.read_image(tmp_path / "a.exr")
+    assert b.dtype == np.float32 and np.array_equal(a, b)
+
+
+def test_hdr_to_8_bits_is_tone_mapped_and_exposure_brightens(tmp_path):
+    a = hdr()
+    images.write_image(tmp_path / "dark.png", a)
+    images.write_image(tmp_path / "bright.png", a, exposure=2)
+    dark, bright = (images.read_image(tmp_path / n).astype(int) for n in ("dark.png", "bright.png"))
+    assert (bright >= dark).all() and (bright > dark).any()
+
+
+def test_tone_map_is_monotone_from_black_toward_white():
+    x = np.geomspace(1e-4, 1e4, 2000, dtype=np.float32)
+    y = images.tone_map(np.repeat(x[:, None], 3, 1)[None])[0, :, 0].astype(int)
+    assert (np.diff(y) >= 0).all()
+    assert images.tone_map(np.zeros((1, 1, 3), np.float32)).max() == 0
+    assert y[-1] == 255 and y[0] <= 1
+
+
+def test_8_bit_to_hdr_decodes_srgb(tmp_path):
+    a = np.full((4, 4, 3), 188, np.uint8)  # sRGB 188 is about 0.5 linear
+    images.write_image(tmp_path / "a.exr", a)
+    assert np.allclose(images.read_image(tmp_path / "a.exr"), 0.5, atol=0.01)
+
+
+def png_header_only(path, width, height):
+    """A tiny PNG whose IHDR claims width×height (a decompression bomb)."""
+    def chunk(kind, data):
+        return (struct.pack(">I", len(data)) + kind + data
+                + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF))
+    ihdr = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)
+    idat = zlib.compress(b"\0" * 1024)
+    path.write_bytes(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + chunk(b"IDAT", idat)
+                     + chunk(b"IEND", b""))
+
+
+def test_a_decompression_bomb_is_refused_quickly(tmp_path):
+    bomb = tmp_path / "bomb.png"
+    png_header_only(bomb, 100_000, 100_000)
+    assert bomb.stat().st_size < 200
+    start = time.perf_counter()
+    with pytest.raises(TourError) as e:
+        images.read_image(bomb)
+    assert time.perf_counter() - start < 1.0
+    assert "bomb" in str(e.value) and str(bomb) in str(e.value)
+
+
+def test_a_radiance_bomb_is_refused_from_its_header(tmp_path):
+    bomb = tmp_path / "bomb.hdr"
+    bomb.write_bytes(b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 100000 +X 100000\n" + b"\0" * 64)
+    with pytest.raises(TourError, match="decompression bomb"):
+        images.read_image(bomb)
+
+
+@pytest.mark.parametrize("name,data", [
+    ("noise.png", os.urandom(300)),
+    ("noise.jpg", b"\xff\xd8\xff" + os.urandom(300)),
+    ("empty.png", b""),
+    ("noise.hdr", b"#?RADIANCE\n\n-Y 4 +X 4\n" + b"\x02"),
+    ("nohead.hdr", b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n"),
+    ("noise.exr", b"v/1\x01" + os.urandom(100)),
+    ("text.pic", b"hello"),
+])
+def test_corrupt_files_are_one_clear_error(tmp_path, name, data):
+    p = tmp_path / name
+    p.write_bytes(data)
+    with pytest.raises(TourError) as e:
+        images.read_image(p)
+    assert str(p) in str(e.value) and "\n" not in str(e.value)
+
+
+def test_a_truncated_png_is_refused(tmp_path):
+    images.write_image(tmp_path / "a.png", rgb8(64, 64))
+    data = (tmp_path / "a.png").read_bytes()
+    (tmp_path / "cut.png").write_bytes(data[: len(data) // 2])
+    with pytest.raises(TourError, match="cut.png"):
+        images.read_image(tmp_path / "cut.png")
+
+
+def test_a_folder_where_a_file_should_be(tmp_path):
+    (tmp_path / "face.png").mkdir()
+    with pytest.raises(TourError, match="is a folder"):
+        images.read_image(tmp_path / "face.png")
+
+
+def test_a_missing_file(tmp_path):
+    with pytest.raises(TourError, match="no such image file"):
+        images.read_image(tmp_path / "gone.png")
+
+
+def test_a_failed_write_leaves_nothing(tmp_path, monkeypatch):
+    def fail(src, dst):
+        raise OSError(28, "No space left on device")
+    monkeypatch.setattr(images.os, "replace", fail)
+    with pytest.raises(TourError, match="No space left"):
+        images.write_image(tmp_path / "a.png", rgb8())
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_an_unknown_suffix_is_refused_before_writing(tmp_path):
+    with pytest.raises(TourError, match=".gif"):
+        images.write_image(tmp_path / "a.gif", rgb8())
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_image_size_reads_only_the_header(tmp_path):
+    images.write_image(tmp_path / "a.hdr", hdr(8, 20))
+    images.write_image(tmp_path / "a.exr", hdr(8, 20))
+    images.write_image(tmp_path / "a.png", rgb8(8, 20))
+    for n in ("a.hdr", "a.exr", "a.png"):
+        assert images.image_size(tmp_path / n) == (20, 8)
