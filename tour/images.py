@@ -30,9 +30,9 @@ EXR_SUFFIXES = (".exr",)
 LDR_WRITE = {".png": "PNG", ".jpg": "JPEG", ".jpeg": "JPEG"}
 WRITE_SUFFIXES = tuple(LDR_WRITE) + HDR_SUFFIXES + EXR_SUFFIXES
 
-# Pillow's own bomb check warns at MAX_IMAGE_PIXELS and fails at twice that;
-# we check the header size ourselves, so let Pillow fail at our limit.
-Image.MAX_IMAGE_PIXELS = MAX_PIXELS // 2
+# Pillow's own bomb check warns above MAX_IMAGE_PIXELS (we make that an
+# error) and fails above twice that: both at our limit or beyond it.
+Image.MAX_IMAGE_PIXELS = MAX_PIXELS
 
 
 # --- reading ---------------------------------------------------------------
