@@ -14,7 +14,7 @@ from typing import Iterator
 import numpy as np
 
 from ..errors import TourError
-from .snapshot import _tour, initial_view
+from .snapshot import _tour, initial_view, offscreen_viewer
 from .video import open_writer
 
 FADE_SECONDS = 0.25
@@ -65,29 +65,26 @@ def plan_frames(t, node=None, path=None, turns=1.0, seconds=12.0, fps=30.0, view
 def movie_frames(tour, node=None, path=None, turns=1.0, seconds=12.0, fps=30.0,
                  size=(1280, 720), view=None) -> Iterator[np.ndarray]:
     """Yield the movie's frames (H×W×3 uint8), rendered by the viewer's scene."""
-    from ..viewer import Viewer
-
     t = _tour(tour)
     steps = plan_frames(t, node, path, turns, seconds, fps, view)
-    viewer = Viewer(t, size=size, offscreen=True, transition="none")
-    try:
+    with offscreen_viewer(t, size, steps[0][0]) as viewer:
         for node_id, v, fade in steps:
             if fade is None:
-                if viewer.state.node != node_id:
-                    viewer.goto(node_id)
-                viewer.look(**v)
-                yield viewer.screenshot()
+                yield _frame(viewer, node_id, v)
                 continue
             before, weight = fade
-            viewer.goto(before)
-            viewer.look(**v)
-            a = viewer.screenshot().astype(np.float32)
-            viewer.goto(node_id)
-            viewer.look(**v)
-            b = viewer.screenshot().astype(np.float32)
+            a = _frame(viewer, before, v).astype(np.float32)
+            b = _frame(viewer, node_id, v).astype(np.float32)
             yield np.rint(a + (b - a) * weight).astype(np.uint8)
-    finally:
-        viewer.close()
+
+
+def _frame(viewer, node_id: str, view: dict) -> np.ndarray:
+    if viewer.state.node != node_id:
+        if not viewer.goto(node_id):
+            raise TourError(f"node {node_id}: {viewer.message}")
+        viewer.settle()
+    viewer.look(**view)
+    return viewer.screenshot()
 
 
 def movie(tour, output, node=None, path=None, turns=1.0, seconds=12.0, fps=30.0,

@@ -7,6 +7,7 @@ projections show the whole node and are computed from the faces on the CPU.
 
 from __future__ import annotations
 
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -93,14 +94,33 @@ def _to_8bit(image: np.ndarray, exposure: float) -> np.ndarray:
 
 
 def _rectilinear(t: Tour, node_id: str, view: dict, size, overlays: bool, exposure: float):
-    from ..viewer import Viewer
-
-    viewer = Viewer(t, size=size, offscreen=True, overlays=overlays, exposure=exposure,
-                    transition="none")
-    try:
-        viewer.goto(node_id)
+    with offscreen_viewer(t, size, node_id, overlays, exposure) as viewer:
         viewer.look(**view)
         return viewer.screenshot()
+
+
+@contextmanager
+def offscreen_viewer(t: Tour, size, node_id: str, overlays: bool = False, exposure: float = 0.0):
+    """The viewer's own scene, offscreen, at a node with full-resolution faces:
+    with ``overlays`` as the viewer shows it (hotspots and plan inset), else
+    the bare view."""
+    from ..viewer import Viewer
+
+    def load(nid):
+        cube = t.nodes[nid].load_cube()
+        if not cube.hdr and not exposure:
+            return cube
+        from ..cubemap import CubeMap
+
+        return CubeMap({f: _to_8bit(a, exposure) for f, a in cube.faces.items()})
+
+    viewer = Viewer(t, size=size, offscreen=True, node=node_id, transition="none",
+                    hotspots=overlays, loader=load)
+    try:
+        if viewer.state.plan != overlays:
+            viewer.press("p")
+        viewer.settle()
+        yield viewer
     finally:
         viewer.close()
 
