@@ -1,0 +1,110 @@
+"""`tour snapshot` (rectilinear) and `tour movie`: what the viewer shows, headless."""
+
+import subprocess
+import sys
+
+import imageio_ffmpeg
+import numpy as np
+import pytest
+from PIL import Image
+
+import tour
+from tours import make_tour
+from tour.export.movie import plan_frames
+
+
+def psnr(a, b):
+    mse = np.mean((a.astype(np.float64) - b.astype(np.float64)) ** 2)
+    return float("inf") if mse == 0 else 10 * np.log10(255 ** 2 / mse)
+
+
+@pytest.fixture(scope="module")
+def tour_path(tmp_path_factory):
+    return make_tour(tmp_path_factory.mktemp("movie"), count=3, n=128)
+
+
+def test_snapshot_equals_the_viewers_screenshot_of_the_same_state(tour_path):
+    t = tour.load(tour_path)
+    shot = tour.snapshot(t, node="n1", yaw=30, pitch=-10, roll=5, fov=70, size=(320, 180),
+                         overlays=True)
+    v = tour.Viewer(t, size=(320, 180), offscreen=True, transition="none")
+    try:
+        v.goto("n1")
+        v.settle()
+        v.look(yaw=30, pitch=-10, roll=5, fov=70)
+        assert psnr(shot, v.screenshot()) >= 50
+    finally:
+        v.close()
+
+
+def test_rectilinear_snapshot_matches_the_cpu_reprojection(tour_path):
+    t = tour.load(tour_path)
+    shot = tour.snapshot(t, node="n2", yaw=-60, pitch=20, fov=80, size=(320, 180))
+    cpu = t.node("n2").load_cube().view(yaw=-60, pitch=20, fov=80, size=(320, 180))
+    assert psnr(shot, cpu) >= 40
+
+
+def test_a_pan_has_one_frame_per_tick_and_turns_once():
+    from tour.model import Node, Tour
+
+    t = Tour("t", {"a": Node("a", 0, 0)}, "a")
+    frames = plan_frames(t, node="a", turns=1, seconds=2, fps=15, view={"yaw": 10})
+    assert len(frames) == 30
+    assert frames[0][1]["yaw"] == 10 and frames[15][1]["yaw"] == pytest.approx(190)
+
+
+def test_a_walk_turns_toward_each_next_node_then_fades(tour_path):
+    t = tour.load(tour_path)
+    frames = plan_frames(t, path="n0,n1,n2", turns=1, seconds=4, fps=10, view={"yaw": 0})
+    nodes = [f[0] for f in frames]
+    assert nodes[0] == "n0" and nodes[-1] == "n2"
+    # n1 lies due east of n0: the walk turns to yaw 90 before it fades across.
+    first_fade = next(i for i, f in enumerate(frames) if f[2] is not None)
+    assert frames[first_fade][1]["yaw"] == pytest.approx(90)
+    assert 0 < frames[first_fade][2][1] < 1
+
+
+@pytest.mark.slow
+def test_mp4_has_the_frames_size_and_duration_asked_and_starts_at_the_snapshot(tour_path, tmp_path):
+    out = tmp_path / "pan.mp4"
+    r = subprocess.run([sys.executable, "-m", "tour", "movie", str(tour_path), "--node", "n0",
+                        "--seconds", "2", "--fps", "12", "--size", "320x180", "-o", str(out)],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    reader = imageio_ffmpeg.read_frames(str(out))
+    meta = next(reader)
+    frames = [np.frombuffer(f, np.uint8).reshape(180, 320, 3) for f in reader]
+    assert len(frames) == 24 and meta["size"] == (320, 180)
+    assert meta["fps"] == pytest.approx(12)
+    assert meta["duration"] == pytest.approx(2.0, abs=0.1)
+    start = tour.snapshot(str(tour_path), node="n0", size=(320, 180))
+    assert psnr(frames[0], start) >= 35  # H.264 is lossy
+
+
+def test_png_frames_start_exactly_at_the_snapshot(tour_path, tmp_path):
+    out = tmp_path / "frames"
+    path = tour.movie(str(tour_path), str(out) + "/", node="n1", seconds=1, fps=6,
+                      size=(160, 90), view={"yaw": 45})
+    names = sorted(p.name for p in path.iterdir())
+    assert names == [f"{k:06d}.png" for k in range(1, 7)]
+    first = np.asarray(Image.open(path / names[0]).convert("RGB"))
+    start = tour.snapshot(str(tour_path), node="n1", yaw=45, size=(160, 90))
+    assert np.array_equal(first, start)
+
+
+def test_gif_keeps_the_duration(tour_path, tmp_path):
+    path = tour.movie(str(tour_path), tmp_path / "pan.gif", node="n0", seconds=1, fps=7,
+                      size=(96, 54))
+    with Image.open(path) as gif:
+        delays = []
+        for k in range(gif.n_frames):
+            gif.seek(k)
+            delays.append(gif.info["duration"])
+    assert len(delays) == 7 and sum(delays) == 1000
+
+
+def test_bad_movie_output_is_one_line_and_writes_nothing(tour_path, tmp_path):
+    r = subprocess.run([sys.executable, "-m", "tour", "movie", str(tour_path), "--node", "n0",
+                        "-o", str(tmp_path / "pan.avi")], capture_output=True, text=True)
+    assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1
+    assert "Traceback" not in r.stderr and list(tmp_path.iterdir()) == []
