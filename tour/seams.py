@@ -1,0 +1,260 @@
+"""Do the six faces meet? Compare the pixels on either side of each of the
+cube's 12 edges and, when they disagree, find the one turn, mirror or swap of
+faces that makes them agree, so that ``tour validate`` can say what is wrong
+and how to fix it. Pure numpy; only the border pixels of each face are read.
+
+Across a correct edge the image continues: the step from the last pixel of
+one face to the first of the next is about the step between neighbouring
+pixels inside either face. So each edge is scored by how far that step is
+from the mean of the two inner steps (a second difference, which is small on
+gradients and large where unrelated content meets), in units of the cube's
+own contrast.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import geometry as g
+
+SIDES = ("right", "left", "top", "bottom")
+
+#: Dihedral transforms of a face image (row 0 at the top): what the face
+#: looks like, and how to turn it back. All are numpy views, never copies.
+TRANSFORMS = {
+    "identity": lambda a: a,
+    "cw90": lambda a: np.rot90(a, -1),
+    "rot180": lambda a: np.rot90(a, 2),
+    "ccw90": lambda a: np.rot90(a, 1),
+    "fliplr": lambda a: a[:, ::-1],
+    "flipud": lambda a: a[::-1],
+    "transpose": lambda a: np.swapaxes(a, 0, 1),
+    "antitranspose": lambda a: np.swapaxes(a[::-1, ::-1], 0, 1),
+}
+INVERSE = {"identity": "identity", "cw90": "ccw90", "ccw90": "cw90", "rot180": "rot180",
+           "fliplr": "fliplr", "flipud": "flipud", "transpose": "transpose",
+           "antitranspose": "antitranspose"}
+LOOKS = {"cw90": "rotated by 90° clockwise", "ccw90": "rotated by 90° counter-clockwise",
+         "rot180": "rotated by 180°", "fliplr": "mirrored left-right",
+         "flipud": "mirrored top-bottom", "transpose": "mirrored across its main diagonal",
+         "antitranspose": "mirrored across its anti-diagonal"}
+FIX = {"cw90": "turn it 90° clockwise", "ccw90": "turn it 90° counter-clockwise",
+       "rot180": "turn it 180°", "fliplr": "mirror it left-right",
+       "flipud": "mirror it top-bottom", "transpose": "mirror it across its main diagonal",
+       "antitranspose": "mirror it across its anti-diagonal"}
+
+#: A candidate fix must lower the score of the edges it changes below this fraction.
+IMPROVEMENT = 0.8
+#: A seam agrees when its score is at most this many inner steps ...
+AGREE_STEPS = 2.0
+#: ... plus this fraction of the cube's contrast.
+AGREE_CONTRAST = 0.03
+
+
+@dataclass(frozen=True)
+class Edge:
+    """An edge of the cube: side ``side_a`` of face ``a`` meets side
+    ``side_b`` of face ``b``; ``reverse`` when their pixels run opposite ways."""
+
+    a: str
+    side_a: str
+    b: str
+    side_b: str
+    reverse: bool
+
+
+def _outward(face: str, side: str) -> np.ndarray:
+    _, r, u = g.frame(face)
+    return {"right": r, "left": -r, "top": u, "bottom": -u}[side]
+
+
+def _along(face: str, side: str) -> np.ndarray:
+    """World direction in which a side's pixels run (rows go down, columns right)."""
+    _, r, u = g.frame(face)
+    return -u if side in ("right", "left") else r
+
+
+def edges() -> list[Edge]:
+    """The cube's 12 edges, worked out from geometry.FRAMES."""
+    out = []
+    for i, a in enumerate(g.FACES):
+        for side_a in SIDES:
+            o = _outward(a, side_a)
+            b = next(f for f in g.FACES if np.array_equal(g.frame(f)[0], o))
+            if g.FACES.index(b) < i:
+                continue
+            forward_a = g.frame(a)[0]
+            side_b = next(s for s in SIDES if np.array_equal(_outward(b, s), forward_a))
+            reverse = float(_along(a, side_a) @ _along(b, side_b)) < 0
+            out.append(Edge(a, side_a, b, side_b, reverse))
+    return out
+
+
+EDGES = edges()
+
+
+def _signal(a: np.ndarray) -> np.ndarray:
+    """Border pixels as float32 in about 0..1 (HDR compressed as x/(1+x))."""
+    a = np.asarray(a)
+    if a.ndim == 2:
+        a = a[..., None]
+    a = a[..., :3]
+    if np.issubdtype(a.dtype, np.floating):
+        a = np.maximum(np.nan_to_num(a.astype(np.float32)), 0)
+        return a / (1 + a)
+    return a.astype(np.float32) / float(np.iinfo(a.dtype).max)
+
+
+def _strip(face: np.ndarray, side: str, depth: int = 2) -> np.ndarray:
+    """The ``depth`` pixel lines along one side, border first: (depth, N, C)."""
+    n = face.shape[0]
+    if side == "right":
+        lines = [face[:, n - 1 - d] for d in range(depth)]
+    elif side == "left":
+        lines = [face[:, d] for d in range(depth)]
+    elif side == "top":
+        lines = [face[d] for d in range(depth)]
+    else:
+        lines = [face[n - 1 - d] for d in range(depth)]
+    return _signal(np.stack(lines))
+
+
+class _Strips:
+    """Border strips of every face under every transform, computed on demand."""
+
+    def __init__(self, faces: dict[str, np.ndarray]):
+        self.faces = faces
+        self.cache: dict = {}
+
+    def __call__(self, face: str, transform: str, side: str) -> np.ndarray:
+        key = (face, transform, side)
+        if key not in self.cache:
+            s = _strip(TRANSFORMS[transform](self.faces[face]), side)
+            if s.shape[1] >= 9:  # smooth along the edge: noise is not a mismatch
+                s = (s[:, :-2] + s[:, 1:-1] + s[:, 2:]) / 3
+            self.cache[key] = s
+        return self.cache[key]
+
+
+def _edge_score(strips: _Strips, config: dict, e: Edge) -> tuple[float, float, float]:
+    """(second-difference residual, mean inner step, residual with its slow
+    variation along the edge removed) across one edge. The last forgives a
+    real step that happens to run along the edge, such as a floor-tile line."""
+    fa, ta = config[e.a]
+    fb, tb = config[e.b]
+    a = strips(fa, ta, e.side_a)
+    b = strips(fb, tb, e.side_b)
+    if e.reverse:
+        b = b[:, ::-1]
+    inner_a, inner_b = a[0] - a[1], b[1] - b[0]
+    residual = (b[0] - a[0]) - (inner_a + inner_b) / 2
+    w = max(3, residual.shape[0] // 32)
+    c = np.cumsum(np.pad(residual, ((w // 2, w - 1 - w // 2), (0, 0)), mode="edge"), axis=0)
+    slow = (c[w - 1:] - np.concatenate([np.zeros_like(c[:1]), c[:-w]])) / w
+    return (float(np.abs(residual).mean()),
+            float((np.abs(inner_a) + np.abs(inner_b)).mean() / 2),
+            float(np.abs(residual - slow).mean()))
+
+
+@dataclass
+class Seams:
+    """Scores of the 12 edges under one arrangement of the faces."""
+
+    residual: dict[Edge, float]
+    inner: dict[Edge, float]
+    local: dict[Edge, float]
+    contrast: float
+
+    def mismatch(self, e: Edge) -> float:
+        """How badly an edge disagrees, in inner steps (0 when it continues)."""
+        return float(np.log1p(self.residual[e] / (self.inner[e] + 0.01 * self.contrast)))
+
+    def cost(self, edges=None) -> float:
+        return sum(self.mismatch(e) for e in (EDGES if edges is None else edges))
+
+    def agrees(self, e: Edge, lenient: bool = False) -> bool:
+        """Whether the image continues across the edge; ``lenient`` also
+        accepts a step that runs along the edge (a real edge in the scene)."""
+        limit = AGREE_STEPS * self.inner[e] + AGREE_CONTRAST * self.contrast
+        r = min(self.residual[e], self.local[e]) if lenient else self.residual[e]
+        return r <= limit
+
+    def disagreeing(self) -> list[Edge]:
+        return [e for e in EDGES if not self.agrees(e)]
+
+
+def _contrast(strips: _Strips) -> float:
+    border = np.concatenate([strips(f, "identity", s)[0].reshape(-1) for f in g.FACES
+                             for s in SIDES])
+    return float(border.std())
+
+
+def score(faces: dict[str, np.ndarray], config: dict | None = None,
+          strips: _Strips | None = None) -> Seams:
+    """Seam scores of the faces, optionally rearranged: ``config[slot] =
+    (source face, transform)`` puts a transformed source face in a slot."""
+    strips = strips or _Strips(faces)
+    config = config or {f: (f, "identity") for f in g.FACES}
+    residual, inner, local = {}, {}, {}
+    for e in EDGES:
+        residual[e], inner[e], local[e] = _edge_score(strips, config, e)
+    return Seams(residual, inner, local, _contrast(strips))
+
+
+def _candidates():
+    """Every single change: one face transformed, or two faces swapped,
+    with the message that describes it."""
+    same = {f: (f, "identity") for f in g.FACES}
+    for f in g.FACES:
+        for t in TRANSFORMS:
+            if t != "identity":
+                inv = INVERSE[t]
+                yield ({**same, f: (f, t)}, {f},
+                       f"face {f} looks {LOOKS[inv]}: {FIX[t]}")
+    for i, a in enumerate(g.FACES):
+        for b in g.FACES[i + 1:]:
+            yield ({**same, a: (b, "identity"), b: (a, "identity")}, {a, b},
+                   f"faces {a} and {b} look swapped: exchange them")
+
+
+def diagnose(faces, limit: int = 3) -> list[str]:
+    """What looks wrong with how the faces meet, each with its fix; [] when
+    the seams agree or nothing can be told (e.g. plain, uniform faces).
+
+    ``faces`` is a CubeMap or a dict px..nz of N×N[×C] arrays. Up to
+    ``limit`` problems are found, one single change at a time.
+    """
+    faces = dict(getattr(faces, "faces", faces))
+    if faces["px"].shape[0] < 4:
+        return []
+    found = []
+    while len(found) < limit:
+        fix = _best_fix(faces)
+        if fix is None:
+            break
+        config, message = fix
+        found.append(message)
+        faces = {slot: TRANSFORMS[t](faces[src]) for slot, (src, t) in config.items()}
+    return found
+
+
+def _best_fix(faces):
+    """(arrangement, message) of the single change that explains the
+    disagreeing edges, or None."""
+    strips = _Strips(faces)
+    given = score(faces, strips=strips)
+    if given.contrast < 1e-3 or not given.disagreeing():
+        return None
+    best = None
+    for config, changed, message in _candidates():
+        s = score(faces, config, strips)
+        if best is None or s.cost() < best[0].cost():
+            best = (s, config, changed, message)
+    s, config, changed, message = best
+    touched = [e for e in EDGES if e.a in changed or e.b in changed]
+    if (s.cost(touched) < IMPROVEMENT * given.cost(touched)
+            and all(s.agrees(e, lenient=True) for e in touched)):
+        return config, message
+    return None
