@@ -1,0 +1,76 @@
+"""``tour info``: what a tour holds, one line per fact, for people and
+scripts alike.
+
+Lines are "KIND [ID] key=value ...", split with ``shlex.split``: the tour's
+name, start and eye height, then one line per floor and per node (title,
+floor, eye position, face size, where its links lead). Reading every node's
+faces is part of it, so a tour that ``info`` accepts can be opened.
+"""
+
+from __future__ import annotations
+
+import shlex
+
+from . import tourfile
+from .errors import TourError
+
+
+def _num(x: float) -> str:
+    return f"{float(x):g}"
+
+
+def info(path) -> str:
+    """A plain-text summary of the tour file at ``path``; TourError if it
+    cannot be read (its structure or any node's faces)."""
+    from .cubemap import CubeMap
+    from .validate import adjacency
+
+    reading = tourfile.read(path)
+    if reading.problems:
+        raise TourError(reading.problems[0])
+    tour = reading.tour
+    q = shlex.quote
+    lines = [f"name {q(tour.name)}", f"start {q(tour.start)}",
+             f"eye_height {_num(tour.eye_height)}",
+             f"floors {len(tour.floors)}", f"nodes {len(tour.nodes)}"]
+    for fid, floor in tour.floors.items():
+        parts = [f"floor {q(fid)}", f"name={q(floor.name)}", f"z={_num(floor.z)}"]
+        if floor.plan is not None:
+            from . import images
+
+            try:
+                w, h = images.image_size(floor.plan)
+            except TourError as e:
+                raise TourError(f"{reading.where(floor=fid)}plan: {e}") from None
+            parts += [f"plan={q(_rel(floor.plan, tour))}", f"plan_size={w}x{h}"]
+        if floor.extent is not None:
+            parts.append("extent=" + ",".join(_num(v) for v in floor.extent))
+        lines.append(" ".join(parts))
+    graph = adjacency(tour)
+    for nid, node in tour.nodes.items():
+        if node.faces is None:
+            size = "none"
+        else:
+            try:
+                size = str(CubeMap.load(node.faces, naming=node.naming, layout=node.layout,
+                                        convention=node.convention).size)
+            except TourError as e:
+                raise TourError(f"{reading.where(node=nid)}{e}") from None
+        x, y, z = tour.eye(nid)
+        one_way = [l.target for l in node.links if l.one_way]
+        parts = [f"node {q(nid)}", f"title={q(node.title)}", f"floor={q(node.floor or '')}",
+                 f"eye={_num(x)},{_num(y)},{_num(z)}", f"face_size={size}",
+                 "links=" + q(",".join(graph[nid]))]
+        if one_way:
+            parts.append("one_way=" + q(",".join(one_way)))
+        lines.append(" ".join(parts))
+    return "\n".join(lines)
+
+
+def _rel(p, tour) -> str:
+    import os
+
+    try:
+        return os.path.relpath(p, tour.path.absolute().parent)
+    except ValueError:
+        return str(p)
