@@ -9,6 +9,7 @@ faces is part of it, so a tour that ``info`` accepts can be opened.
 
 from __future__ import annotations
 
+import os
 import shlex
 
 from . import tourfile
@@ -22,12 +23,12 @@ def _num(x: float) -> str:
 def info(path) -> str:
     """A plain-text summary of the tour file at ``path``; TourError if it
     cannot be read (its structure or any node's faces)."""
-    from .cubemap import CubeMap
     from .validate import adjacency
 
     reading = tourfile.read(path)
     if reading.problems:
         raise TourError(reading.problems[0])
+    from .cubemap import CubeMap  # OpenCV: only once the file is known to be good
     tour = reading.tour
     q = shlex.quote
     lines = [f"name {q(tour.name)}", f"start {q(tour.start)}",
@@ -41,7 +42,7 @@ def info(path) -> str:
             try:
                 w, h = images.image_size(floor.plan)
             except TourError as e:
-                raise TourError(f"{reading.where(floor=fid)}plan: {e}") from None
+                raise TourError(f"{reading.where(floor=fid)}plan: {reading.relative(e)}") from None
             parts += [f"plan={q(_rel(floor.plan, tour))}", f"plan_size={w}x{h}"]
         if floor.extent is not None:
             parts.append("extent=" + ",".join(_num(v) for v in floor.extent))
@@ -55,7 +56,7 @@ def info(path) -> str:
                 size = str(CubeMap.load(node.faces, naming=node.naming, layout=node.layout,
                                         convention=node.convention).size)
             except TourError as e:
-                raise TourError(f"{reading.where(node=nid)}{e}") from None
+                raise TourError(f"{reading.where(node=nid)}{reading.relative(e)}") from None
         x, y, z = tour.eye(nid)
         one_way = [l.target for l in node.links if l.one_way]
         parts = [f"node {q(nid)}", f"title={q(node.title)}", f"floor={q(node.floor or '')}",
@@ -68,8 +69,6 @@ def info(path) -> str:
 
 
 def _rel(p, tour) -> str:
-    import os
-
     try:
         return os.path.relpath(p, tour.path.absolute().parent)
     except ValueError:

@@ -95,6 +95,7 @@ class Kind:
 
     def _wrong(self, value, name, line, report, hint=""):
         fix = hint or f"write {self.what}"
+        name = name or "the tour file"
         if value is None:
             report.add(line, f"{name} has no value: {fix} or remove the key")
         else:
@@ -180,7 +181,15 @@ class Number(Kind):
 
     def check(self, value, name, line, report):
         if not self.accepts(value):
-            hint = "remove the quotes" if isinstance(value, str) and _numeric(value) else ""
+            if isinstance(value, str) and _numeric(value):
+                if not math.isfinite(float(value)):
+                    report.add(line, f"{name} is {value}, not a finite number: "
+                                     "write an ordinary number")
+                    return INVALID
+                hint = ("YAML reads it as text: drop any quotes and write it with a "
+                        "decimal point, like 1.5 or 1.0e+3")
+            else:
+                hint = ""
             return self._wrong(value, name, line, report, hint)
         try:
             x = float(value)
@@ -243,10 +252,10 @@ class ListOf(Kind):
 
     def count_text(self):
         if self.max_items == self.min_items:
-            return f"exactly {self.min_items}"
+            return f"exactly {self.min_items} items"
         if self.max_items is None:
-            return f"at least {self.min_items}"
-        return f"{self.min_items} to {self.max_items}"
+            return f"at least {self.min_items} item{'s' if self.min_items > 1 else ''}"
+        return f"{self.min_items} to {self.max_items} items"
 
     def check(self, value, name, line, report):
         if not isinstance(value, list):
@@ -255,7 +264,7 @@ class ListOf(Kind):
         n = len(value)
         if n < self.min_items or (self.max_items is not None and n > self.max_items):
             if n == 0:
-                report.add(line, f"{name} is empty: give {self.count_text()} items")
+                report.add(line, f"{name} is empty: give {self.count_text()}")
             else:
                 report.add(line, f"{name} has {n} items: give {self.count_text()}")
             return INVALID

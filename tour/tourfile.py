@@ -51,6 +51,13 @@ class Reading:
             return f"{self.shown}{f':{line}' if line else ''}: floor {floor}: "
         return f"{self.shown}: "
 
+    def relative(self, error) -> str:
+        """An error's text with paths inside the tour's folder made relative."""
+        text = str(error)
+        if self.tour is not None and self.tour.path is not None:
+            text = text.replace(str(Path(os.path.abspath(self.tour.path)).parent) + os.sep, "")
+        return text
+
 
 def load(path) -> Tour:
     """Read a tour file; the first problem found raises TourError."""
@@ -73,8 +80,8 @@ def read(path) -> Reading:
     reading = Reading(None, [], shown=shown)
     if top is not INVALID and "nodes" in top:
         reading.tour = _build(top, doc, Path(path), report, reading)
-    reading.problems = [_render(shown, p) for p in sorted(
-        report.problems, key=lambda p: p[0] or 0)]
+    # In the order found: keys and types first, then what they mean.
+    reading.problems = [_render(shown, p) for p in report.problems]
     return reading
 
 
@@ -212,6 +219,8 @@ def _yaml_message(shown: str, e: yaml.MarkedYAMLError, text: str) -> str:
     line = mark.line + 1 if mark else None
     where = f"{shown}:{line}" if line else shown
     problem = (e.problem or e.context or "").strip()
+    if "another document" in problem:
+        return f"{where}: a second YAML document ('---') starts here: a tour file holds one; remove it"
     if isinstance(e, yaml.constructor.ConstructorError) and "tag" in problem:
         tag = problem.split("tag", 1)[1].strip(" '")
         tag = tag.replace("tag:yaml.org,2002:", "!!")

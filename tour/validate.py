@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from collections import deque
 
-from . import seams, tourfile
+from . import tourfile
 from .errors import TourError
 from .model import Tour
 
@@ -67,7 +67,7 @@ def _floors(tour: Tour, reading) -> list[str]:
             try:
                 w, h = images.image_size(floor.plan)
             except TourError as e:
-                problems.append(f"{reading.where(floor=fid)}plan: {_short(e, tour)}")
+                problems.append(f"{reading.where(floor=fid)}plan: {reading.relative(e)}")
             else:
                 if floor.extent is not None:
                     xmin, ymin, xmax, ymax = floor.extent
@@ -91,6 +91,7 @@ def _floors(tour: Tour, reading) -> list[str]:
 
 
 def _faces(tour: Tour, node, reading) -> list[str]:
+    from . import seams
     from .cubemap import CubeMap
 
     where = reading.where(node=node.id)
@@ -101,7 +102,7 @@ def _faces(tour: Tour, node, reading) -> list[str]:
         cube = CubeMap.load(node.faces, naming=node.naming, layout=node.layout,
                             convention=node.convention)
     except TourError as e:
-        return [f"{where}{_short(e, tour)}"]
+        return [f"{where}{reading.relative(e)}"]
     found = seams.diagnose(cube)
     if not found:
         return []
@@ -114,7 +115,7 @@ def _faces(tour: Tour, node, reading) -> list[str]:
 
 def _convention_that_fits(cube) -> str | None:
     """A named convention under which faces that disagree as ours meet."""
-    from . import conventions
+    from . import conventions, seams
 
     for name in conventions.CONVENTIONS:
         if conventions.get(name) is conventions.OURS:
@@ -126,12 +127,3 @@ def _convention_that_fits(cube) -> str | None:
         if not seams.score(faces).disagreeing():
             return name
     return None
-
-
-def _short(error: Exception, tour: Tour) -> str:
-    """An error's text with paths inside the tour's folder made relative."""
-    text = str(error)
-    if tour.path is not None:
-        base = str(tour.path.absolute().parent)
-        text = text.replace(base + "/", "")
-    return text

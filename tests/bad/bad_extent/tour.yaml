@@ -1,0 +1,8 @@
+name: bad
+floors:
+  g:
+    extent: [5, 0, 1, 4]
+nodes:
+  - id: a
+    position: [0, 0]
+    faces: ../_assets/good/{face}.png

@@ -1,0 +1,5 @@
+name: !secret bad
+nodes:
+  - id: a
+    position: [0, 0]
+    faces: ../_assets/good/{face}.png

@@ -1,0 +1,8 @@
+name: bad
+nodes:
+  - id: a
+    position: [0, 0]
+    faces: ../_assets/good/{face}.png
+  - id: a
+    position: [0, 0]
+    faces: ../_assets/good/{face}.png

@@ -1,0 +1,9 @@
+name: bad
+nodes:
+  - id: a
+    position: [0, 0]
+    faces: ../_assets/good/{face}.png
+    links: [b, {to: b}]
+  - id: b
+    position: [0, 0]
+    faces: ../_assets/good/{face}.png

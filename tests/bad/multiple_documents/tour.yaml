@@ -1,0 +1,7 @@
+name: bad
+nodes:
+  - id: a
+    position: [0, 0]
+    faces: ../_assets/good/{face}.png
+---
+name: two

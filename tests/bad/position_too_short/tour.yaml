@@ -1,0 +1,5 @@
+name: bad
+nodes:
+  - id: a
+    position: [3]
+    faces: ../_assets/good/{face}.png

@@ -1,0 +1,3 @@
+name: bad
+nodes:
+	- id: a

@@ -1,0 +1,6 @@
+name: bad
+start: zz
+nodes:
+  - id: a
+    position: [0, 0]
+    faces: ../_assets/good/{face}.png

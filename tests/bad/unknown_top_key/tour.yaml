@@ -1,0 +1,5 @@
+name: bad
+node:
+  - id: a
+    position: [0, 0]
+    faces: ../_assets/good/{face}.png
