@@ -327,7 +327,7 @@ class Record(Kind):
         if self.ref not in defs:
             defs[self.ref] = None  # reserve the name first: records may nest
             defs[self.ref] = self.body(defs)
-        return {"$ref": f"#/$defs/{self.ref}"}
+        return {"$ref": f"#/$defs/{self.ref}", "description": self.doc}
 
     def check(self, value, name, line, report):
         if not isinstance(value, dict):

@@ -99,9 +99,11 @@ class _Loader(yaml.SafeLoader):
 
 
 def _construct_map(loader: _Loader, node: yaml.MappingNode) -> YamlMap:
-    loader.flatten_mapping(node)  # merge keys (<<)
+    explicit = {id(k) for k, _ in node.value}
+    loader.flatten_mapping(node)  # merge keys (<<): merged pairs come first
     out = YamlMap()
     out.line = node.start_mark.line + 1
+    merged = set()
     for key_node, value_node in node.value:
         key = loader.construct_object(key_node, deep=True)
         line = key_node.start_mark.line + 1
@@ -110,7 +112,11 @@ def _construct_map(loader: _Loader, node: yaml.MappingNode) -> YamlMap:
         except TypeError:
             raise TourError(f"{loader.shown}:{line}: a key must be plain text, not a "
                             "list or mapping: write 'key: value'") from None
-        if key in out:
+        if id(key_node) not in explicit:
+            merged.add(key)
+        elif key in merged:
+            merged.discard(key)  # an explicit key overrides a merged one
+        elif key in out:
             raise TourError(f"{loader.shown}:{line}: the key '{key}' appears twice in one "
                             f"mapping (also line {out.lines[key]}): keep one")
         out[key] = loader.construct_object(value_node, deep=True)
@@ -317,8 +323,12 @@ def _node(n: YamlMap, base: Path, floors: dict, declared: dict, report: Report) 
         links, seen = [], set()
         for i, link in enumerate(n.get("links", [])):
             line = n["links"].lines[i]
-            target, one_way = (link["to"], link.get("one_way", False)) if isinstance(link, dict) \
-                else (link, False)
+            if isinstance(link, dict):
+                if "to" not in link:
+                    continue  # already reported as missing
+                target, one_way = link["to"], link.get("one_way", False)
+            else:
+                target, one_way = link, False
             if target == nid:
                 report.add(line, f"links to itself: remove {nid} from its links")
             elif target not in declared:
