@@ -107,18 +107,19 @@ def _signal(a: np.ndarray) -> np.ndarray:
     return a.astype(np.float32) / float(np.iinfo(a.dtype).max)
 
 
-def _strip(face: np.ndarray, side: str, depth: int = 2) -> np.ndarray:
-    """The ``depth`` pixel lines along one side, border first: (depth, N, C)."""
+def lines(face: np.ndarray, side: str, depth: int = 2) -> np.ndarray:
+    """The ``depth`` pixel lines along one side of a face, border first, in
+    the order the side's pixels run: (depth, N[, C])."""
     n = face.shape[0]
     if side == "right":
-        lines = [face[:, n - 1 - d] for d in range(depth)]
+        out = [face[:, n - 1 - d] for d in range(depth)]
     elif side == "left":
-        lines = [face[:, d] for d in range(depth)]
+        out = [face[:, d] for d in range(depth)]
     elif side == "top":
-        lines = [face[d] for d in range(depth)]
+        out = [face[d] for d in range(depth)]
     else:
-        lines = [face[n - 1 - d] for d in range(depth)]
-    return _signal(np.stack(lines))
+        out = [face[n - 1 - d] for d in range(depth)]
+    return np.stack(out)
 
 
 class _Strips:
@@ -131,7 +132,7 @@ class _Strips:
     def __call__(self, face: str, transform: str, side: str) -> np.ndarray:
         key = (face, transform, side)
         if key not in self.cache:
-            s = _strip(TRANSFORMS[transform](self.faces[face]), side)
+            s = _signal(lines(TRANSFORMS[transform](self.faces[face]), side))
             if s.shape[1] >= 9:  # smooth along the edge: noise is not a mismatch
                 s = (s[:, :-2] + s[:, 1:-1] + s[:, 2:]) / 3
             self.cache[key] = s

@@ -1,0 +1,100 @@
+"""Seam diagnosis on photograph-like cubes: every face turned or mirrored and
+every pair swapped is named with its fix; correct and plain cubes pass."""
+
+import io
+import itertools
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from scenes import photo_cube
+from tour import geometry as g
+from tour import seams
+from tour.cubemap import CubeMap
+
+N = 64
+CUBE = photo_cube(N)
+
+# (np.rot90 k applied to the true face, how it then looks, the fix)
+TURNS = [(-1, "rotated by 90° clockwise", "turn it 90° counter-clockwise"),
+         (2, "rotated by 180°", "turn it 180°"),
+         (1, "rotated by 90° counter-clockwise", "turn it 90° clockwise")]
+
+
+def test_edges_pair_every_face_side_once():
+    assert len(seams.EDGES) == 12
+    sides = [(e.a, e.side_a) for e in seams.EDGES] + [(e.b, e.side_b) for e in seams.EDGES]
+    assert sorted(sides) == sorted((f, s) for f in g.FACES for s in seams.SIDES)
+
+
+def test_edges_meet_in_world_terms():
+    # The last pixel centre of one face and the first of the next lie either
+    # side of the same edge: their directions are about a pixel apart.
+    n = 16
+    for e in seams.EDGES:
+        a = seams.lines(g.face_directions(e.a, n), e.side_a, 1)[0]
+        b = seams.lines(g.face_directions(e.b, n), e.side_b, 1)[0]
+        a = a / np.linalg.norm(a, axis=-1, keepdims=True)
+        b = b / np.linalg.norm(b, axis=-1, keepdims=True)
+        b = b[::-1] if e.reverse else b
+        assert np.degrees(np.arccos(np.clip((a * b).sum(-1), -1, 1))).max() < 2 * 90 / n
+
+
+def test_correct_cube_has_no_problem():
+    assert seams.diagnose(CUBE) == []
+    assert not seams.score(CUBE.faces).disagreeing()
+
+
+@pytest.mark.parametrize("face", g.FACES)
+@pytest.mark.parametrize("k, looks, fix", TURNS)
+def test_turned_face_is_named(face, k, looks, fix):
+    faces = dict(CUBE.faces, **{face: np.ascontiguousarray(np.rot90(CUBE.faces[face], k))})
+    assert seams.diagnose(faces) == [f"face {face} looks {looks}: {fix}"]
+
+
+@pytest.mark.parametrize("face", g.FACES)
+@pytest.mark.parametrize("axis, looks", [(1, "left-right"), (0, "top-bottom")])
+def test_mirrored_face_is_named(face, axis, looks):
+    faces = dict(CUBE.faces, **{face: np.ascontiguousarray(np.flip(CUBE.faces[face], axis))})
+    assert seams.diagnose(faces) == [f"face {face} looks mirrored {looks}: mirror it {looks}"]
+
+
+@pytest.mark.parametrize("a, b", list(itertools.combinations(g.FACES, 2)))
+def test_swapped_faces_are_named(a, b):
+    faces = dict(CUBE.faces, **{a: CUBE.faces[b], b: CUBE.faces[a]})
+    assert seams.diagnose(faces) == [f"faces {a} and {b} look swapped: exchange them"]
+
+
+def test_two_problems_are_both_named():
+    faces = dict(CUBE.faces, pz=np.rot90(CUBE.faces["pz"], 2), nx=CUBE.faces["nx"][::-1])
+    assert sorted(seams.diagnose(faces)) == [
+        "face nx looks mirrored top-bottom: mirror it top-bottom",
+        "face pz looks rotated by 180°: turn it 180°"]
+
+
+def test_uniform_faces_raise_no_alarm():
+    plain = {f: np.full((N, N, 3), 128, np.uint8) for f in g.FACES}
+    assert seams.diagnose(plain) == []
+    # Each face plain but of its own colour (a cubic room seen from its
+    # centre): the edges differ, but no turn or swap can explain that.
+    walls = {f: np.full((N, N, 3), 30 * i + 40, np.uint8) for i, f in enumerate(g.FACES)}
+    assert seams.diagnose(walls) == []
+
+
+def test_jpeg_photographs_and_hdr():
+    def jpeg(a):
+        buf = io.BytesIO()
+        Image.fromarray(a).save(buf, "JPEG", quality=80)
+        return np.asarray(Image.open(buf))
+
+    cube = photo_cube(128, seed=3)
+    faces = {f: jpeg(a) for f, a in cube.faces.items()}
+    assert seams.diagnose(faces) == []
+    faces["py"] = np.rot90(faces["py"], -1)
+    assert seams.diagnose(faces) == ["face py looks rotated by 90° clockwise: "
+                                     "turn it 90° counter-clockwise"]
+    hdr = {f: (a.astype(np.float32) / 255) ** 2.2 * 40 for f, a in cube.faces.items()}
+    hdr["nz"] = hdr["nz"][:, ::-1]
+    assert seams.diagnose(CubeMap(hdr)) == ["face nz looks mirrored left-right: "
+                                            "mirror it left-right"]
