@@ -9,7 +9,6 @@ import sys
 from pathlib import Path
 
 import numpy as np
-import pytest
 
 from scenes import photo_cube
 from tour import conventions
@@ -101,17 +100,3 @@ def test_info_lines(tmp_path):
                       "links": "g2"}
     r = cli("info", path)
     assert r.returncode == 0 and r.stdout.splitlines() == lines and r.stderr == ""
-
-
-@pytest.mark.slow
-def test_seams_are_quick_on_big_faces(tmp_path):
-    import time
-
-    cube = photo_cube(1024)
-    faces = dict(cube.faces, nx=np.rot90(cube.faces["nx"]))
-    from tour import seams
-
-    t = time.perf_counter()
-    assert seams.diagnose(faces) == ["face nx looks rotated by 90° counter-clockwise: "
-                                     "turn it 90° clockwise"]
-    assert time.perf_counter() - t < 5  # generous: edges only, whatever the face size

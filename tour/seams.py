@@ -128,6 +128,17 @@ class _Strips:
     def __init__(self, faces: dict[str, np.ndarray]):
         self.faces = faces
         self.cache: dict = {}
+        self.edge_scores: dict = {}  # candidates share most of their edges
+        self._contrast: float | None = None
+
+    @property
+    def contrast(self) -> float:
+        """Spread of the border pixels: the unit seam scores are judged in."""
+        if self._contrast is None:
+            border = np.concatenate([self(f, "identity", s)[0].reshape(-1)
+                                     for f in g.FACES for s in SIDES])
+            self._contrast = float(border.std())
+        return self._contrast
 
     def __call__(self, face: str, transform: str, side: str) -> np.ndarray:
         key = (face, transform, side)
@@ -143,6 +154,9 @@ def _edge_score(strips: _Strips, config: dict, e: Edge) -> tuple[float, float, f
     """(second-difference residual, mean inner step, residual with its slow
     variation along the edge removed) across one edge. The last forgives a
     real step that happens to run along the edge, such as a floor-tile line."""
+    key = (e, config[e.a], config[e.b])
+    if key in strips.edge_scores:
+        return strips.edge_scores[key]
     fa, ta = config[e.a]
     fb, tb = config[e.b]
     a = strips(fa, ta, e.side_a)
@@ -154,9 +168,11 @@ def _edge_score(strips: _Strips, config: dict, e: Edge) -> tuple[float, float, f
     w = max(3, residual.shape[0] // 32)
     c = np.cumsum(np.pad(residual, ((w // 2, w - 1 - w // 2), (0, 0)), mode="edge"), axis=0)
     slow = (c[w - 1:] - np.concatenate([np.zeros_like(c[:1]), c[:-w]])) / w
-    return (float(np.abs(residual).mean()),
-            float((np.abs(inner_a) + np.abs(inner_b)).mean() / 2),
-            float(np.abs(residual - slow).mean()))
+    out = (float(np.abs(residual).mean()),
+           float((np.abs(inner_a) + np.abs(inner_b)).mean() / 2),
+           float(np.abs(residual - slow).mean()))
+    strips.edge_scores[key] = out
+    return out
 
 
 @dataclass
@@ -186,12 +202,6 @@ class Seams:
         return [e for e in EDGES if not self.agrees(e)]
 
 
-def _contrast(strips: _Strips) -> float:
-    border = np.concatenate([strips(f, "identity", s)[0].reshape(-1) for f in g.FACES
-                             for s in SIDES])
-    return float(border.std())
-
-
 def score(faces: dict[str, np.ndarray], config: dict | None = None,
           strips: _Strips | None = None) -> Seams:
     """Seam scores of the faces, optionally rearranged: ``config[slot] =
@@ -201,7 +211,7 @@ def score(faces: dict[str, np.ndarray], config: dict | None = None,
     residual, inner, local = {}, {}, {}
     for e in EDGES:
         residual[e], inner[e], local[e] = _edge_score(strips, config, e)
-    return Seams(residual, inner, local, _contrast(strips))
+    return Seams(residual, inner, local, strips.contrast)
 
 
 def _candidates():
