@@ -51,6 +51,13 @@ class Reading:
             return f"{self.shown}{f':{line}' if line else ''}: floor {floor}: "
         return f"{self.shown}: "
 
+    def relative(self, error) -> str:
+        """An error's text with paths inside the tour's folder made relative."""
+        text = str(error)
+        if self.tour is not None and self.tour.path is not None:
+            text = text.replace(str(Path(os.path.abspath(self.tour.path)).parent) + os.sep, "")
+        return text
+
 
 def load(path) -> Tour:
     """Read a tour file; the first problem found raises TourError."""
@@ -73,8 +80,8 @@ def read(path) -> Reading:
     reading = Reading(None, [], shown=shown)
     if top is not INVALID and "nodes" in top:
         reading.tour = _build(top, doc, Path(path), report, reading)
-    reading.problems = [_render(shown, p) for p in sorted(
-        report.problems, key=lambda p: p[0] or 0)]
+    # In the order found: keys and types first, then what they mean.
+    reading.problems = [_render(shown, p) for p in report.problems]
     return reading
 
 
@@ -92,9 +99,11 @@ class _Loader(yaml.SafeLoader):
 
 
 def _construct_map(loader: _Loader, node: yaml.MappingNode) -> YamlMap:
-    loader.flatten_mapping(node)  # merge keys (<<)
+    explicit = {id(k) for k, _ in node.value}
+    loader.flatten_mapping(node)  # merge keys (<<): merged pairs come first
     out = YamlMap()
     out.line = node.start_mark.line + 1
+    merged = set()
     for key_node, value_node in node.value:
         key = loader.construct_object(key_node, deep=True)
         line = key_node.start_mark.line + 1
@@ -103,7 +112,11 @@ def _construct_map(loader: _Loader, node: yaml.MappingNode) -> YamlMap:
         except TypeError:
             raise TourError(f"{loader.shown}:{line}: a key must be plain text, not a "
                             "list or mapping: write 'key: value'") from None
-        if key in out:
+        if id(key_node) not in explicit:
+            merged.add(key)
+        elif key in merged:
+            merged.discard(key)  # an explicit key overrides a merged one
+        elif key in out:
             raise TourError(f"{loader.shown}:{line}: the key '{key}' appears twice in one "
                             f"mapping (also line {out.lines[key]}): keep one")
         out[key] = loader.construct_object(value_node, deep=True)
@@ -212,6 +225,8 @@ def _yaml_message(shown: str, e: yaml.MarkedYAMLError, text: str) -> str:
     line = mark.line + 1 if mark else None
     where = f"{shown}:{line}" if line else shown
     problem = (e.problem or e.context or "").strip()
+    if "another document" in problem:
+        return f"{where}: a second YAML document ('---') starts here: a tour file holds one; remove it"
     if isinstance(e, yaml.constructor.ConstructorError) and "tag" in problem:
         tag = problem.split("tag", 1)[1].strip(" '")
         tag = tag.replace("tag:yaml.org,2002:", "!!")
@@ -308,8 +323,12 @@ def _node(n: YamlMap, base: Path, floors: dict, declared: dict, report: Report) 
         links, seen = [], set()
         for i, link in enumerate(n.get("links", [])):
             line = n["links"].lines[i]
-            target, one_way = (link["to"], link.get("one_way", False)) if isinstance(link, dict) \
-                else (link, False)
+            if isinstance(link, dict):
+                if "to" not in link:
+                    continue  # already reported as missing
+                target, one_way = link["to"], link.get("one_way", False)
+            else:
+                target, one_way = link, False
             if target == nid:
                 report.add(line, f"links to itself: remove {nid} from its links")
             elif target not in declared:
