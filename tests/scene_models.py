@@ -1,0 +1,232 @@
+"""Small 3D test scenes written as real model files (VTP, OBJ), and the
+measurements tests make on renderings of them.
+
+The marker scene: small coloured spheres at known world directions from
+EYE. The fidelity room: a closed room with smooth-shaded, colour-graded
+objects. The walls model: two rooms side by side, a wall between them with
+one door.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import vtk
+from vtkmodules.util.numpy_support import numpy_to_vtk
+
+from tour import geometry as g
+
+EYE = np.array([1.0, 2.0, 1.5])
+MARKER_DISTANCE = 4.0
+MARKER_RADIUS = 0.1
+#: direction from EYE -> colour; the axes, then off-axis ones near edges and
+#: corners of their faces.
+MARKERS = [
+    ((1, 0, 0), (255, 0, 0)), ((-1, 0, 0), (0, 255, 0)), ((0, 1, 0), (0, 0, 255)),
+    ((0, -1, 0), (255, 255, 0)), ((0, 0, 1), (255, 0, 255)), ((0, 0, -1), (0, 255, 255)),
+    ((1, 0.75, 0.7), (255, 128, 0)), ((-0.6, 1, -0.8), (128, 0, 255)),
+    ((0.3, -0.78, 1), (0, 128, 255)), ((-1, -0.8, 0.1), (255, 0, 128)),
+]
+
+
+def unit(d):
+    d = np.asarray(d, float)
+    return d / np.linalg.norm(d)
+
+
+def marker_centres():
+    return [EYE + MARKER_DISTANCE * unit(d) for d, _ in MARKERS]
+
+
+def _coloured(source, rgb) -> vtk.vtkPolyData:
+    source.Update()
+    data = source.GetOutput()
+    n = data.GetNumberOfPoints()
+    colours = numpy_to_vtk(np.tile(np.array(rgb, np.uint8), (n, 1)), deep=1)
+    colours.SetName("colours")
+    data.GetPointData().SetScalars(colours)
+    return data
+
+
+def write_vtp(data, path) -> str:
+    w = vtk.vtkXMLPolyDataWriter()
+    w.SetFileName(str(path))
+    w.SetInputData(data)
+    w.Write()
+    return str(path)
+
+
+def marker_scene(path, up: str = "z") -> str:
+    """The marker spheres as a VTP file; with up="y" the file is written in a
+    y-up frame (our (x, y, z) stored as (x, z, -y))."""
+    append = vtk.vtkAppendPolyData()
+    for centre, (_, rgb) in zip(marker_centres(), MARKERS):
+        s = vtk.vtkSphereSource()
+        c = centre if up == "z" else np.array([centre[0], centre[2], -centre[1]])
+        s.SetCenter(*c)
+        s.SetRadius(MARKER_RADIUS)
+        s.SetThetaResolution(32)
+        s.SetPhiResolution(32)
+        append.AddInputData(_coloured(s, rgb))
+    append.Update()
+    return write_vtp(append.GetOutput(), path)
+
+
+def expected_markers(n: int) -> list[tuple[str, float, float]]:
+    """(face, column, row) where each marker's centre should appear."""
+    out = []
+    for d, _ in MARKERS:
+        index, a, b = g.face_of(unit(d))
+        col, row = g.face_pixel(a, b, n)
+        out.append((g.FACES[int(index)], float(col), float(row)))
+    return out
+
+
+def found_markers(faces: dict, n: int) -> list[tuple[str, float, float] | None]:
+    """(face, column, row) of the centroid of each marker's colour, found by
+    chromaticity (shading changes brightness, not hue); None if absent."""
+    out = []
+    for _, rgb in MARKERS:
+        want = np.array(rgb, float) / max(sum(rgb), 1)
+        best = None
+        for face, image in faces.items():
+            a = np.asarray(image, float)[..., :3]
+            s = a.sum(-1, keepdims=True)
+            chroma = a / np.maximum(s, 1e-9)
+            saturated = (a.max(-1) - a.min(-1)) > 0.25 * a.max(-1).clip(1e-9) + 1e-9
+            near = (np.abs(chroma - want).sum(-1) < 0.12) & saturated & (s[..., 0] > 0)
+            count = int(near.sum())
+            if count and (best is None or count > best[0]):
+                rows, cols = np.nonzero(near)
+                best = (count, face, float(cols.mean()), float(rows.mean()))
+        out.append(None if best is None else best[1:])
+    return out
+
+
+def marker_errors(faces: dict, n: int) -> list[tuple[str, float]]:
+    """Per marker: (face seen, error in pixels); face '-' when it is missing or
+    on the wrong face (error inf)."""
+    out = []
+    for want, got in zip(expected_markers(n), found_markers(faces, n)):
+        if got is None or got[0] != want[0]:
+            out.append((got[0] if got else "-", float("inf")))
+        else:
+            out.append((got[0], float(np.hypot(got[1] - want[1], got[2] - want[2]))))
+    return out
+
+
+def _smooth(source) -> vtk.vtkPolyData:
+    source.Update()
+    normals = vtk.vtkPolyDataNormals()
+    normals.SetInputData(source.GetOutput())
+    normals.SetFeatureAngle(60)
+    normals.Update()
+    return normals.GetOutput()
+
+
+def _graded(data, base) -> vtk.vtkPolyData:
+    """Colour the points by a smooth gradient over height and x, around ``base``."""
+    pts = np.array([data.GetPoint(i) for i in range(data.GetNumberOfPoints())])
+    z = (pts[:, 2] - pts[:, 2].min()) / max(np.ptp(pts[:, 2]), 1e-9)
+    x = (pts[:, 0] - pts[:, 0].min()) / max(np.ptp(pts[:, 0]), 1e-9)
+    rgb = np.array(base, float)[None] * (0.6 + 0.4 * z[:, None]) + 40 * x[:, None]
+    colours = numpy_to_vtk(np.clip(rgb, 0, 255).astype(np.uint8), deep=1)
+    colours.SetName("colours")
+    data.GetPointData().SetScalars(colours)
+    return data
+
+
+def _patterned(source) -> vtk.vtkPolyData:
+    """Smooth colour waves (period 0.6 m) over a finely tessellated surface."""
+    source.Update()
+    data = source.GetOutput()
+    p = np.array([data.GetPoint(i) for i in range(data.GetNumberOfPoints())])
+    w = 2 * np.pi / 0.6
+    rgb = np.stack([150 + 60 * np.sin(w * p[:, 0]) * np.cos(w * p[:, 2]),
+                    130 + 50 * np.sin(w * p[:, 1] + 1.0),
+                    110 + 60 * np.cos(w * (p[:, 0] + p[:, 1] + p[:, 2]))], axis=1)
+    colours = numpy_to_vtk(np.clip(rgb, 0, 255).astype(np.uint8), deep=1)
+    colours.SetName("colours")
+    data.GetPointData().SetScalars(colours)
+    return data
+
+
+def fidelity_room(path) -> str:
+    """A 6 x 5 x 3 m room around EYE with smooth objects, as VTP."""
+    append = vtk.vtkAppendPolyData()
+    x0, x1, y0, y1, z0, z1 = -2, 4, -1, 4, 0, 3
+    walls = [((x0, y0, z0), (x1, y0, z0), (x0, y1, z0)), ((x0, y0, z1), (x1, y0, z1), (x0, y1, z1)),
+             ((x0, y0, z0), (x1, y0, z0), (x0, y0, z1)), ((x0, y1, z0), (x1, y1, z0), (x0, y1, z1)),
+             ((x0, y0, z0), (x0, y1, z0), (x0, y0, z1)), ((x1, y0, z0), (x1, y1, z0), (x1, y0, z1))]
+    for origin, p1, p2 in walls:
+        plane = vtk.vtkPlaneSource()
+        plane.SetOrigin(*origin)
+        plane.SetPoint1(*p1)
+        plane.SetPoint2(*p2)
+        size1, size2 = np.linalg.norm(np.subtract(p1, origin)), np.linalg.norm(np.subtract(p2, origin))
+        plane.SetResolution(int(size1 / 0.04), int(size2 / 0.04))
+        append.AddInputData(_patterned(plane))
+    objects = [((3.0, 3.0, 1.0), 0.7, (200, 60, 50)), ((-1.0, 3.2, 0.6), 0.6, (60, 160, 80)),
+               ((3.2, 0.0, 2.2), 0.5, (70, 90, 200)), ((-1.2, -0.2, 2.0), 0.55, (210, 180, 40)),
+               ((1.0, 2.0, 0.4), 0.35, (180, 80, 190)), ((1.5, 3.3, 2.6), 0.4, (60, 180, 190))]
+    for centre, radius, rgb in objects:
+        s = vtk.vtkSphereSource()
+        s.SetCenter(*centre)
+        s.SetRadius(radius)
+        s.SetThetaResolution(64)
+        s.SetPhiResolution(48)
+        append.AddInputData(_graded(_smooth(s), rgb))
+    c = vtk.vtkCylinderSource()
+    c.SetResolution(64)
+    c.SetRadius(0.3)
+    c.SetHeight(3.0)
+    t = vtk.vtkTransform()  # a column standing on the floor (sources are along y)
+    t.Translate(3.2, 3.5, 1.5)
+    t.RotateX(90)
+    tf = vtk.vtkTransformFilter()
+    tf.SetInputConnection(c.GetOutputPort())
+    tf.SetTransform(t)
+    append.AddInputData(_graded(_smooth(tf), (150, 150, 160)))
+    append.Update()
+    return write_vtp(append.GetOutput(), path)
+
+
+def walls_model(path) -> str:
+    """Two rooms (x 0..4 and 4..8, y 0..4, z 0..2.6) with floor and ceiling,
+    outer walls and one inner wall at x = 4 with a door (y 1.5..2.5, 2.1 m
+    high), written as OBJ. Slabs are boxes 0.2 m thick."""
+    boxes = [
+        (-0.2, 8.2, -0.2, 4.2, -0.2, 0.0),    # floor slab
+        (-0.2, 8.2, -0.2, 4.2, 2.6, 2.8),     # ceiling slab
+        (-0.2, 0.0, -0.2, 4.2, 0.0, 2.6),     # west wall
+        (8.0, 8.2, -0.2, 4.2, 0.0, 2.6),      # east wall
+        (-0.2, 8.2, -0.2, 0.0, 0.0, 2.6),     # south wall
+        (-0.2, 8.2, 4.0, 4.2, 0.0, 2.6),      # north wall
+        (3.9, 4.1, 0.0, 1.5, 0.0, 2.6),       # inner wall, south of the door
+        (3.9, 4.1, 2.5, 4.0, 0.0, 2.6),       # inner wall, north of the door
+        (3.9, 4.1, 1.5, 2.5, 2.1, 2.6),       # lintel over the door
+    ]
+    lines, base = [], 1
+    corners = [(0, 2, 4), (1, 2, 4), (1, 3, 4), (0, 3, 4), (0, 2, 5), (1, 2, 5), (1, 3, 5), (0, 3, 5)]
+    quads = [(1, 4, 3, 2), (5, 6, 7, 8), (1, 2, 6, 5), (2, 3, 7, 6), (3, 4, 8, 7), (4, 1, 5, 8)]
+    for b in boxes:
+        for c in corners:
+            lines.append("v %g %g %g" % (b[c[0]], b[c[1]], b[c[2]]))
+        for q in quads:
+            lines.append("f " + " ".join(str(base + i - 1) for i in q))
+        base += 8
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    return str(path)
+
+
+def psnr(a, b) -> float:
+    a = np.asarray(a, float)
+    b = np.asarray(b, float)
+    mse = np.mean((a - b) ** 2)
+    return float("inf") if mse == 0 else float(10 * np.log10(255.0 ** 2 / mse))
+
+
+#: views for fidelity: a face centre, across an edge, into a corner, and an
+#: arbitrary rolled one (yaw, pitch, roll).
+FIDELITY_VIEWS = [(0.0, 0.0, 0.0), (45.0, 0.0, 0.0), (45.0, 35.26, 0.0), (123.0, -20.0, 10.0),
+                  (-135.0, 60.0, 0.0)]

@@ -1,0 +1,111 @@
+"""The small interface every bake back-end implements, and the registry of
+back-ends by name (``vtk``, ``povray``, ``radiance``).
+
+A renderer draws perspective views of one scene from any eye; the six faces
+of a node are six such views (DESIGN.md §2). Back-ends are imported only when
+used, so a missing optional tool fails with a message, not at import time.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from importlib import import_module
+from pathlib import Path
+
+import numpy as np
+
+from .. import geometry as g
+from ..errors import TourError
+
+#: name -> "module:Class"; adding a back-end is adding a file and a line here.
+REGISTRY = {
+    "vtk": "tour.renderers.vtk:VTKRenderer",
+    "povray": "tour.renderers.povray:PovRayRenderer",
+    "radiance": "tour.renderers.radiance:RadianceRenderer",
+}
+
+#: scene file suffix -> default renderer
+SUFFIXES = {".pov": "povray", ".rad": "radiance", ".oct": "radiance"}
+
+
+class Renderer:
+    """Draws views of one scene. Subclasses set ``name`` and ``hdr`` and
+    implement ``view``; ``face`` and ``settings`` come for free.
+
+    ``up`` is the scene's up axis ("z" or "y"); ``options`` are strings the
+    user passed with ``--option``, each back-end reads them its own way.
+    """
+
+    name = "base"
+    #: True when views are float32 radiance (HDR), False for uint8 RGB.
+    hdr = False
+
+    def __init__(self, scene, up: str = "z", options=()):
+        self.scene = Path(scene)
+        if not self.scene.exists():
+            raise TourError(f"{self.scene}: no such scene file; check the path")
+        if up not in ("y", "z"):
+            raise TourError(f"{self.scene}: --up must be y or z, not {up!r}")
+        self.up = up
+        self.options = list(options)
+
+    def view(self, eye, forward, up, fov: float, size: tuple[int, int]) -> np.ndarray:
+        """An (h, w, 3) perspective image from ``eye`` looking along
+        ``forward`` with ``up`` toward the top, vertical aperture ``fov``
+        degrees, ``size`` = (w, h), all in our world frame."""
+        raise NotImplementedError
+
+    def face(self, eye, face: str, n: int) -> np.ndarray:
+        """Face ``face`` (px..nz) of the cube at ``eye``, n×n, canonical."""
+        forward, _, up = g.frame(face)
+        return self.view(eye, forward, up, 90.0, (n, n))
+
+    def settings(self) -> dict:
+        """Everything that changes the pixels, for the bake manifest."""
+        return {"renderer": self.name, "scene": file_digest(self.scene),
+                "up": self.up, "options": self.options}
+
+    def close(self) -> None:
+        """Free what the back-end holds (windows, temp files)."""
+
+
+def file_digest(path) -> str:
+    """SHA-256 of a file's bytes (what a scene's identity is for re-runs)."""
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def renderer_name(scene, name: str | None = None) -> str:
+    """The back-end for a scene: ``name`` if given, else by file suffix (vtk
+    for models)."""
+    if name is not None:
+        if name not in REGISTRY:
+            raise TourError(f"no renderer {name!r}; choose one of {', '.join(REGISTRY)}")
+        return name
+    return SUFFIXES.get(Path(scene).suffix.lower(), "vtk")
+
+
+def open_renderer(scene, name: str | None = None, up: str = "z", options=()) -> Renderer:
+    """An instance of the named (or suffix-chosen) back-end for ``scene``."""
+    module, cls = REGISTRY[renderer_name(scene, name)].split(":")
+    return getattr(import_module(module), cls)(scene, up=up, options=options)
+
+
+def parse_options(options, defaults: dict, where: str) -> tuple[dict, list[str]]:
+    """Split ``--option`` strings into known ``key=value`` settings (typed as
+    the default) and the rest, passed through to a tool's command line."""
+    known, rest = dict(defaults), []
+    for opt in options:
+        key, eq, value = opt.partition("=")
+        if eq and key in defaults:
+            kind = type(defaults[key])
+            try:
+                known[key] = bool(int(value)) if kind is bool else kind(value)
+            except ValueError:
+                raise TourError(f"{where}: option {opt!r} needs a {kind.__name__} value") from None
+        else:
+            rest.append(opt)
+    return known, rest

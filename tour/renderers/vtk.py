@@ -1,0 +1,159 @@
+"""The built-in back-end: any model VTK reads, rendered offscreen with VTK.
+
+Quality without seams: lights are fixed in the world (never the camera's
+light kit, which would light each face differently), lighting is two-sided
+and back faces take the front colour, anti-aliasing is supersampling (render
+k times larger, area-average down; window multisampling is very slow on
+llvmpipe). Screen-space ambient occlusion is optional; it is computed over a
+guard band a few pixels wider than the face so its edges match the next face.
+"""
+
+from __future__ import annotations
+
+import math
+
+import cv2
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkRenderingCore import (vtkLight, vtkRenderer, vtkRenderWindow,
+                                         vtkWindowToImageFilter)
+from vtkmodules.vtkRenderingOpenGL2 import (vtkCameraPass, vtkRenderPassCollection,
+                                            vtkSequencePass, vtkShadowMapBakerPass,
+                                            vtkShadowMapPass)
+
+from .base import Renderer, parse_options
+from .vtk_scene import load_actors
+
+DEFAULTS = {
+    "ssaa": 2,          # supersampling factor per axis
+    "ssao": False,      # screen-space ambient occlusion
+    "ssao_radius": 0.4,  # metres
+    "shadows": False,   # shadow maps from the scene lights
+    "ambient": 0.3,     # ambient share of each material's colour
+    "background": "0.78,0.85,0.93",
+    "guard": 8,         # guard-band pixels (at face size) when SSAO is on
+}
+
+#: default world lights (direction *toward* the light, intensity) for files
+#: that bring none: a sun-like key from above, a cool fill, a weak bounce
+#: from below so ceilings are not flat.
+DEFAULT_LIGHTS = (((-0.35, -0.55, 0.76), 0.75, (1.0, 0.97, 0.9)),
+                  ((0.6, 0.45, 0.35), 0.35, (0.9, 0.93, 1.0)),
+                  ((0.1, 0.2, -1.0), 0.2, (1.0, 1.0, 1.0)))
+
+
+class VTKRenderer(Renderer):
+    """Offscreen VTK rendering of a model file; see DEFAULTS for ``--option
+    key=value`` settings."""
+
+    name = "vtk"
+
+    def __init__(self, scene, up: str = "z", options=()):
+        super().__init__(scene, up, options)
+        self.config, rest = parse_options(options, DEFAULTS, f"{self.scene}")
+        if rest:
+            from ..errors import TourError
+
+            raise TourError(f"{self.scene}: the vtk renderer has no option "
+                            f"{rest[0]!r}; it knows {', '.join(k + '=' for k in DEFAULTS)}")
+        actors, lights = load_actors(self.scene, up)
+        self.actors = actors
+        self.renderer = vtkRenderer()
+        self.renderer.AutomaticLightCreationOff()
+        self.renderer.SetLightFollowCamera(False)
+        self.renderer.TwoSidedLightingOn()
+        bg = [float(v) for v in self.config["background"].split(",")]
+        self.renderer.SetBackground(*bg)
+        for actor in actors:
+            _material(actor, self.config["ambient"])
+            self.renderer.AddActor(actor)
+        for light in lights or _default_lights():
+            light.SetLightTypeToSceneLight()
+            self.renderer.AddLight(light)
+        if self.config["ssao"]:
+            self.renderer.UseSSAOOn()
+            self.renderer.SetSSAORadius(self.config["ssao_radius"])
+            self.renderer.SetSSAOBias(0.01)
+            self.renderer.SetSSAOKernelSize(64)
+            self.renderer.SSAOBlurOn()
+        if self.config["shadows"]:
+            _shadow_passes(self.renderer)
+        self.window = vtkRenderWindow()
+        self.window.SetOffScreenRendering(1)
+        self.window.SetMultiSamples(0)
+        self.window.AddRenderer(self.renderer)
+        bounds = self.renderer.ComputeVisiblePropBounds()
+        self.extent = math.dist(bounds[0::2], bounds[1::2]) or 1.0
+
+    def view(self, eye, forward, up, fov: float, size: tuple[int, int]) -> np.ndarray:
+        w, h = size
+        k = max(1, int(self.config["ssaa"]))
+        guard = int(self.config["guard"]) if self.config["ssao"] else 0
+        # Widen the aperture so the window is (w + 2 guard) x (h + 2 guard)
+        # pixels of the same angular grid; the crop gives back exactly w x h.
+        t = math.tan(math.radians(fov) / 2) * (h + 2 * guard) / h
+        wide = math.degrees(2 * math.atan(t))
+        W, H = k * (w + 2 * guard), k * (h + 2 * guard)
+        camera = self.renderer.GetActiveCamera()
+        eye = np.asarray(eye, float)
+        camera.SetPosition(*eye)
+        camera.SetFocalPoint(*(eye + np.asarray(forward, float)))
+        camera.SetViewUp(*np.asarray(up, float))
+        camera.SetViewAngle(wide)
+        camera.SetClippingRange(0.01, 2.5 * self.extent + 1.0)
+        self.window.SetSize(W, H)
+        self.window.Render()
+        grab = vtkWindowToImageFilter()
+        grab.SetInput(self.window)
+        grab.SetInputBufferTypeToRGB()
+        grab.ReadFrontBufferOff()
+        grab.ShouldRerenderOff()
+        grab.Update()
+        out = grab.GetOutput()
+        nx, ny, _ = out.GetDimensions()
+        image = vtk_to_numpy(out.GetPointData().GetScalars()).reshape(ny, nx, 3)[::-1]
+        if k > 1:
+            image = cv2.resize(image, (nx // k, ny // k), interpolation=cv2.INTER_AREA)
+        if guard:
+            image = image[guard:guard + h, guard:guard + w]
+        return np.ascontiguousarray(image)
+
+    def close(self) -> None:
+        self.window.Finalize()
+
+
+def _default_lights() -> list[vtkLight]:
+    lights = []
+    for toward, intensity, colour in DEFAULT_LIGHTS:
+        light = vtkLight()
+        light.SetPositional(False)
+        light.SetFocalPoint(0, 0, 0)
+        light.SetPosition(*toward)
+        light.SetIntensity(intensity)
+        light.SetColor(*colour)
+        lights.append(light)
+    return lights
+
+
+def _material(actor, ambient: float) -> None:
+    """Ambient light takes the material's own colour; back faces look like
+    front faces (two-sided lighting lights them, no dark backface colour)."""
+    p = actor.GetProperty()
+    p.SetAmbientColor(p.GetDiffuseColor())
+    p.SetAmbient(max(p.GetAmbient(), ambient))
+    p.BackfaceCullingOff()
+    p.SetInterpolationToGouraud()
+
+
+def _shadow_passes(renderer) -> None:
+    baker = vtkShadowMapBakerPass()
+    shadows = vtkShadowMapPass()
+    shadows.SetShadowMapBakerPass(baker)
+    passes = vtkRenderPassCollection()
+    passes.AddItem(baker)
+    passes.AddItem(shadows)
+    seq = vtkSequencePass()
+    seq.SetPasses(passes)
+    camera_pass = vtkCameraPass()
+    camera_pass.SetDelegatePass(seq)
+    renderer.SetPass(camera_pass)

@@ -1,0 +1,169 @@
+"""A 3D model as VTK actors in our world frame (z up, metres), and the same
+model as one triangle mesh for placing nodes and cutting plans.
+
+Importers keep the file's materials and textures: glTF/GLB, OBJ+MTL, 3DS,
+VRML; readers bring plain geometry: PLY, STL, VTP, legacy VTK. Formats only
+the Open Asset Import Library reads (IFC, DAE, FBX, ...) go through
+``assimp export`` to OBJ+MTL first.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (registers the OpenGL back-end)
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+from vtkmodules.vtkCommonMath import vtkMatrix4x4
+from vtkmodules.vtkCommonTransforms import vtkTransform
+from vtkmodules.vtkFiltersCore import vtkAppendPolyData, vtkCleanPolyData, vtkTriangleFilter
+from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
+from vtkmodules.vtkIOGeometry import vtkSTLReader
+from vtkmodules.vtkIOImport import (vtk3DSImporter, vtkGLTFImporter, vtkOBJImporter,
+                                    vtkVRMLImporter)
+from vtkmodules.vtkIOLegacy import vtkPolyDataReader
+from vtkmodules.vtkIOPLY import vtkPLYReader
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkRenderer,
+                                         vtkRenderWindow)
+
+from ..errors import TourError
+
+# Without a display VTK tries X first and warns; go straight to EGL.
+if not os.environ.get("DISPLAY"):
+    os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+
+IMPORTERS = {".gltf": vtkGLTFImporter, ".glb": vtkGLTFImporter, ".obj": vtkOBJImporter,
+             ".3ds": vtk3DSImporter, ".wrl": vtkVRMLImporter, ".vrml": vtkVRMLImporter}
+READERS = {".ply": vtkPLYReader, ".stl": vtkSTLReader, ".vtp": vtkXMLPolyDataReader,
+           ".vtk": vtkPolyDataReader}
+#: formats handed to ``assimp export`` (Debian's assimp-utils)
+ASSIMP = {".ifc", ".dae", ".fbx", ".blend", ".x", ".off", ".lwo", ".ase", ".dxf", ".3mf"}
+
+SUPPORTED = sorted(set(IMPORTERS) | set(READERS) | ASSIMP)
+
+
+def up_matrix(up: str) -> vtkMatrix4x4:
+    """Model frame -> world frame: identity for z-up, a quarter turn about x
+    for y-up models, so our (x, y, z) is the model's (x, -z, y)."""
+    t = vtkTransform()
+    if up == "y":
+        t.RotateX(90)
+    return t.GetMatrix()
+
+
+def load_actors(path, up: str = "z") -> tuple[list[vtkActor], list]:
+    """The model's actors, each with its full placement in our world frame
+    in its user matrix, and the lights the file declares (often none)."""
+    path = Path(path)
+    suffix = path.suffix.lower()
+    if suffix in ASSIMP:
+        with tempfile.TemporaryDirectory(prefix="tour-assimp-") as tmp:
+            return load_actors(_assimp_to_obj(path, Path(tmp)), up)
+    if suffix in READERS:
+        reader = READERS[suffix]()
+        reader.SetFileName(str(path))
+        reader.Update()
+        data = reader.GetOutput()
+        if data.GetNumberOfCells() == 0:
+            raise TourError(f"{path}: the file holds no geometry VTK can read")
+        mapper = vtkPolyDataMapper()
+        mapper.SetInputData(data)
+        if data.GetPointData().GetScalars() is None:
+            mapper.ScalarVisibilityOff()
+        actor = vtkActor()
+        actor.SetMapper(mapper)
+        actor.GetProperty().SetColor(0.8, 0.8, 0.78)
+        actors, lights = [actor], []
+    elif suffix in IMPORTERS:
+        actors, lights = _import(path, IMPORTERS[suffix]())
+    else:
+        raise TourError(f"{path}: unknown model format {suffix!r}; the vtk renderer reads "
+                        f"{' '.join(SUPPORTED)}")
+    turn = up_matrix(up)
+    for actor in actors:
+        m = vtkMatrix4x4()
+        vtkMatrix4x4.Multiply4x4(turn, actor.GetMatrix(), m)
+        actor.SetPosition(0, 0, 0)
+        actor.SetOrientation(0, 0, 0)
+        actor.SetScale(1, 1, 1)
+        actor.SetOrigin(0, 0, 0)
+        actor.SetUserMatrix(m)
+    for light in lights:
+        light.SetTransformMatrix(turn)
+    return actors, lights
+
+
+def _import(path: Path, importer) -> tuple[list, list]:
+    window = vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    renderer = vtkRenderer()
+    window.AddRenderer(renderer)
+    if isinstance(importer, vtkOBJImporter):
+        importer.SetFileName(str(path))
+        mtl = path.with_suffix(".mtl")
+        if mtl.exists():
+            importer.SetFileNameMTL(str(mtl))
+        importer.SetTexturePath(str(path.parent))
+    else:
+        importer.SetFileName(str(path))
+    importer.SetRenderWindow(window)
+    importer.Update()
+    actors = list(renderer.GetActors())
+    lights = list(renderer.GetLights())
+    if not actors:
+        raise TourError(f"{path}: the file holds no geometry VTK can import")
+    for a in actors:
+        renderer.RemoveActor(a)
+    return actors, lights
+
+
+def _assimp_to_obj(path: Path, tmp: Path) -> Path:
+    exe = shutil.which("assimp")
+    if exe is None:
+        raise TourError(f"{path}: reading {path.suffix} needs the assimp command; "
+                        "install it (Debian: apt-get install assimp-utils)")
+    out = tmp / (path.stem + ".obj")
+    run = subprocess.run([exe, "export", str(path), str(out)], capture_output=True, text=True)
+    if run.returncode != 0 or not out.exists():
+        last = (run.stderr or run.stdout).strip().splitlines()[-1:] or ["no output"]
+        raise TourError(f"{path}: assimp could not convert it to OBJ ({last[0]})")
+    return out
+
+
+def world_mesh(actors) -> vtkPolyData:
+    """All actors' surfaces as one triangle mesh in world coordinates."""
+    append = vtkAppendPolyData()
+    for actor in actors:
+        data = actor.GetMapper().GetInput()
+        if data is None or data.GetNumberOfCells() == 0:
+            continue
+        t = vtkTransform()
+        t.SetMatrix(actor.GetMatrix())
+        moved = vtkTransformPolyDataFilter()
+        moved.SetInputData(data)
+        moved.SetTransform(t)
+        tri = vtkTriangleFilter()
+        tri.SetInputConnection(moved.GetOutputPort())
+        tri.PassLinesOff()
+        tri.PassVertsOff()
+        tri.Update()
+        append.AddInputData(tri.GetOutput())
+    append.Update()
+    clean = vtkCleanPolyData()
+    clean.SetInputData(append.GetOutput())
+    clean.Update()
+    mesh = clean.GetOutput()
+    if mesh.GetNumberOfCells() == 0:
+        mesh = vtkPolyData()
+        mesh.SetPoints(vtkPoints())
+    return mesh
+
+
+def load_mesh(path, up: str = "z") -> vtkPolyData:
+    """The model at ``path`` as one world-frame triangle mesh."""
+    return world_mesh(load_actors(path, up)[0])
