@@ -88,10 +88,15 @@ def renderer_name(scene, name: str | None = None) -> str:
     return SUFFIXES.get(Path(scene).suffix.lower(), "vtk")
 
 
+def renderer_class(name: str) -> type:
+    """The back-end class registered under ``name`` (imports its module)."""
+    module, cls = REGISTRY[name].split(":")
+    return getattr(import_module(module), cls)
+
+
 def open_renderer(scene, name: str | None = None, up: str = "z", options=()) -> Renderer:
     """An instance of the named (or suffix-chosen) back-end for ``scene``."""
-    module, cls = REGISTRY[renderer_name(scene, name)].split(":")
-    return getattr(import_module(module), cls)(scene, up=up, options=options)
+    return renderer_class(renderer_name(scene, name))(scene, up=up, options=options)
 
 
 def parse_options(options, defaults: dict, where: str) -> tuple[dict, list[str]]:

@@ -29,7 +29,7 @@ DEFAULTS = {
     "ssao": False,      # screen-space ambient occlusion
     "ssao_radius": 0.4,  # metres
     "shadows": False,   # shadow maps from the scene lights
-    "ambient": 0.3,     # ambient share of each material's colour
+    "ambient": 0.28,    # ambient share of each material's colour
     "background": "0.78,0.85,0.93",
     "guard": 8,         # guard-band pixels (at face size) when SSAO is on
 }
@@ -37,9 +37,9 @@ DEFAULTS = {
 #: default world lights (direction *toward* the light, intensity) for files
 #: that bring none: a sun-like key from above, a cool fill, a weak bounce
 #: from below so ceilings are not flat.
-DEFAULT_LIGHTS = (((-0.35, -0.55, 0.76), 0.75, (1.0, 0.97, 0.9)),
-                  ((0.6, 0.45, 0.35), 0.35, (0.9, 0.93, 1.0)),
-                  ((0.1, 0.2, -1.0), 0.2, (1.0, 1.0, 1.0)))
+DEFAULT_LIGHTS = (((-0.35, -0.55, 0.76), 0.62, (1.0, 0.96, 0.88)),
+                  ((0.6, 0.45, 0.35), 0.3, (0.88, 0.92, 1.0)),
+                  ((0.1, 0.2, -1.0), 0.18, (1.0, 1.0, 1.0)))
 
 
 class VTKRenderer(Renderer):

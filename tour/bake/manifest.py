@@ -1,0 +1,102 @@
+"""The bake manifest: for each face, the settings it was rendered with and
+the hash of the file written, so a re-run redoes only what is missing,
+changed or damaged.
+
+The manifest is JSON in the output folder, rewritten atomically after every
+face. A face counts as done when its entry's settings equal the current ones
+and the file on disk still has the recorded SHA-256.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import tempfile
+from pathlib import Path
+
+from ..errors import TourError
+
+NAME = "manifest.json"
+
+
+def digest(data: bytes) -> str:
+    return hashlib.sha256(data).hexdigest()
+
+
+def settings_key(settings: dict) -> str:
+    """A short stable hash of a settings dict (what the manifest compares)."""
+    return digest(json.dumps(settings, sort_keys=True).encode())[:16]
+
+
+def write_atomic(path: Path, data: bytes) -> None:
+    """Write bytes to ``path`` through a temporary file in the same folder and
+    a rename, so readers see the old file or the new one, never half of one."""
+    path = Path(path)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def remove_stale_temporaries(folder: Path) -> int:
+    """Delete the temporary files a killed bake left behind (hidden files:
+    image writers and the manifest write ``.name.XXXX`` beside the target);
+    returns how many."""
+    folder = Path(folder)
+    stale = list(folder.glob(f".{NAME}.*.tmp"))
+    for sub in ("nodes", "plans"):
+        stale += [p for p in (folder / sub).rglob(".*") if p.is_file()]
+    for p in stale:
+        p.unlink(missing_ok=True)
+    return len(stale)
+
+
+class Manifest:
+    """Face records of one output folder: ``"node/face" -> {"settings": key,
+    "files": {relative path: sha256}}`` (a JPEG, and an HDR for HDR back-ends)."""
+
+    def __init__(self, folder):
+        self.folder = Path(folder)
+        self.path = self.folder / NAME
+        self.faces: dict[str, dict] = {}
+        if self.path.exists():
+            try:
+                self.faces = json.loads(self.path.read_text())["faces"]
+            except (ValueError, KeyError, TypeError):
+                raise TourError(f"{self.path}: the bake manifest is damaged; delete it "
+                                "(or use --force) to render everything again") from None
+
+    def done(self, node: str, face: str, settings: str, files: list[Path]) -> bool:
+        """True when this face was written with these settings and every one
+        of its files is present and intact."""
+        entry = self.faces.get(f"{node}/{face}")
+        if not entry or entry.get("settings") != settings:
+            return False
+        recorded = entry.get("files", {})
+        for f in files:
+            rel = self._relative(f)
+            if rel not in recorded or not f.exists() or digest(f.read_bytes()) != recorded[rel]:
+                return False
+        return True
+
+    def record(self, node: str, face: str, settings: str, files: list[Path]) -> None:
+        """Note a face as done (after its files are renamed into place)."""
+        self.faces[f"{node}/{face}"] = {
+            "settings": settings,
+            "files": {self._relative(f): digest(Path(f).read_bytes()) for f in files}}
+        self.save()
+
+    def _relative(self, file) -> str:
+        return Path(os.path.relpath(Path(file).resolve(), self.folder.resolve())).as_posix()
+
+    def save(self) -> None:
+        text = json.dumps({"faces": self.faces}, indent=1, sort_keys=True)
+        write_atomic(self.path, text.encode())

@@ -1,0 +1,221 @@
+"""Where the eyes go: floors found in a model, grid nodes with free space
+around them, and links that never pass through a wall.
+
+Floors are the heights holding the most upward-facing area (a histogram of
+the area of near-horizontal, upward triangles by height); peaks closer than
+a storey height to a bigger one are furniture, stairs or roofs and are
+dropped. A grid candidate at eye height above a floor is kept when:
+
+- a surface lies below it within reach (the floor, or furniture on it),
+- a surface lies above it (a ceiling or roof: interiors only),
+- the nearest surface is at least ``clearance`` away, and
+- it is not inside a solid: most horizontal rays from it first meet a
+  surface from its front side (an eye inside a solid sees back faces).
+
+Grid neighbours (8-neighbourhood) are linked when the segment between the
+two eyes, and the same segment lowered to knee height, meet no surface.
+Stairs: a node of one floor and the nearest node of the next floor are linked
+when they are within ``stair_reach`` horizontally and the straight segment
+between the two eyes is unobstructed (it runs up over the stair flight).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonCore import reference, vtkIdList, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkGenericCell, vtkStaticCellLocator
+from vtkmodules.vtkFiltersGeneral import vtkOBBTree
+
+from ..errors import TourError
+
+STOREY = 2.0  # metres: peaks closer than this to a larger one are not floors
+
+
+@dataclass
+class FloorLevel:
+    """A storey found in the model: its id, name and walking height."""
+
+    id: str
+    name: str
+    z: float
+    area: float
+
+
+@dataclass
+class GridNode:
+    id: str
+    floor: str
+    eye: tuple[float, float, float]
+    cell: tuple[int, int]
+    links: list[str] = field(default_factory=list)
+
+
+def triangles(mesh) -> tuple[np.ndarray, np.ndarray]:
+    """(points (P, 3), triangle indices (T, 3)) of a triangle mesh."""
+    pts = vtk_to_numpy(mesh.GetPoints().GetData()).astype(np.float64)
+    conn = vtk_to_numpy(mesh.GetPolys().GetConnectivityArray())
+    return pts, conn.reshape(-1, 3)
+
+
+def find_floors(mesh, bin_size: float = 0.05, min_area: float = 4.0) -> list[FloorLevel]:
+    """Storeys of a model, lowest first, from the area of upward-facing
+    near-horizontal triangles by height."""
+    pts, tri = triangles(mesh)
+    if len(tri) == 0:
+        raise TourError("the model has no surfaces to find floors on")
+    a, b, c = pts[tri[:, 0]], pts[tri[:, 1]], pts[tri[:, 2]]
+    n = np.cross(b - a, c - a)
+    area = np.linalg.norm(n, axis=1) / 2
+    nz = n[:, 2] / np.maximum(2 * area, 1e-12)
+    z = (a[:, 2] + b[:, 2] + c[:, 2]) / 3
+    up = nz > 0.95
+    if not up.any():
+        raise TourError("the model has no upward-facing surfaces; is it y-up? try --up y")
+    lo, hi = z[up].min() - bin_size, z[up].max() + bin_size
+    hist, edges = np.histogram(z[up], bins=np.arange(lo, hi + bin_size, bin_size),
+                               weights=area[up])
+    order = np.argsort(hist)[::-1]
+    peaks: list[int] = []
+    for i in order:
+        if hist[i] < max(min_area, 0.05 * hist[order[0]]):
+            break
+        if all(abs(edges[i] - edges[j]) >= STOREY for j in peaks):
+            peaks.append(i)
+    levels = []
+    for i in sorted(peaks, key=lambda i: edges[i]):
+        near = up & (np.abs(z - (edges[i] + bin_size / 2)) <= bin_size)
+        # the walking surface: the area-weighted top of the peak's triangles
+        levels.append((float(np.average(z[near], weights=area[near])), float(hist[i])))
+    out = []
+    for k, (zf, ar) in enumerate(levels):
+        name = "Ground floor" if k == 0 else f"Floor {k}"
+        out.append(FloorLevel(id=f"floor{k}", name=name, z=round(zf, 3), area=round(ar, 1)))
+    return out
+
+
+class Obstacles:
+    """Ray and distance queries against a world-frame triangle mesh."""
+
+    def __init__(self, mesh):
+        self.mesh = mesh
+        self.tree = vtkOBBTree()
+        self.tree.SetDataSet(mesh)
+        self.tree.BuildLocator()
+        self.locator = vtkStaticCellLocator()
+        self.locator.SetDataSet(mesh)
+        self.locator.BuildLocator()
+        pts, tri = triangles(mesh)
+        self.normals = np.cross(pts[tri[:, 1]] - pts[tri[:, 0]], pts[tri[:, 2]] - pts[tri[:, 0]])
+
+    def first_hit(self, start, end):
+        """(distance, cell id) of the first surface on start->end, or None."""
+        points = vtkPoints()
+        ids = vtkIdList()
+        self.tree.IntersectWithLine(list(map(float, start)), list(map(float, end)), points, ids)
+        if points.GetNumberOfPoints() == 0:
+            return None
+        hits = np.array([points.GetPoint(i) for i in range(points.GetNumberOfPoints())])
+        d = np.linalg.norm(hits - np.asarray(start, float), axis=1)
+        k = int(np.argmin(d))
+        return float(d[k]), int(ids.GetId(k))
+
+    def blocked(self, a, b) -> bool:
+        """True when the straight segment a->b meets a surface."""
+        return self.first_hit(a, b) is not None
+
+    def clearance(self, p) -> float:
+        """Distance from p to the nearest surface."""
+        closest = [0.0, 0.0, 0.0]
+        cell = vtkGenericCell()
+        cid, sub, d2 = reference(0), reference(0), reference(0.0)
+        self.locator.FindClosestPoint(list(map(float, p)), closest, cell, cid, sub, d2)
+        return float(np.sqrt(float(d2)))
+
+    def inside_solid(self, p, reach: float = 50.0, rays: int = 8) -> bool:
+        """True when most horizontal rays from p first meet a back face."""
+        back = hits = 0
+        for k in range(rays):
+            t = 2 * np.pi * (k + 0.5) / rays
+            d = np.array([np.cos(t), np.sin(t), 0.0])
+            hit = self.first_hit(p, np.asarray(p) + reach * d)
+            if hit is None:
+                continue
+            hits += 1
+            back += float(np.dot(self.normals[hit[1]], d)) > 0
+        return hits > 0 and back > hits / 2
+
+
+def grid_nodes(mesh, spacing: float, eye: float = 1.6, clearance: float = 0.3,
+               stair_reach: float | None = None, floors: list[FloorLevel] | None = None
+               ) -> tuple[list[FloorLevel], list[GridNode]]:
+    """Floors and linked grid nodes for a model (see the module docstring)."""
+    if spacing <= 0:
+        raise TourError(f"--grid needs a positive spacing in metres, not {spacing}")
+    floors = find_floors(mesh) if floors is None else floors
+    obstacles = Obstacles(mesh)
+    xmin, xmax, ymin, ymax, zmin, zmax = mesh.GetBounds()
+    nx = int(np.floor((xmax - xmin) / spacing))
+    ny = int(np.floor((ymax - ymin) / spacing))
+    # centre the grid on the model's footprint
+    x0 = xmin + ((xmax - xmin) - nx * spacing) / 2
+    y0 = ymin + ((ymax - ymin) - ny * spacing) / 2
+    nodes: list[GridNode] = []
+    for level in floors:
+        here: dict[tuple[int, int], GridNode] = {}
+        for j in range(ny + 1):
+            for i in range(nx + 1):
+                p = np.array([x0 + i * spacing, y0 + j * spacing, level.z + eye])
+                if _free(obstacles, p, eye, clearance, zmax):
+                    node = GridNode(f"{level.id}-{len(here) + 1:02d}", level.id,
+                                    tuple(round(float(v), 3) for v in p), (i, j))
+                    here[(i, j)] = node
+        for (i, j), node in here.items():
+            for di, dj in ((1, 0), (0, 1), (1, 1), (1, -1)):
+                other = here.get((i + di, j + dj))
+                if other and _clear_path(obstacles, node.eye, other.eye, eye):
+                    node.links.append(other.id)
+        nodes.extend(here.values())
+    _link_stairs(obstacles, floors, nodes, stair_reach or 1.5 * spacing)
+    return floors, _reachable(nodes)
+
+
+def _reachable(nodes: list[GridNode]) -> list[GridNode]:
+    """Drop nodes no link reaches (a lone node is kept: it is the whole tour)."""
+    if len(nodes) < 2:
+        return nodes
+    linked = {n.id for n in nodes if n.links} | {t for n in nodes for t in n.links}
+    return [n for n in nodes if n.id in linked]
+
+
+def _free(ob: Obstacles, p, eye: float, clearance: float, ztop: float) -> bool:
+    down = ob.first_hit(p, p - np.array([0, 0, eye + 0.3]))
+    if down is None or down[0] < 0.5:
+        return False
+    if ob.first_hit(p, np.array([p[0], p[1], ztop + 1.0])) is None:
+        return False
+    if ob.clearance(p) < clearance:
+        return False
+    return not ob.inside_solid(p)
+
+
+def _clear_path(ob: Obstacles, a, b, eye: float) -> bool:
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    knee = np.array([0, 0, 0.5 - eye])
+    return not ob.blocked(a, b) and not ob.blocked(a + knee, b + knee)
+
+
+def _link_stairs(ob: Obstacles, floors, nodes, reach: float) -> None:
+    by_floor = {f.id: [n for n in nodes if n.floor == f.id] for f in floors}
+    for lower, upper in zip(floors, floors[1:]):
+        best = None
+        for a in by_floor[lower.id]:
+            for b in by_floor[upper.id]:
+                h = float(np.hypot(a.eye[0] - b.eye[0], a.eye[1] - b.eye[1]))
+                if h <= reach and not ob.blocked(a.eye, b.eye):
+                    if best is None or h < best[0]:
+                        best = (h, a, b)
+        if best:
+            best[1].links.append(best[2].id)

@@ -1,0 +1,41 @@
+"""The unit of work of a bake: render some faces of one node. It runs in a
+pool process or on a Dask worker, so it takes and returns plain values, and
+keeps one open renderer per process (a model is loaded once, not per node).
+The caller writes the files, so workers need no shared disk."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+from ..renderers.base import open_renderer
+
+_OPEN: dict = {}
+
+
+@dataclass
+class NodeJob:
+    """Which faces of which node to render, and how."""
+
+    node: str
+    eye: tuple[float, float, float]
+    faces: list[str]
+    size: int
+    scene: str
+    renderer: str
+    up: str = "z"
+    options: list[str] = field(default_factory=list)
+
+
+def render_node(job: NodeJob) -> dict:
+    """Render ``job.faces``: {"node", "faces": {face: array}, "seconds"}."""
+    key = (job.renderer, job.scene, job.up, tuple(job.options))
+    if key not in _OPEN:
+        for r in _OPEN.values():
+            r.close()
+        _OPEN.clear()
+        _OPEN[key] = open_renderer(job.scene, job.renderer, job.up, job.options)
+    renderer = _OPEN[key]
+    start = time.perf_counter()
+    faces = {face: renderer.face(job.eye, face, job.size) for face in job.faces}
+    return {"node": job.node, "faces": faces, "seconds": time.perf_counter() - start}
