@@ -230,3 +230,96 @@ def psnr(a, b) -> float:
 #: arbitrary rolled one (yaw, pitch, roll).
 FIDELITY_VIEWS = [(0.0, 0.0, 0.0), (45.0, 0.0, 0.0), (45.0, 35.26, 0.0), (123.0, -20.0, 10.0),
                   (-135.0, 60.0, 0.0)]
+
+
+# --- POV-Ray and Radiance versions of the scenes -----------------------------
+# POV-Ray is y-up and left-handed: our (x, y, z) is written as <x, z, y>.
+
+
+def _pv(p) -> str:
+    return "<%r, %r, %r>" % (float(p[0]), float(p[2]), float(p[1]))
+
+
+def marker_pov(path) -> str:
+    """The marker spheres as a POV-Ray scene, self-lit, plus a decoy camera
+    (ours must override it)."""
+    lines = ["// marker spheres at known directions from EYE (tests/scene_models.py)",
+             "camera { location <0, 0, 0> look_at <0, 0, 1> }",
+             "background { rgb <0.5, 0.5, 0.5> }"]
+    for centre, (_, rgb) in zip(marker_centres(), MARKERS):
+        c = np.array(rgb) / 255
+        lines.append("sphere { %s, %r pigment { rgb <%r, %r, %r> } finish { ambient 1 diffuse 0 } }"
+                     % (_pv(centre), MARKER_RADIUS, *map(float, c)))
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    return str(path)
+
+
+FIDELITY_SPHERES = [((3.0, 3.0, 1.0), 0.7, (0.8, 0.25, 0.2)), ((-1.0, 3.2, 0.6), 0.6, (0.25, 0.65, 0.3)),
+                    ((3.2, 0.0, 2.2), 0.5, (0.3, 0.35, 0.8)), ((-1.2, -0.2, 2.0), 0.55, (0.85, 0.7, 0.15)),
+                    ((1.0, 2.0, 0.4), 0.35, (0.7, 0.3, 0.75)), ((1.5, 3.3, 2.6), 0.4, (0.25, 0.7, 0.75))]
+
+
+def fidelity_pov(path) -> str:
+    """The fidelity room for POV-Ray: a box room with smooth wave pigments,
+    smooth spheres, one point light."""
+    lines = ["camera { location <0, 1, 0> look_at <1, 1, 1> }",
+             "global_settings { ambient_light rgb <1, 1, 1> }",
+             "light_source { %s color rgb <1, 1, 1> }" % _pv((1.5, 1.0, 2.6)),
+             "box { %s, %s hollow" % (_pv((-2, -1, 0)), _pv((4, 4, 3))),
+             "  pigment { gradient <1, 0.6, 0.3> color_map { [0 rgb <0.8, 0.6, 0.4>]"
+             " [0.5 rgb <0.4, 0.55, 0.7>] [1 rgb <0.8, 0.6, 0.4>] } scale 1.3 }",
+             "  finish { ambient 0.3 diffuse 0.7 } }"]
+    for centre, radius, rgb in FIDELITY_SPHERES:
+        lines.append("sphere { %s, %r pigment { rgb <%r, %r, %r> } finish { ambient 0.25 diffuse 0.75 } }"
+                     % (_pv(centre), radius, *rgb))
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    return str(path)
+
+
+def marker_rad(path) -> str:
+    """The marker spheres as a Radiance scene (already z-up): glowing spheres."""
+    lines = []
+    for k, (centre, (_, rgb)) in enumerate(zip(marker_centres(), MARKERS)):
+        c = np.array(rgb) / 255
+        lines += [f"void glow m{k}", "0", "0", "4 %r %r %r 0" % tuple(map(float, c)),
+                  f"m{k} sphere s{k}", "0", "0", "4 %r %r %r %r" % (*map(float, centre), MARKER_RADIUS)]
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    return str(path)
+
+
+def fidelity_rad(path) -> str:
+    """The fidelity room for Radiance: plastic walls with a smooth colour
+    pattern (a brightfunc-free colorfunc), coloured spheres, a light."""
+    lines = ["void colorfunc waves", "4 wr wg wb .", "0", "0",
+             "waves plastic wall", "0", "0", "5 .7 .7 .7 0 0",
+             "void light lamp", "0", "0", "3 1500 1500 1500",
+             "lamp sphere bulb", "0", "0", "4 1.5 1.0 2.6 0.1"]
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    # the room as six inward-facing polygons
+    x0, x1, y0, y1, z0, z1 = -2, 4, -1, 4, 0, 3
+    quads = [[(x0, y0, z0), (x1, y0, z0), (x1, y1, z0), (x0, y1, z0)],
+             [(x0, y0, z1), (x0, y1, z1), (x1, y1, z1), (x1, y0, z1)],
+             [(x0, y0, z0), (x0, y0, z1), (x1, y0, z1), (x1, y0, z0)],
+             [(x0, y1, z0), (x1, y1, z0), (x1, y1, z1), (x0, y1, z1)],
+             [(x0, y0, z0), (x0, y1, z0), (x0, y1, z1), (x0, y0, z1)],
+             [(x1, y0, z0), (x1, y0, z1), (x1, y1, z1), (x1, y1, z0)]]
+    out = []
+    for k, q in enumerate(quads):
+        out += [f"wall polygon w{k}", "0", "0", "12 " + " ".join("%r %r %r" % p for p in q)]
+    for k, (centre, radius, rgb) in enumerate(FIDELITY_SPHERES):
+        out += [f"void plastic p{k}", "0", "0", "5 %r %r %r 0 0" % rgb,
+                f"p{k} sphere b{k}", "0", "0", "4 %r %r %r %r" % (*centre, radius)]
+    # the colour waves: defined inline with a .cal file beside the scene
+    cal = str(path) + ".cal"
+    with open(cal, "w") as f:
+        f.write("wr = .55 + .25*sin(2*PI*Px/1.3);\n"
+                "wg = .5 + .2*sin(2*PI*(Py+Pz)/1.1);\n"
+                "wb = .45 + .25*cos(2*PI*(Px+Py)/1.5);\n")
+    text = "\n".join(lines).replace("4 wr wg wb .", "4 wr wg wb " + cal) + "\n" + "\n".join(out) + "\n"
+    with open(path, "w") as f:
+        f.write(text)
+    return str(path)

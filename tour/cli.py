@@ -87,6 +87,8 @@ def parser() -> argparse.ArgumentParser:
     scale.add_argument("--workers", type=int, help="local processes (default: all cores)")
     scale.add_argument("--scheduler", metavar="ADDRESS", help="a Dask scheduler, like tcp://host:8786")
     p.add_argument("--force", action="store_true", help="render faces already done again")
+    p.add_argument("--tour-file", metavar="PATH",
+                   help="where to write the tour file (default DIR/tour.yaml)")
     p.add_argument("--option", action="append", default=[], metavar="ARG",
                    help="pass an option through to the renderer (repeatable)")
 
@@ -163,7 +165,7 @@ def dispatch(a) -> int:
 
         bake(a.scene, a.output, tour=a.tour, grid=a.grid, eye=a.eye, size=a.size,
              renderer=a.renderer, up=a.up, workers=a.workers, scheduler=a.scheduler,
-             force=a.force, options=a.option)
+             force=a.force, options=a.option, tour_file=a.tour_file)
         return 0
     if a.command == "snapshot":
         from .export import snapshot_command

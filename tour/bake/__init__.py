@@ -108,15 +108,24 @@ def _nodes_from_grid(scene: Path, name: str, up: str, spacing: float, eye: float
     for n in grid:
         nodes[n.id] = Node(n.id, n.eye[0], n.eye[1], n.eye[2], floor=n.floor,
                            links=[Link(t) for t in n.links])
-    return Tour(name=scene.stem, nodes=nodes, start=grid[0].id, eye_height=eye,
-                floors=tour_floors)
+    return Tour(name=scene.stem, nodes=nodes, start=_central(grid, floors[0].id).id,
+                eye_height=eye, floors=tour_floors)
+
+
+def _central(grid, floor: str):
+    """The node of ``floor`` nearest the middle of that floor's nodes: a good start."""
+    here = [n for n in grid if n.floor == floor] or grid
+    mx = sum(n.eye[0] for n in here) / len(here)
+    my = sum(n.eye[1] for n in here) / len(here)
+    return min(here, key=lambda n: (n.eye[0] - mx) ** 2 + (n.eye[1] - my) ** 2)
 
 
 def _render(t: Tour, scene, name, up, size, options, out, workers, scheduler, force,
             quality, progress) -> None:
     base = scene_settings(scene, name, up, options, size)
-    suffixes = (".jpg", ".hdr") if renderer_class(name).hdr else (".jpg",)
     manifest = Manifest(out)
+    manifest.forget_nodes(set(t.nodes), out / "nodes")
+    suffixes = (".jpg", ".hdr") if renderer_class(name).hdr else (".jpg",)
     remove_stale_temporaries(out)
     keys, jobs = {}, []
     for node in t.nodes.values():

@@ -94,6 +94,20 @@ class Manifest:
             "files": {self._relative(f): digest(Path(f).read_bytes()) for f in files}}
         self.save()
 
+    def forget_nodes(self, keep: set[str], nodes_folder: Path) -> None:
+        """Delete the faces of nodes an earlier bake made that are not in
+        ``keep`` (the grid moved), so the folder holds only this tour."""
+        gone = [k for k in self.faces if k.split("/")[0] not in keep]
+        for key in gone:
+            for rel in self.faces.pop(key).get("files", {}):
+                (self.folder / rel).unlink(missing_ok=True)
+        for folder in {k.split("/")[0] for k in gone}:
+            d = Path(nodes_folder) / folder
+            if d.is_dir() and not any(d.iterdir()):
+                d.rmdir()
+        if gone:
+            self.save()
+
     def _relative(self, file) -> str:
         return Path(os.path.relpath(Path(file).resolve(), self.folder.resolve())).as_posix()
 

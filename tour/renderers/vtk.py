@@ -100,7 +100,7 @@ class VTKRenderer(Renderer):
         camera.SetFocalPoint(*(eye + np.asarray(forward, float)))
         camera.SetViewUp(*np.asarray(up, float))
         camera.SetViewAngle(wide)
-        camera.SetClippingRange(0.01, 2.5 * self.extent + 1.0)
+        camera.SetClippingRange(0.05, 2.5 * self.extent + 1.0)
         self.window.SetSize(W, H)
         self.window.Render()
         grab = vtkWindowToImageFilter()

@@ -1,0 +1,45 @@
+"""The povray back-end with Debian's povray: our camera overrides the
+scene's, POV-Ray's y-up left-handed world lands in our frame (markers), and
+the faces reproject to what a POV-Ray camera sees directly (fidelity)."""
+
+import shutil
+
+import pytest
+
+from scene_models import EYE, FIDELITY_VIEWS, fidelity_pov, marker_errors, marker_pov, psnr
+from tour import CubeMap
+from tour import geometry as g
+from tour.renderers.base import open_renderer
+
+pytestmark = pytest.mark.skipif(shutil.which("povray") is None, reason="needs POV-Ray")
+
+
+def test_markers_land_where_the_conventions_say(tmp_path):
+    r = open_renderer(marker_pov(tmp_path / "markers.pov"))
+    assert r.name == "povray"
+    n = 96
+    faces = {f: r.face(EYE, f, n) for f in g.FACES}
+    errors = marker_errors(faces, n)
+    assert all(e <= 1.0 for _, e in errors), errors
+
+
+@pytest.mark.slow
+def test_direct_views_match_the_reprojected_faces(tmp_path):
+    r = open_renderer(fidelity_pov(tmp_path / "room.pov"))
+    cube = CubeMap({f: r.face(EYE, f, 256) for f in g.FACES})
+    for yaw, pitch, roll in FIDELITY_VIEWS:
+        f, _, up = g.view_basis(yaw, pitch, roll)
+        direct = r.view(EYE, f, up, 60.0, (128, 128))
+        baked = cube.view(yaw=yaw, pitch=pitch, roll=roll, fov=60, size=(128, 128),
+                          interpolation="bicubic")
+        assert psnr(direct, baked) >= 30, (yaw, pitch, roll, psnr(direct, baked))
+
+
+def test_a_broken_scene_is_one_clear_error(tmp_path):
+    bad = tmp_path / "bad.pov"
+    bad.write_text("sphere { <0, 0, 0>, 1 pigment { rgb <1, 0, 0> } \n")  # unclosed
+    r = open_renderer(bad)
+    from tour import TourError
+
+    with pytest.raises(TourError, match="bad.pov: POV-Ray failed"):
+        r.face(EYE, "px", 16)

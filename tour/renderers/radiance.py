@@ -1,0 +1,118 @@
+"""Radiance back-end: a .rad scene (compiled once with oconv) or an octree,
+rendered with rpict as the report's make6 does: ``-vh 90 -vv 90 -vd <axis>``
+with ``-vu 0 0 1`` for the four side faces and ``-vu 0 1 0`` for the top and
+bottom (DESIGN.md §2's face frames are exactly rpict's). Radiance scenes are
+already in our frame (z up). Views are float32 radiance; the bake keeps them
+as .hdr and writes tone-mapped 8-bit faces beside them.
+
+The rpict and oconv binaries come from the pyradiance wheel (or PATH).
+``--option`` strings are rpict switches passed through (``-ab 1``, ``-aa .1``);
+``ssaa=K`` renders K times larger and area-averages down (rpict has no
+supersampling of its own).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from ..errors import TourError
+from ..images import read_image
+from .base import Renderer, parse_options
+
+#: repeatable by default: no pixel jitter, one sample per pixel, and rpict
+#: told not to change the resolution to fit the view's aspect (-pa 0)
+DEFAULT_ARGS = ["-ps", "1", "-pj", "0", "-pa", "0", "-dj", "0"]
+
+
+def _tool(name: str) -> str:
+    try:
+        import pyradiance
+
+        exe = Path(pyradiance.BINPATH) / name
+        if exe.exists():
+            return str(exe)
+    except ImportError:
+        pass
+    found = shutil.which(name)
+    if found is None:
+        raise TourError(f"the radiance renderer needs {name}; pip install 'tour[radiance]' "
+                        "(the pyradiance wheel carries rpict and oconv)")
+    return found
+
+
+def _env() -> dict:
+    """rpict's environment: RAYPATH includes pyradiance's library (.cal files)."""
+    env = dict(os.environ)
+    try:
+        import pyradiance
+
+        lib = str(Path(pyradiance.__file__).parent / "lib")
+        env["RAYPATH"] = os.pathsep.join(p for p in (".", env.get("RAYPATH"), lib) if p)
+    except ImportError:
+        pass
+    return env
+
+
+class RadianceRenderer(Renderer):
+    """rpict views of a Radiance scene; see the module docstring."""
+
+    name = "radiance"
+    hdr = True
+
+    def __init__(self, scene, up: str = "z", options=()):
+        super().__init__(scene, up, options)
+        if up != "z":
+            raise TourError(f"{self.scene}: Radiance scenes are z-up already; drop --up y")
+        self.config, self.args = parse_options(options, {"ssaa": 1}, str(self.scene))
+        self.scene = self.scene.resolve()
+        self.rpict = _tool("rpict")
+        self.tmp = Path(tempfile.mkdtemp(prefix="tour-radiance-"))
+        if self.scene.suffix.lower() == ".oct":
+            self.octree = self.scene
+        else:
+            self.octree = self.tmp / "scene.oct"
+            with open(self.octree, "wb") as f:
+                run = subprocess.run([_tool("oconv"), self.scene.name], stdout=f,
+                                     stderr=subprocess.PIPE, text=False,
+                                     cwd=self.scene.parent, env=_env())
+            if run.returncode != 0:
+                raise TourError(f"{self.scene}: oconv failed: "
+                                f"{run.stderr.decode(errors='replace').strip()[-300:]}")
+
+    def view(self, eye, forward, up, fov: float, size: tuple[int, int]) -> np.ndarray:
+        w, h = size
+        k = max(1, int(self.config["ssaa"]))
+        vv = float(fov)
+        vh = math.degrees(2 * math.atan(math.tan(math.radians(fov) / 2) * w / h))
+        cmd = [self.rpict, "-vtv", "-vp", *map(repr, map(float, eye)),
+               "-vd", *map(repr, map(float, forward)), "-vu", *map(repr, map(float, up)),
+               "-vh", repr(vh), "-vv", repr(vv), "-x", str(k * w), "-y", str(k * h),
+               *DEFAULT_ARGS, *self.args, str(self.octree)]
+        out = self.tmp / "view.hdr"
+        with open(out, "wb") as f:
+            run = subprocess.run(cmd, stdout=f, stderr=subprocess.PIPE, cwd=self.scene.parent,
+                                 env=_env())
+        if run.returncode != 0:
+            raise TourError(f"{self.scene}: rpict failed: "
+                            f"{run.stderr.decode(errors='replace').strip()[-300:]}")
+        image = read_image(out).astype(np.float32)[..., :3]
+        if image.shape[:2] != (k * h, k * w):
+            raise TourError(f"{self.scene}: rpict wrote {image.shape[1]}x{image.shape[0]}, "
+                            f"not {k * w}x{k * h}; do not pass -x/-y/-pa through --option")
+        if k > 1:
+            image = cv2.resize(image, (w, h), interpolation=cv2.INTER_AREA)
+        return image
+
+    def settings(self) -> dict:
+        return {**super().settings(), "args": DEFAULT_ARGS}
+
+    def close(self) -> None:
+        shutil.rmtree(self.tmp, ignore_errors=True)
