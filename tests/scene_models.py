@@ -190,11 +190,10 @@ def fidelity_room(path) -> str:
     return write_vtp(append.GetOutput(), path)
 
 
-def walls_model(path) -> str:
-    """Two rooms (x 0..4 and 4..8, y 0..4, z 0..2.6) with floor and ceiling,
-    outer walls and one inner wall at x = 4 with a door (y 1.5..2.5, 2.1 m
-    high), written as OBJ. Slabs are boxes 0.2 m thick."""
-    boxes = [
+def walls_boxes(levels: int = 1) -> list[tuple]:
+    """The walls model's boxes (xmin, xmax, ymin, ymax, zmin, zmax); storeys
+    are stacked 2.8 m apart."""
+    one = [
         (-0.2, 8.2, -0.2, 4.2, -0.2, 0.0),    # floor slab
         (-0.2, 8.2, -0.2, 4.2, 2.6, 2.8),     # ceiling slab
         (-0.2, 0.0, -0.2, 4.2, 0.0, 2.6),     # west wall
@@ -205,6 +204,16 @@ def walls_model(path) -> str:
         (3.9, 4.1, 2.5, 4.0, 0.0, 2.6),       # inner wall, north of the door
         (3.9, 4.1, 1.5, 2.5, 2.1, 2.6),       # lintel over the door
     ]
+    return [(b[0], b[1], b[2], b[3], b[4] + 2.8 * k, b[5] + 2.8 * k)
+            for k in range(levels) for b in one]
+
+
+def walls_model(path, levels: int = 1) -> str:
+    """Two rooms (x 0..4 and 4..8, y 0..4, z 0..2.6) with floor and ceiling,
+    outer walls and one inner wall at x = 4 with a door (y 1.5..2.5, 2.1 m
+    high), written as OBJ; ``levels`` storeys. Slabs are boxes 0.2 m thick,
+    faces wound outward."""
+    boxes = walls_boxes(levels)
     lines, base = [], 1
     corners = [(0, 2, 4), (1, 2, 4), (1, 3, 4), (0, 3, 4), (0, 2, 5), (1, 2, 5), (1, 3, 5), (0, 3, 5)]
     quads = [(1, 4, 3, 2), (5, 6, 7, 8), (1, 2, 6, 5), (2, 3, 7, 6), (3, 4, 8, 7), (4, 1, 5, 8)]

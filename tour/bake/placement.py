@@ -1,9 +1,11 @@
 """Where the eyes go: floors found in a model, grid nodes with free space
 around them, and links that never pass through a wall.
 
-Floors are the heights holding the most upward-facing area (a histogram of
-the area of near-horizontal, upward triangles by height); peaks closer than
-a storey height to a bigger one are furniture, stairs or roofs and are
+Floors are the heights holding the most upward-facing area under cover (a
+histogram by height of the area of near-horizontal, upward triangles with a
+surface above them at standing height or more, so roofs, the terrain outside
+and wall tops under a slab do not count); peaks
+closer than a storey height to a bigger one are furniture or stairs and are
 dropped. A grid candidate at eye height above a floor is kept when:
 
 - a surface lies below it within reach (the floor, or furniture on it),
@@ -32,6 +34,7 @@ from vtkmodules.vtkFiltersGeneral import vtkOBBTree
 from ..errors import TourError
 
 STOREY = 2.0  # metres: peaks closer than this to a larger one are not floors
+HEADROOM = 1.8  # metres: a floor has at least this much free space above it
 
 
 @dataclass
@@ -60,9 +63,10 @@ def triangles(mesh) -> tuple[np.ndarray, np.ndarray]:
     return pts, conn.reshape(-1, 3)
 
 
-def find_floors(mesh, bin_size: float = 0.05, min_area: float = 4.0) -> list[FloorLevel]:
-    """Storeys of a model, lowest first, from the area of upward-facing
-    near-horizontal triangles by height."""
+def find_floors(mesh, bin_size: float = 0.05, min_area: float = 4.0,
+                obstacles: "Obstacles | None" = None) -> list[FloorLevel]:
+    """Storeys of a model, lowest first, from the area of covered,
+    upward-facing near-horizontal triangles by height."""
     pts, tri = triangles(mesh)
     if len(tri) == 0:
         raise TourError("the model has no surfaces to find floors on")
@@ -72,8 +76,17 @@ def find_floors(mesh, bin_size: float = 0.05, min_area: float = 4.0) -> list[Flo
     nz = n[:, 2] / np.maximum(2 * area, 1e-12)
     z = (a[:, 2] + b[:, 2] + c[:, 2]) / 3
     up = nz > 0.95
+    obstacles = obstacles or Obstacles(mesh)
+    top = mesh.GetBounds()[5] + 1.0
+    centre = (a + b + c) / 3
+    for k in np.nonzero(up)[0]:
+        p = centre[k] + (0, 0, 0.01)
+        hit = obstacles.first_hit(p, (p[0], p[1], top))
+        # covered, with headroom (wall tops under a slab are not floors)
+        up[k] = hit is not None and hit[0] >= HEADROOM
     if not up.any():
-        raise TourError("the model has no upward-facing surfaces; is it y-up? try --up y")
+        raise TourError("the model has no covered upward-facing surfaces (floors under a "
+                        "ceiling or roof); is it y-up? try --up y")
     lo, hi = z[up].min() - bin_size, z[up].max() + bin_size
     hist, edges = np.histogram(z[up], bins=np.arange(lo, hi + bin_size, bin_size),
                                weights=area[up])
@@ -154,8 +167,8 @@ def grid_nodes(mesh, spacing: float, eye: float = 1.6, clearance: float = 0.3,
     """Floors and linked grid nodes for a model (see the module docstring)."""
     if spacing <= 0:
         raise TourError(f"--grid needs a positive spacing in metres, not {spacing}")
-    floors = find_floors(mesh) if floors is None else floors
     obstacles = Obstacles(mesh)
+    floors = find_floors(mesh, obstacles=obstacles) if floors is None else floors
     xmin, xmax, ymin, ymax, zmin, zmax = mesh.GetBounds()
     nx = int(np.floor((xmax - xmin) / spacing))
     ny = int(np.floor((ymax - ymin) / spacing))

@@ -21,7 +21,7 @@ from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkCommonMath import vtkMatrix4x4
 from vtkmodules.vtkCommonTransforms import vtkTransform
 from vtkmodules.vtkFiltersCore import vtkAppendPolyData, vtkCleanPolyData, vtkTriangleFilter
-from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
+from vtkmodules.vtkFiltersGeneral import vtkTransformFilter
 from vtkmodules.vtkIOGeometry import vtkSTLReader
 from vtkmodules.vtkIOImport import (vtk3DSImporter, vtkGLTFImporter, vtkOBJImporter,
                                     vtkVRMLImporter)
@@ -144,7 +144,7 @@ def world_mesh(actors) -> vtkPolyData:
             continue
         t = vtkTransform()
         t.SetMatrix(actor.GetMatrix())
-        moved = vtkTransformPolyDataFilter()
+        moved = vtkTransformFilter()
         moved.SetInputData(data)
         moved.SetTransform(t)
         tri = vtkTriangleFilter()
