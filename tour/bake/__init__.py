@@ -69,7 +69,8 @@ def scene_settings(scene: Path, name: str, up: str, options, size: int) -> dict:
     """What, besides the eye and the face, decides a face's pixels."""
     files = [scene] + [p for p in (scene.with_suffix(".mtl"),) if p.exists()]
     return {"renderer": name, "scene": [file_digest(p) for p in files], "up": up,
-            "options": list(options), "size": size}
+            "options": list(options), "size": size,
+            "defaults": renderer_class(name).fingerprint()}
 
 
 def _nodes_from_tour(path) -> Tour:

@@ -196,11 +196,9 @@ def grid_nodes(mesh, spacing: float, eye: float = 1.6, clearance: float = 0.3,
 
 
 def _reachable(nodes: list[GridNode]) -> list[GridNode]:
-    """Drop nodes no link reaches (a lone node is kept: it is the whole tour)."""
-    if len(nodes) < 2:
-        return nodes
+    """Drop nodes no link reaches, unless no node has a link at all."""
     linked = {n.id for n in nodes if n.links} | {t for n in nodes for t in n.links}
-    return [n for n in nodes if n.id in linked]
+    return [n for n in nodes if n.id in linked] if linked else nodes
 
 
 def _free(ob: Obstacles, p, eye: float, clearance: float, ztop: float) -> bool:

@@ -60,10 +60,11 @@ class Renderer:
         forward, _, up = g.frame(face)
         return self.view(eye, forward, up, 90.0, (n, n))
 
-    def settings(self) -> dict:
-        """Everything that changes the pixels, for the bake manifest."""
-        return {"renderer": self.name, "scene": file_digest(self.scene),
-                "up": self.up, "options": self.options}
+    @classmethod
+    def fingerprint(cls) -> dict:
+        """The back-end's own defaults that change pixels (lights, tool
+        arguments): part of each face's settings, so changing them re-renders."""
+        return {}
 
     def close(self) -> None:
         """Free what the back-end holds (windows, temp files)."""

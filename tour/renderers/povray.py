@@ -74,8 +74,9 @@ class PovRayRenderer(Renderer):
             raise TourError(f"{self.scene}: POV-Ray failed: {_last_error(run.stderr)}")
         return read_image(out)[..., :3]
 
-    def settings(self) -> dict:
-        return {**super().settings(), "args": DEFAULT_ARGS}
+    @classmethod
+    def fingerprint(cls) -> dict:
+        return {"args": DEFAULT_ARGS}
 
     def close(self) -> None:
         shutil.rmtree(self.tmp, ignore_errors=True)

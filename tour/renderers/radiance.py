@@ -111,8 +111,9 @@ class RadianceRenderer(Renderer):
             image = cv2.resize(image, (w, h), interpolation=cv2.INTER_AREA)
         return image
 
-    def settings(self) -> dict:
-        return {**super().settings(), "args": DEFAULT_ARGS}
+    @classmethod
+    def fingerprint(cls) -> dict:
+        return {"args": DEFAULT_ARGS}
 
     def close(self) -> None:
         shutil.rmtree(self.tmp, ignore_errors=True)

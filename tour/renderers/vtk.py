@@ -29,7 +29,7 @@ DEFAULTS = {
     "ssao": False,      # screen-space ambient occlusion
     "ssao_radius": 0.4,  # metres
     "shadows": False,   # shadow maps from the scene lights
-    "ambient": 0.28,    # ambient share of each material's colour
+    "ambient": 0.45,    # ambient share of each material's colour
     "background": "0.78,0.85,0.93",
     "guard": 8,         # guard-band pixels (at face size) when SSAO is on
 }
@@ -37,9 +37,10 @@ DEFAULTS = {
 #: default world lights (direction *toward* the light, intensity) for files
 #: that bring none: a sun-like key from above, a cool fill, a weak bounce
 #: from below so ceilings are not flat.
-DEFAULT_LIGHTS = (((-0.35, -0.55, 0.76), 0.62, (1.0, 0.96, 0.88)),
-                  ((0.6, 0.45, 0.35), 0.3, (0.88, 0.92, 1.0)),
-                  ((0.1, 0.2, -1.0), 0.18, (1.0, 1.0, 1.0)))
+DEFAULT_LIGHTS = (((-0.35, -0.55, 0.76), 0.5, (1.0, 0.96, 0.88)),
+                  ((0.6, 0.45, 0.35), 0.25, (0.88, 0.92, 1.0)),
+                  ((0.1, 0.2, -1.0), 0.3, (1.0, 1.0, 1.0)))
+NEAR = 0.05  # metres: the near clipping plane (eyes keep 0.3 m from surfaces)
 
 
 class VTKRenderer(Renderer):
@@ -85,6 +86,10 @@ class VTKRenderer(Renderer):
         bounds = self.renderer.ComputeVisiblePropBounds()
         self.extent = math.dist(bounds[0::2], bounds[1::2]) or 1.0
 
+    @classmethod
+    def fingerprint(cls) -> dict:
+        return {"defaults": DEFAULTS, "lights": DEFAULT_LIGHTS, "near": NEAR}
+
     def view(self, eye, forward, up, fov: float, size: tuple[int, int]) -> np.ndarray:
         w, h = size
         k = max(1, int(self.config["ssaa"]))
@@ -100,7 +105,7 @@ class VTKRenderer(Renderer):
         camera.SetFocalPoint(*(eye + np.asarray(forward, float)))
         camera.SetViewUp(*np.asarray(up, float))
         camera.SetViewAngle(wide)
-        camera.SetClippingRange(0.05, 2.5 * self.extent + 1.0)
+        camera.SetClippingRange(NEAR, 2.5 * self.extent + 1.0)
         self.window.SetSize(W, H)
         self.window.Render()
         grab = vtkWindowToImageFilter()
@@ -140,7 +145,7 @@ def _material(actor, ambient: float) -> None:
     front faces (two-sided lighting lights them, no dark backface colour)."""
     p = actor.GetProperty()
     p.SetAmbientColor(p.GetDiffuseColor())
-    p.SetAmbient(max(p.GetAmbient(), ambient))
+    p.SetAmbient(ambient)  # importers often set 1, which washes everything out
     p.BackfaceCullingOff()
     p.SetInterpolationToGouraud()
 

@@ -44,6 +44,9 @@ READERS = {".ply": vtkPLYReader, ".stl": vtkSTLReader, ".vtp": vtkXMLPolyDataRea
 #: formats handed to ``assimp export`` (Debian's assimp-utils)
 ASSIMP = {".ifc", ".dae", ".fbx", ".blend", ".x", ".off", ".lwo", ".ase", ".dxf", ".3mf"}
 
+#: the colour of surfaces whose file gives none
+PLAIN = (0.8, 0.79, 0.76)
+
 SUPPORTED = sorted(set(IMPORTERS) | set(READERS) | ASSIMP)
 
 
@@ -77,10 +80,14 @@ def load_actors(path, up: str = "z") -> tuple[list[vtkActor], list]:
             mapper.ScalarVisibilityOff()
         actor = vtkActor()
         actor.SetMapper(mapper)
-        actor.GetProperty().SetColor(0.8, 0.8, 0.78)
+        actor.GetProperty().SetColor(*PLAIN)
         actors, lights = [actor], []
     elif suffix in IMPORTERS:
         actors, lights = _import(path, IMPORTERS[suffix]())
+        if suffix == ".obj" and not path.with_suffix(".mtl").exists():
+            for actor in actors:  # the importer's default is shiny pure white
+                actor.GetProperty().SetColor(*PLAIN)
+                actor.GetProperty().SetSpecular(0.0)
     else:
         raise TourError(f"{path}: unknown model format {suffix!r}; the vtk renderer reads "
                         f"{' '.join(SUPPORTED)}")
