@@ -24,8 +24,16 @@ def run_local(jobs: list[NodeJob], workers: int | None = None) -> Iterator[dict]
             yield render_node(job)
         return
     ctx = multiprocessing.get_context("spawn")
-    with ctx.Pool(min(workers, len(jobs))) as pool:
+    procs = min(workers, len(jobs))
+    threads = max(1, (os.cpu_count() or 1) // procs)
+    with ctx.Pool(procs, initializer=_share_cores, initargs=(threads,)) as pool:
         yield from pool.imap_unordered(render_node, jobs, chunksize=1)
+
+
+def _share_cores(threads: int) -> None:
+    """Mesa's llvmpipe starts a rendering thread per core in every process;
+    with several workers, give each its share (unless the user chose)."""
+    os.environ.setdefault("LP_NUM_THREADS", str(threads))
 
 
 def run_dask(jobs: list[NodeJob], address) -> Iterator[dict]:
