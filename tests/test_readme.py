@@ -1,0 +1,37 @@
+"""The README's reference stays true to the code it describes."""
+
+from pathlib import Path
+
+from tour import conventions, layouts, naming
+from tour.schema import schema
+
+README = (Path(__file__).resolve().parent.parent / "README.md").read_text()
+
+
+def _keys(node):
+    for key, value in node.get("properties", {}).items():
+        yield key
+        yield from _keys(value)
+
+
+def test_every_tour_file_key_is_documented():
+    s = schema()
+    keys = set(_keys(s))
+    for sub in s.get("$defs", {}).values():
+        keys |= set(_keys(sub))
+    missing = [k for k in sorted(keys) if f"`{k}`" not in README]
+    assert not missing, f"README lacks tour-file keys: {missing}"
+
+
+def test_every_layout_naming_and_convention_is_documented():
+    names = list(layouts.LAYOUTS) + list(conventions.CONVENTIONS) + list(naming.NAMINGS)
+    missing = [n for n in names if f"`{n}`" not in README]
+    assert not missing, f"README lacks: {missing}"
+
+
+def test_every_command_is_documented():
+    from tour.cli import parser
+
+    commands = parser()._subparsers._group_actions[0].choices
+    missing = [c for c in commands if f"`tour {c}" not in README]
+    assert not missing, f"README lacks commands: {missing}"
