@@ -108,8 +108,12 @@ class CubeMap:
         width = 4 * self.size if width is None else int(width)
         if width < 2 or width % 2:
             raise TourError(f"an equirectangular width must be even and positive, not {width}")
-        mx, my = _to_equirect_maps(self.size, width, interpolation)
-        return sampling.remap(self.atlas(), mx, my, interpolation)
+        if self.channels > 4:  # OpenCV remaps at most four channels at once
+            mx, my = _to_equirect_maps(self.size, width, interpolation)
+            return sampling.remap(self.atlas(), mx, my, interpolation)
+        faces = [self.faces[f] for f in g.FACES]
+        return sampling.sample_faces(faces, _to_equirect_plan(self.size, width, interpolation),
+                                     interpolation)
 
     @classmethod
     def from_equirect(cls, image: np.ndarray, size: int | None = None,
@@ -189,6 +193,11 @@ def _from_equirect_maps(w: int, h: int, n: int, interpolation: str):
 def _to_equirect_maps(n: int, width: int, interpolation: str):
     mx, my = sampling.cube_map_coords(g.equirect_directions(width, width // 2), n)
     return sampling.fixed_point(mx, my, interpolation)
+
+
+@lru_cache(maxsize=8)
+def _to_equirect_plan(n: int, width: int, interpolation: str):
+    return sampling.face_plan(g.equirect_directions(width, width // 2), n, interpolation)
 
 
 FACES = g.FACES

@@ -43,45 +43,62 @@ def _atlas_origin(index, n: int):
     return (index % 3) * m, (index // 3) * m
 
 
+def _ring_samples(n: int):
+    """The border ring of a face grown by PAD: its pixels' padded coordinates
+    (x, y, each in [-PAD, n + PAD)) and, for each of the six faces, two
+    samples (face index, column, row) of the neighbour it shows; the ring
+    value is the mean of the two."""
+    m = n + 2 * PAD
+    ring = np.ones((m, m), dtype=bool)
+    ring[PAD:-PAD, PAD:-PAD] = False
+    rows, cols = np.nonzero(ring)
+    return cols - PAD, rows - PAD, [_neighbour_samples(k, cols - PAD, rows - PAD, n)
+                                    for k in range(6)]
+
+
+def _neighbour_samples(k: int, x: np.ndarray, y: np.ndarray, n: int):
+    """Two samples, clamped into their face, along the directions of padded
+    pixels (x, y) of face k (see _ring_samples)."""
+    f, r, u = g.frame(g.FACES[k])
+    a, b = 2 * (x + 0.5) / n - 1, 1 - 2 * (y + 0.5) / n
+    d = f + a[:, None] * r + b[:, None] * u
+    # The diagonal pixels of a corner block look exactly along the edge
+    # between the two neighbours; there the value is the mean of both
+    # faces' edge samples, which are half a pixel off in opposite senses.
+    second = d.copy()
+    axis = np.argmax(np.abs(d), axis=-1)
+    tie = np.isclose(np.sort(np.abs(d), axis=-1)[:, 1], np.abs(d).max(axis=-1))
+    second[np.arange(len(d)), axis] *= np.where(tie, 1 - 1e-9, 1.0)
+    out = []
+    for v in (d, second):
+        index, fa, fb = g.face_of(v)
+        px, py = g.face_pixel(fa, fb, n)
+        out.append((index, np.clip(px, 0, n - 1), np.clip(py, 0, n - 1)))
+    return out
+
+
 @lru_cache(maxsize=16)
 def _border_sources(n: int):
     """Where each border pixel of the atlas lies, and where along its own
     direction it falls in the neighbouring face: (atlas rows, atlas columns,
     x map, y map), the maps reading the atlas's own interior pixels."""
-    m = n + 2 * PAD
-    c = 2 * (np.arange(-PAD, n + PAD) + 0.5) / n - 1
-    ring = np.ones((m, m), dtype=bool)
-    ring[PAD:-PAD, PAD:-PAD] = False
-    rows, cols = np.nonzero(ring)
-    a, b = c[cols], -c[rows]
+    x, y, samples = _ring_samples(n)
     ys, xs, maps = [], [], []
-    for k, face in enumerate(g.FACES):
-        f, r, u = g.frame(face)
-        d = f + a[:, None] * r + b[:, None] * u
-        # The diagonal pixels of a corner block look exactly along the edge
-        # between the two neighbours; there the value is the mean of both
-        # faces' edge samples, which are half a pixel off in opposite senses.
-        second = d.copy()
-        axis = np.argmax(np.abs(d), axis=-1)
-        tie = np.isclose(np.sort(np.abs(d), axis=-1)[:, 1], np.abs(d).max(axis=-1))
-        second[np.arange(len(d)), axis] *= np.where(tie, 1 - 1e-9, 1.0)
-        maps.append([_face_sample_coords(v, n) for v in (d, second)])
+    for k, pair in enumerate(samples):
+        maps.append([_in_atlas(j, px, py, n) for j, px, py in pair])
         ox, oy = _atlas_origin(k, n)
-        ys.append(rows + oy)
-        xs.append(cols + ox)
+        ys.append(y + PAD + oy)
+        xs.append(x + PAD + ox)
     # OpenCV wants maps under 32767 on a side: lay the list out in rows.
     coords = [rows_of(np.concatenate([m[s][c] for m in maps]).astype(np.float32))
               for s in (0, 1) for c in (0, 1)]
     return np.concatenate(ys), np.concatenate(xs), coords
 
 
-def _face_sample_coords(d: np.ndarray, n: int):
-    """Atlas coordinates of directions, clamped into their face's interior so
-    that no filter tap reaches another face or the unfilled border."""
-    index, fa, fb = g.face_of(d)
-    px, py = g.face_pixel(fa, fb, n)
+def _in_atlas(index, px, py, n: int):
+    """Atlas coordinates of face pixel coordinates."""
     sx, sy = _atlas_origin(index, n)
-    return np.clip(px, 0, n - 1) + sx + PAD, np.clip(py, 0, n - 1) + sy + PAD
+    return px + sx + PAD, py + sy + PAD
 
 
 def rows_of(v: np.ndarray, width: int = 1024) -> np.ndarray:
@@ -177,3 +194,183 @@ def sample_equirect(image: np.ndarray, d: np.ndarray, interpolation: str = "bili
     h, w = image.shape[:2]
     mx, my = equirect_coords(d, w, h)
     return remap(continued_equirect(image), mx, my, interpolation, cv2.BORDER_WRAP)
+
+
+# --- a cube sampled face by face ----------------------------------------------
+#
+# Building the atlas copies all six faces (18 MB at 1024²), which costs as
+# much as a fifth of a cube → equirect conversion. Instead, each face is
+# remapped straight from the caller's array into the rectangles of the output
+# it covers (BORDER_TRANSPARENT leaves other faces' pixels alone), and only
+# the few output pixels whose filter reaches over a face edge are redone from
+# thin *seam strips*: for each face and edge, the rows [-PAD, 2 PAD) of the
+# padded face (as in the atlas) along that edge, turned so the edge is
+# horizontal. Turning and flipping keep bilinear and bicubic taps exact.
+
+#: Rows of a seam strip: PAD of border, then 2 PAD of the face itself.
+STRIP = 3 * PAD
+
+#: Cost of one remap call, in output pixels, when grouping rows into bands.
+CALL_COST = 16384
+
+
+def _strip_coords(k, x, y, n: int, edge=None):
+    """Seam-strip coordinates (column, row) of padded pixel (x, y) of face k,
+    on the strip of the given edge (0 top, 1 bottom, 2 left, 3 right) or of
+    the nearest one."""
+    x, y = np.asarray(x, np.float64), np.asarray(y, np.float64)
+    depth = np.stack([y, n - 1 - y, x, n - 1 - x])
+    if edge is None:
+        edge = np.argmin(depth, axis=0)
+    v = np.take_along_axis(depth, edge[None], axis=0)[0]
+    u = np.where(edge < 2, x, y)
+    return u + PAD, (np.asarray(k) * 4 + edge) * STRIP + v + PAD
+
+
+@lru_cache(maxsize=16)
+def _strip_sources(n: int):
+    """The border pixels of the seam strips (flat indices) and two (x, y)
+    maps each into the strips' face rows, whose mean is their value."""
+    m = n + 2 * PAD
+    v, u = np.mgrid[-PAD:2 * PAD, -PAD:n + PAD]
+    border = (v < 0) | (u < 0) | (u >= n)
+    v, u = v[border], u[border]
+    where, maps = [], [[], [], [], []]
+    for k in range(6):
+        for edge in range(4):
+            x = np.select([edge < 2, edge == 2], [u, v], n - 1 - v)
+            y = np.select([edge == 0, edge == 1], [v, n - 1 - v], u)
+            where.append(((k * 4 + edge) * STRIP + v + PAD) * m + u + PAD)
+            for s, (j, px, py) in enumerate(_neighbour_samples(k, x, y, n)):
+                sx, sy = _strip_coords(j, px, py, n)
+                # Both bilinear taps must be face rows, filled before the border.
+                assert (sy - (j * 4 + np.argmin(np.stack(
+                    [py, n - 1 - py, px, n - 1 - px]), axis=0)) * STRIP - PAD < 2 * PAD - 1).all()
+                maps[2 * s].append(sx)
+                maps[2 * s + 1].append(sy)
+    return np.concatenate(where), [rows_of(np.concatenate(c).astype(np.float32)) for c in maps]
+
+
+def seam_strips(faces) -> np.ndarray:
+    """The seam strips of six faces (a sequence of (n, n[, c]) arrays), stacked
+    as a (24 STRIP, n + 2 PAD[, c]) image: face k's edge e is strip 4k + e."""
+    n = faces[0].shape[0]
+    m = n + 2 * PAD
+    out = np.zeros((24 * STRIP, m) + faces[0].shape[2:], dtype=faces[0].dtype)
+    body = slice(PAD, PAD + n)
+    for k, face in enumerate(faces):
+        rows = [face[:2 * PAD], face[n - 1:n - 1 - 2 * PAD:-1],
+                face[:, :2 * PAD].swapaxes(0, 1), face[:, n - 1:n - 1 - 2 * PAD:-1].swapaxes(0, 1)]
+        for edge, r in enumerate(rows):
+            top = (4 * k + edge) * STRIP + PAD
+            out[top:top + 2 * PAD, body] = r
+    where, (mx1, my1, mx2, my2) = _strip_sources(n)
+    flat = out.reshape((-1,) + faces[0].shape[2:])
+    v1 = remap(out, mx1, my1, "bilinear").astype(np.float32)
+    v2 = remap(out, mx2, my2, "bilinear").astype(np.float32)
+    values = ((v1 + v2) / 2).reshape((-1,) + faces[0].shape[2:])[:where.size]
+    if np.issubdtype(out.dtype, np.integer):
+        values = np.rint(values)
+    flat[where] = values.astype(out.dtype)
+    return out
+
+
+def _reach(interpolation: str) -> tuple[int, int]:
+    """Filter taps before and after a sample's integer part."""
+    return {"nearest": (0, 0), "bilinear": (0, 1), "bicubic": (1, 2)}[interpolation]
+
+
+def _column_runs(present: np.ndarray):
+    """(start, stop) of the runs of True in a 1-D boolean array."""
+    edges = np.flatnonzero(np.diff(np.concatenate([[0], present.astype(np.int8), [0]])))
+    return list(zip(edges[::2], edges[1::2]))
+
+
+def _bands(index: np.ndarray, k: int, band: int = 16):
+    """Rectangles (row0, row1, col0, col1) covering the pixels of face k,
+    grouping rows so that calls and wasted pixels cost little together."""
+    h, w = index.shape
+    rects, group = [], None
+
+    def cost(r0, r1, present):
+        runs = _column_runs(present)
+        return sum(b - a for a, b in runs) * (r1 - r0) + CALL_COST * len(runs), runs
+
+    for r0 in range(0, h, band):
+        r1 = min(h, r0 + band)
+        present = (index[r0:r1] == k).any(axis=0)
+        if not present.any():
+            if group:
+                rects += [(group[0], group[1], a, b) for a, b in group[3]]
+                group = None
+            continue
+        alone, runs = cost(r0, r1, present)
+        if group:
+            merged, mruns = cost(group[0], r1, group[2] | present)
+            if merged <= group[4] + alone:
+                group = (group[0], r1, group[2] | present, mruns, merged)
+                continue
+            rects += [(group[0], group[1], a, b) for a, b in group[3]]
+        group = (r0, r1, present, runs, alone)
+    if group:
+        rects += [(group[0], group[1], a, b) for a, b in group[3]]
+    return rects
+
+
+def _convert(mx: np.ndarray, my: np.ndarray, interpolation: str):
+    """A map in the form remap is fastest with, and the integer part of each
+    sample as OpenCV will see it."""
+    if interpolation == "nearest":
+        mx, my = np.rint(mx), np.rint(my)
+        return (mx, my), mx.astype(np.int32), my.astype(np.int32)
+    m1, m2 = cv2.convertMaps(mx, my, cv2.CV_16SC2)
+    return (m1, m2), m1[..., 0].astype(np.int32), m1[..., 1].astype(np.int32)
+
+
+def face_plan(d: np.ndarray, n: int, interpolation: str = "bilinear"):
+    """How sample_faces samples faces of size n along directions d (h, w, 3):
+    per face, output rectangles with their maps; then the seam pixels (flat
+    output indices) with their maps into the seam strips. Cache it."""
+    lo, hi = _reach(interpolation)
+    h, w = d.shape[:2]
+    index, a, b = g.face_of(d)
+    px, py = g.face_pixel(a, b, n)
+    calls, seams, seam_x, seam_y = [], [], [], []
+    for k in range(6):
+        for r0, r1, c0, c1 in _bands(index, k):
+            mine = index[r0:r1, c0:c1] == k
+            # Other faces' pixels get a sample far outside: remap skips them.
+            mx = np.where(mine, px[r0:r1, c0:c1], -8).astype(np.float32)
+            my = np.where(mine, py[r0:r1, c0:c1], -8).astype(np.float32)
+            maps, ix, iy = _convert(mx, my, interpolation)
+            inside = ((ix >= lo) & (ix <= n - 1 - hi) & (iy >= lo) & (iy <= n - 1 - hi))
+            rr, cc = np.nonzero(mine & ~inside)
+            calls.append((slice(r0, r1), slice(c0, c1), k, maps))
+            flat = (rr + r0) * w + cc + c0
+            sx, sy = _strip_coords(k, px.ravel()[flat], py.ravel()[flat], n)
+            seams.append(flat)
+            seam_x.append(sx)
+            seam_y.append(sy)
+    sx = rows_of(np.concatenate(seam_x).astype(np.float32))
+    sy = rows_of(np.concatenate(seam_y).astype(np.float32))
+    maps = _convert(sx, sy, interpolation)[0]
+    return calls, np.concatenate(seams), maps
+
+
+def sample_faces(faces, plan, interpolation: str = "bilinear") -> np.ndarray:
+    """Sample six faces (a sequence of (n, n[, c]) arrays, at most four
+    channels) through a face_plan, without building the atlas."""
+    calls, seams, (m1, m2) = plan
+    mode = _interp(interpolation)
+    first = faces[0]
+    h = max(c[0].stop for c in calls)
+    w = max(c[1].stop for c in calls)
+    out = np.empty((h, w) + first.shape[2:], dtype=first.dtype)
+    for rows, cols, k, (map1, map2) in calls:
+        cv2.remap(faces[k], map1, map2, mode, dst=out[rows, cols],
+                  borderMode=cv2.BORDER_TRANSPARENT)
+    if seams.size:
+        values = cv2.remap(seam_strips(faces), m1, m2, mode, borderMode=cv2.BORDER_REPLICATE)
+        flat = out.reshape((-1,) + first.shape[2:])
+        flat[seams] = values.reshape((-1,) + first.shape[2:])[:seams.size]
+    return out
