@@ -210,8 +210,10 @@ def sample_equirect(image: np.ndarray, d: np.ndarray, interpolation: str = "bili
 #: Rows of a seam strip: PAD of border, then 2 PAD of the face itself.
 STRIP = 3 * PAD
 
-#: Cost of one remap call, in output pixels, when grouping rows into bands.
-CALL_COST = 16384
+#: Rows per remap call. Thin bands run faster than one large call (about
+#: 15% at 4096×2048): OpenCV walks a large output in 128×128 blocks, which
+#: reads the maps and the face in short strided pieces.
+BAND = 16
 
 
 def _strip_coords(k, x, y, n: int, edge=None):
@@ -227,28 +229,38 @@ def _strip_coords(k, x, y, n: int, edge=None):
     return u + PAD, (np.asarray(k) * 4 + edge) * STRIP + v + PAD
 
 
+def _strip_border(n: int):
+    """The border of every seam strip, (strip, v, u) in the order seam_strips
+    fills it: the PAD rows beyond the edge, then the PAD columns before and
+    after the face on the face rows."""
+    k = np.arange(24)[:, None, None]
+    parts = [np.mgrid[-PAD:0, -PAD:n + PAD], np.mgrid[0:2 * PAD, -PAD:0],
+             np.mgrid[0:2 * PAD, n:n + PAD]]
+    return [np.broadcast_arrays(k, v[None], u[None]) for v, u in parts]
+
+
 @lru_cache(maxsize=16)
 def _strip_sources(n: int):
-    """The border pixels of the seam strips (flat indices) and two (x, y)
-    maps each into the strips' face rows, whose mean is their value."""
-    m = n + 2 * PAD
-    v, u = np.mgrid[-PAD:2 * PAD, -PAD:n + PAD]
-    border = (v < 0) | (u < 0) | (u >= n)
-    v, u = v[border], u[border]
-    where, maps = [], [[], [], [], []]
-    for k in range(6):
-        for edge in range(4):
-            x = np.select([edge < 2, edge == 2], [u, v], n - 1 - v)
-            y = np.select([edge == 0, edge == 1], [v, n - 1 - v], u)
-            where.append(((k * 4 + edge) * STRIP + v + PAD) * m + u + PAD)
-            for s, (j, px, py) in enumerate(_neighbour_samples(k, x, y, n)):
-                sx, sy = _strip_coords(j, px, py, n)
-                # Both bilinear taps must be face rows, filled before the border.
-                assert (sy - (j * 4 + np.argmin(np.stack(
-                    [py, n - 1 - py, px, n - 1 - px]), axis=0)) * STRIP - PAD < 2 * PAD - 1).all()
-                maps[2 * s].append(sx)
-                maps[2 * s + 1].append(sy)
-    return np.concatenate(where), [rows_of(np.concatenate(c).astype(np.float32)) for c in maps]
+    """Maps (x, y) from the border pixels of the seam strips (in the order
+    of _strip_border) to the strips' face rows, plus the few border pixels
+    whose value is the mean of two samples (corner diagonals) and the maps
+    of their second sample."""
+    strip, v, u = (np.concatenate([p[i].ravel() for p in _strip_border(n)]) for i in range(3))
+    k, edge = strip // 4, strip % 4
+    x = np.select([edge < 2, edge == 2], [u, v], n - 1 - v)
+    y = np.select([edge == 0, edge == 1], [v, n - 1 - v], u)
+    coords = np.zeros((2, 2, x.size))
+    for face in range(6):
+        mine = np.flatnonzero(k == face)
+        for s, (j, px, py) in enumerate(_neighbour_samples(face, x[mine], y[mine], n)):
+            depth = np.stack([py, n - 1 - py, px, n - 1 - px])
+            # Both bilinear taps must be face rows, which are filled first.
+            assert (depth.min(axis=0) < 2 * PAD - 1).all()
+            coords[s, :, mine] = np.stack(_strip_coords(j, px, py, n), axis=-1)
+    tie = np.flatnonzero((coords[0] != coords[1]).any(axis=0))
+    first = [rows_of(c.astype(np.float32)) for c in coords[0]]
+    second = [rows_of(c[tie].astype(np.float32)) for c in coords[1]]
+    return first, tie, second
 
 
 def seam_strips(faces) -> np.ndarray:
@@ -264,14 +276,21 @@ def seam_strips(faces) -> np.ndarray:
         for edge, r in enumerate(rows):
             top = (4 * k + edge) * STRIP + PAD
             out[top:top + 2 * PAD, body] = r
-    where, (mx1, my1, mx2, my2) = _strip_sources(n)
-    flat = out.reshape((-1,) + faces[0].shape[2:])
-    v1 = remap(out, mx1, my1, "bilinear").astype(np.float32)
-    v2 = remap(out, mx2, my2, "bilinear").astype(np.float32)
-    values = ((v1 + v2) / 2).reshape((-1,) + faces[0].shape[2:])[:where.size]
-    if np.issubdtype(out.dtype, np.integer):
-        values = np.rint(values)
-    flat[where] = values.astype(out.dtype)
+    (mx, my), tie, (tx, ty) = _strip_sources(n)
+    channels = faces[0].shape[2:]
+    values = remap(out, mx, my, "bilinear").reshape((-1,) + channels)
+    if tie.size:
+        second = remap(out, tx, ty, "bilinear").reshape((-1,) + channels)[:tie.size]
+        mean = (values[tie].astype(np.float32) + second) / 2
+        values[tie] = np.rint(mean) if np.issubdtype(out.dtype, np.integer) else mean
+    strips = out.reshape((24, STRIP, m) + channels)
+    start = 0
+    for (_, v, _), rows, cols in zip(_strip_border(n), (slice(0, PAD), slice(PAD, None),
+                                                        slice(PAD, None)),
+                                     (slice(None), slice(0, PAD), slice(n + PAD, None))):
+        stop = start + v.size
+        strips[:, rows, cols] = values[start:stop].reshape(v.shape + channels)
+        start = stop
     return out
 
 
@@ -286,34 +305,14 @@ def _column_runs(present: np.ndarray):
     return list(zip(edges[::2], edges[1::2]))
 
 
-def _bands(index: np.ndarray, k: int, band: int = 16):
-    """Rectangles (row0, row1, col0, col1) covering the pixels of face k,
-    grouping rows so that calls and wasted pixels cost little together."""
-    h, w = index.shape
-    rects, group = [], None
-
-    def cost(r0, r1, present):
-        runs = _column_runs(present)
-        return sum(b - a for a, b in runs) * (r1 - r0) + CALL_COST * len(runs), runs
-
-    for r0 in range(0, h, band):
-        r1 = min(h, r0 + band)
+def _bands(index: np.ndarray, k: int, band: int = BAND):
+    """Rectangles (row0, row1, col0, col1) covering the pixels of face k: in
+    bands of rows, each run of columns the face has there."""
+    rects = []
+    for r0 in range(0, index.shape[0], band):
+        r1 = min(index.shape[0], r0 + band)
         present = (index[r0:r1] == k).any(axis=0)
-        if not present.any():
-            if group:
-                rects += [(group[0], group[1], a, b) for a, b in group[3]]
-                group = None
-            continue
-        alone, runs = cost(r0, r1, present)
-        if group:
-            merged, mruns = cost(group[0], r1, group[2] | present)
-            if merged <= group[4] + alone:
-                group = (group[0], r1, group[2] | present, mruns, merged)
-                continue
-            rects += [(group[0], group[1], a, b) for a, b in group[3]]
-        group = (r0, r1, present, runs, alone)
-    if group:
-        rects += [(group[0], group[1], a, b) for a, b in group[3]]
+        rects += [(r0, r1, a, b) for a, b in _column_runs(present)]
     return rects
 
 
