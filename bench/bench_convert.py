@@ -1,14 +1,19 @@
 """Equirect 4096×2048 ⇄ six 1024² faces: tour against py360convert, same run.
 
-    python bench/bench_convert.py [--repeat 15]
+    python bench/bench_convert.py [--repeat 30]
 
 Both libraries get the same uint8 RGB image and bilinear sampling; both cache
-their sampling maps, so the first call of each is reported apart ("cold") and
-the figure compared is the median of the warm calls. py360convert uses OpenCV
-when it is installed, its fastest path, as it is here.
+their sampling maps, so the first call of each, with every cache cleared, is
+reported apart ("cold") and the figure compared is the median of the warm
+calls. Warm calls alternate between the two libraries so that load from other
+processes on this shared machine falls on both alike. py360convert uses
+OpenCV when it is installed, its fastest path, as it is here.
 """
 
 import argparse
+import functools
+import inspect
+import os
 import statistics
 import sys
 import time
@@ -21,22 +26,41 @@ import py360convert
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from machine import describe  # noqa: E402
 
+import tour.cubemap  # noqa: E402
+import tour.sampling  # noqa: E402
 from tour import CubeMap  # noqa: E402
 
 # py360convert's dict keys for our faces (see tour.conventions).
 PY360 = {"F": "py", "R": "px", "B": "ny", "L": "nx", "U": "pz", "D": "nz"}
 
 
-def timed(fn, repeat):
+def clear_caches(*modules):
+    """Empty every functools cache of these modules, their classes' included."""
+    for module in modules:
+        for obj in vars(module).values():
+            members = vars(obj).values() if inspect.isclass(obj) else [obj]
+            for m in members:
+                m = getattr(m, "__func__", m)
+                if isinstance(m, functools._lru_cache_wrapper):
+                    m.cache_clear()
+
+
+def cold(fn, *modules):
+    clear_caches(*modules)
     t = time.perf_counter()
     fn()
-    cold = time.perf_counter() - t
-    warm = []
+    return time.perf_counter() - t
+
+
+def warm(fns, repeat):
+    """Median and minimum seconds of each function, called in turn."""
+    times = [[] for _ in fns]
     for _ in range(repeat):
-        t = time.perf_counter()
-        fn()
-        warm.append(time.perf_counter() - t)
-    return cold, statistics.median(warm), min(warm)
+        for fn, ts in zip(fns, times):
+            t = time.perf_counter()
+            fn()
+            ts.append(time.perf_counter() - t)
+    return [(statistics.median(ts), min(ts)) for ts in times]
 
 
 def photo_like(w, h):
@@ -52,7 +76,7 @@ def photo_like(w, h):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--repeat", type=int, default=15)
+    ap.add_argument("--repeat", type=int, default=30)
     a = ap.parse_args()
     eq = photo_like(4096, 2048)
     cube = CubeMap.from_equirect(eq, 1024)
@@ -73,12 +97,17 @@ def main():
     print(f"machine: {describe()}")
     print(f"opencv {cv2.__version__} ({cv2.getNumThreads()} threads), "
           f"py360convert {getattr(py360convert, '__version__', '?')}, numpy {np.__version__}")
-    print(f"{'conversion':18} {'tour ms':>9} {'py360 ms':>9} {'ratio':>6}   (median warm; cold first call)")
+    ours_m = (tour.cubemap, tour.sampling)
+    theirs_m = [m for name, m in sys.modules.items() if name.startswith("py360convert")]
+    print(f"{'conversion':18} {'tour ms':>9} {'py360 ms':>9} {'ratio':>6}   "
+          "(median warm, alternating; min; cold first call, caches cleared)")
     for name, ours, other in rows:
-        oc, om, _ = timed(ours, a.repeat)
-        pc, pm, _ = timed(other, a.repeat)
+        oc, pc = cold(ours, *ours_m), cold(other, *theirs_m)
+        (om, omin), (pm, pmin) = warm([ours, other], a.repeat)
         print(f"{name:18} {1e3 * om:9.1f} {1e3 * pm:9.1f} {pm / om:5.1f}×   "
-              f"(cold: {1e3 * oc:.0f} vs {1e3 * pc:.0f} ms)")
+              f"(min {1e3 * omin:.1f} vs {1e3 * pmin:.1f} ms; "
+              f"cold {1e3 * oc:.0f} vs {1e3 * pc:.0f} ms)")
+    print(f"load average after: {', '.join(f'{v:.2f}' for v in os.getloadavg())}")
 
 
 if __name__ == "__main__":

@@ -126,8 +126,17 @@ class CubeMap:
         size = w // 4 if size is None else int(size)
         if size < 1:
             raise TourError(f"a face size must be positive, not {size}")
-        (mx, my), fixes = _from_equirect_maps(w, h, size, interpolation)
-        tall = sampling.remap(image, mx, my, interpolation, cv2.BORDER_WRAP)
+        (mx, my), sides, fixes = _from_equirect_maps(w, h, size, interpolation)
+        if image.ndim == 3 and image.shape[2] > 4:
+            tall = sampling.remap(image, mx, my, interpolation, cv2.BORDER_WRAP)
+        elif sides is None:
+            tall = sampling.remap_banded(image, mx, my, interpolation, cv2.BORDER_WRAP)
+        else:
+            tall = np.empty((6 * size, size) + image.shape[2:], image.dtype)
+            mode, band = sampling._interp(interpolation), 2 * sampling.BAND
+            sampling.remap_all(_side_calls(image, sides, interpolation, tall[:4 * size]) + [
+                (image, mx[r:r + band], my[r:r + band], mode, tall[r:r + band], cv2.BORDER_WRAP)
+                for r in range(4 * size, 6 * size, band)])
         # The few pixels whose filter reaches over a pole, from a thin band
         # continued across it (copying the whole panorama would cost more).
         for rows, where, fx, fy in fixes:
@@ -173,8 +182,9 @@ def _resize(a: np.ndarray, size: int, mode: int) -> np.ndarray:
 
 @lru_cache(maxsize=16)
 def _from_equirect_maps(w: int, h: int, n: int, interpolation: str):
-    """Maps from a panorama to the six faces stacked as (6n, n), and for the
-    pixels near the poles, maps into thin bands continued over each pole."""
+    """Maps from a panorama to the six faces stacked as (6n, n); the side
+    faces' shared map (see _side_calls) when they can share one; and for
+    the pixels near the poles, maps into thin bands continued over each pole."""
     d = np.concatenate([g.face_directions(f, n) for f in g.FACES])
     col, row = g.equirect_pixel(d, w, h)
     main = sampling.fixed_point(col.astype(np.float32), row.astype(np.float32), interpolation)
@@ -186,7 +196,44 @@ def _from_equirect_maps(w: int, h: int, n: int, interpolation: str):
         if where.size:
             fx, fy = sampling.equirect_coords(d.reshape(-1, 3)[where], w, h, slice(*rows))
             fixes.append((rows, where, sampling.rows_of(fx), sampling.rows_of(fy)))
-    return main, fixes
+    return main, _side_window(col[2 * n:3 * n], row[2 * n:3 * n], w, h, interpolation), fixes
+
+
+def _side_window(col: np.ndarray, row: np.ndarray, w: int, h: int, interpolation: str):
+    """The window of the panorama that face py samples, (x0, y0, width,
+    height), with py's map into it; None if it does not fit inside."""
+    margin = sampling.PAD + 1  # every filter tap stays inside the window
+    x0, y0 = int(np.floor(col.min())) - margin, int(np.floor(row.min())) - margin
+    x1, y1 = int(np.ceil(col.max())) + margin, int(np.ceil(row.max())) + margin
+    if w % 4 or y0 < 0 or y1 > h or x1 - x0 > w:
+        return None
+    maps = sampling.fixed_point((col - x0).astype(np.float32), (row - y0).astype(np.float32),
+                                interpolation)
+    return (x0, y0, x1 - x0, y1 - y0), maps
+
+
+def _side_calls(image: np.ndarray, sides, interpolation: str, out: np.ndarray):
+    """The remap calls (see sampling.remap_all) that sample the four side
+    faces px nx py ny into out (4n, n). Turning the view by
+    90° yaw shifts the panorama by W/4 columns, so all four share py's map,
+    each reading its own window. One map, read four times while it is in
+    the cache, takes about a tenth less CPU than four maps."""
+    (x0, y0, ww, wh), (m1, m2) = sides
+    h, w = image.shape[:2]
+    n = out.shape[1]
+    rows = slice(y0, y0 + wh)
+    windows = []
+    for shift in (w // 4, -w // 4, 0, w // 2):  # px nx py ny: yaw +90, -90, 0, 180
+        a = (x0 + shift) % w
+        if a + ww <= w:
+            windows.append(image[rows, a:a + ww])
+        else:  # this window straddles the yaw seam
+            windows.append(np.concatenate([image[rows, a:], image[rows, :a + ww - w]], axis=1))
+    mode = sampling._interp(interpolation)
+    band = 2 * sampling.BAND
+    return [(window, m1[r:r + band], m2[r:r + band], mode,
+             out[k * n + r:k * n + min(n, r + band)], cv2.BORDER_REPLICATE)
+            for r in range(0, n, band) for k, window in enumerate(windows)]
 
 
 @lru_cache(maxsize=16)

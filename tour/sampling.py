@@ -11,6 +11,8 @@ poles the same way.
 
 from __future__ import annotations
 
+import os
+from concurrent.futures import ThreadPoolExecutor
 from functools import lru_cache
 
 import cv2
@@ -20,6 +22,12 @@ from . import geometry as g
 
 #: Border, in pixels, added to every face of the atlas (enough for bicubic).
 PAD = 2
+
+#: Rows per remap call for large outputs. Thin bands take about 15% less CPU
+#: than one large call (measured at 4096×2048 and 6×1024²; OpenCV walks a
+#: large output in 128×128 blocks, reading maps and source in short pieces).
+#: Calls this small run on one thread each inside OpenCV: see remap_all.
+BAND = 16
 
 INTERPOLATIONS = {
     "nearest": cv2.INTER_NEAREST,
@@ -156,10 +164,51 @@ def sample_cube(faces: np.ndarray, d: np.ndarray, interpolation: str = "bilinear
 
 
 def fixed_point(mx: np.ndarray, my: np.ndarray, interpolation: str):
-    """OpenCV's fast fixed-point form of a float map (1/32 pixel steps)."""
+    """OpenCV's fast fixed-point form of a float map (1/32 pixel steps);
+    for nearest, the float map rounded to pixel centres."""
     if interpolation == "nearest":
-        return mx, my
+        return np.rint(mx), np.rint(my)
     return cv2.convertMaps(mx, my, cv2.CV_16SC2)
+
+
+def remap_banded(image: np.ndarray, map1: np.ndarray, map2, interpolation: str,
+                 border: int, band: int = 2 * BAND, out: np.ndarray | None = None) -> np.ndarray:
+    """remap in bands of rows into one output (made, or given as ``out``),
+    on all cores: for a large output this takes about 15% less CPU than one
+    call (see BAND). At most four channels."""
+    h, w = map1.shape[:2]
+    if out is None:
+        out = np.empty((h, w) + image.shape[2:], dtype=image.dtype)
+    mode = _interp(interpolation)
+    remap_all([(image, map1[r:r + band], map2[r:r + band], mode, out[r:r + band], border)
+               for r in range(0, h, band)])
+    return out
+
+
+_pool: ThreadPoolExecutor | None = None
+
+
+def remap_all(calls) -> None:
+    """Run cv2.remap calls (source, map1, map2, mode, dst, border) on as many
+    threads as OpenCV uses. A call this small runs on one thread inside
+    OpenCV (it splits work in pieces of 64K pixels), so we share them out;
+    cv2 releases the GIL while it works."""
+    global _pool
+    workers = max(1, min(cv2.getNumThreads(), os.cpu_count() or 1, len(calls)))
+
+    def run(part):
+        for src, m1, m2, mode, dst, border in part:
+            cv2.remap(src, m1, m2, mode, dst=dst, borderMode=border)
+
+    if workers == 1:
+        return run(calls)
+    if _pool is None or _pool._max_workers < workers - 1:
+        _pool = ThreadPoolExecutor(workers - 1, thread_name_prefix="tour-remap")
+    # Interleaved shares: every thread walks the output in the same order.
+    futures = [_pool.submit(run, calls[i::workers]) for i in range(1, workers)]
+    run(calls[::workers])
+    for f in futures:
+        f.result()
 
 
 # --- panoramas ------------------------------------------------------------
@@ -210,10 +259,6 @@ def sample_equirect(image: np.ndarray, d: np.ndarray, interpolation: str = "bili
 #: Rows of a seam strip: PAD of border, then 2 PAD of the face itself.
 STRIP = 3 * PAD
 
-#: Rows per remap call. Thin bands run faster than one large call (about
-#: 15% at 4096×2048): OpenCV walks a large output in 128×128 blocks, which
-#: reads the maps and the face in short strided pieces.
-BAND = 16
 
 
 def _strip_coords(k, x, y, n: int, edge=None):
@@ -365,9 +410,8 @@ def sample_faces(faces, plan, interpolation: str = "bilinear") -> np.ndarray:
     h = max(c[0].stop for c in calls)
     w = max(c[1].stop for c in calls)
     out = np.empty((h, w) + first.shape[2:], dtype=first.dtype)
-    for rows, cols, k, (map1, map2) in calls:
-        cv2.remap(faces[k], map1, map2, mode, dst=out[rows, cols],
-                  borderMode=cv2.BORDER_TRANSPARENT)
+    remap_all([(faces[k], map1, map2, mode, out[rows, cols], cv2.BORDER_TRANSPARENT)
+               for rows, cols, k, (map1, map2) in calls])
     if seams.size:
         values = cv2.remap(seam_strips(faces), m1, m2, mode, borderMode=cv2.BORDER_REPLICATE)
         flat = out.reshape((-1,) + first.shape[2:])
