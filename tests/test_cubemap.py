@@ -6,6 +6,7 @@ import pytest
 from directions import direction_cube, direction_equirect, error_px, unit
 from tour import CubeMap, TourError
 from tour import geometry as g
+from tour import sampling
 
 N = 64
 
@@ -90,3 +91,56 @@ def test_from_equirect_is_exact_over_the_poles(interpolation, bound):
     cube = CubeMap.from_equirect(eq, 63, interpolation)
     for face in ("pz", "nz"):
         assert error_px(cube[face], g.face_directions(face, 63), 63) < bound, face
+
+
+# --- the fast paths: faces remapped one by one, side faces sharing a map ---------
+
+
+@pytest.mark.parametrize("n,width", [(64, 256), (50, 300), (33, 98), (16, 130)])
+@pytest.mark.parametrize("interpolation,bound", [("bilinear", 0.05), ("bicubic", 0.15)])
+def test_to_equirect_is_exact_at_any_size(n, width, interpolation, bound):
+    # Widths that are not 4n, nor even a multiple of 4, move every seam off
+    # the pixel grid, so seam pixels fall anywhere along the face edges.
+    eq = direction_cube(n).to_equirect(width, interpolation)
+    assert error_px(eq, g.equirect_directions(width), n) < bound
+
+
+@pytest.mark.parametrize("interpolation", ["nearest", "bilinear", "bicubic"])
+def test_to_equirect_matches_sampling_through_the_atlas(interpolation):
+    # The face-by-face path against the reference path (one remap of the
+    # padded atlas), seams and corners included.
+    cube = direction_cube(40)
+    d = g.equirect_directions(200)
+    mx, my = sampling.cube_map_coords(d, 40)
+    reference = sampling.remap(cube.atlas(), mx, my, interpolation)
+    assert np.abs(cube.to_equirect(200, interpolation) - reference).max() < 2e-3
+
+
+@pytest.mark.parametrize("interpolation", ["nearest", "bilinear", "bicubic"])
+def test_every_output_pixel_is_written(interpolation):
+    # Outputs start uninitialised: a pixel no remap wrote would show here.
+    faces = {f: np.full((24, 24), 0.5, np.float32) for f in g.FACES}
+    assert np.allclose(CubeMap(faces).to_equirect(100, interpolation), 0.5, atol=1e-5)
+    eq = np.full((50, 100, 2), 7, np.uint8)
+    cube = CubeMap.from_equirect(eq, 24, interpolation)
+    assert all((cube[f] == 7).all() for f in g.FACES)
+
+
+@pytest.mark.parametrize("width", [256, 254])
+def test_from_equirect_is_exact_with_and_without_shared_side_maps(width):
+    # 256 is a multiple of 4, so the side faces share one map through
+    # shifted windows (ny's window straddles the yaw seam); 254 is not.
+    eq = direction_equirect(width)
+    cube = CubeMap.from_equirect(eq, 60)
+    for face in g.FACES:
+        assert error_px(cube[face], g.face_directions(face, 60), 60) < 0.05, face
+
+
+def test_more_than_four_channels_take_the_general_path():
+    cube = direction_cube(32)
+    six = CubeMap({f: np.concatenate([a, a[..., ::-1]], axis=-1) for f, a in cube.faces.items()})
+    eq = six.to_equirect(128)
+    assert eq.shape == (64, 128, 6)
+    assert error_px(eq[..., :3], g.equirect_directions(128), 32) < 0.05
+    back = CubeMap.from_equirect(eq, 32)
+    assert np.allclose(back["px"][..., 3:], back["px"][..., 2::-1])

@@ -390,11 +390,15 @@ def face_plan(d: np.ndarray, n: int, interpolation: str = "bilinear"):
             inside = ((ix >= lo) & (ix <= n - 1 - hi) & (iy >= lo) & (iy <= n - 1 - hi))
             rr, cc = np.nonzero(mine & ~inside)
             calls.append((slice(r0, r1), slice(c0, c1), k, maps))
+            if not rr.size:
+                continue
             flat = (rr + r0) * w + cc + c0
             sx, sy = _strip_coords(k, px.ravel()[flat], py.ravel()[flat], n)
             seams.append(flat)
             seam_x.append(sx)
             seam_y.append(sy)
+    if not seams:  # possible for nearest: no sample falls outside its face
+        return calls, np.zeros(0, np.intp), (None, None)
     sx = rows_of(np.concatenate(seam_x).astype(np.float32))
     sy = rows_of(np.concatenate(seam_y).astype(np.float32))
     maps = _convert(sx, sy, interpolation)[0]
