@@ -53,14 +53,16 @@ def cold(fn, *modules):
 
 
 def warm(fns, repeat):
-    """Median and minimum seconds of each function, called in turn."""
-    times = [[] for _ in fns]
+    """Median and minimum wall seconds, and median CPU seconds (all threads),
+    of each function, called in turn."""
+    times = [([], []) for _ in fns]
     for _ in range(repeat):
-        for fn, ts in zip(fns, times):
-            t = time.perf_counter()
+        for fn, (wall, cpu) in zip(fns, times):
+            t, c = time.perf_counter(), time.process_time()
             fn()
-            ts.append(time.perf_counter() - t)
-    return [(statistics.median(ts), min(ts)) for ts in times]
+            wall.append(time.perf_counter() - t)
+            cpu.append(time.process_time() - c)
+    return [(statistics.median(w), min(w), statistics.median(c)) for w, c in times]
 
 
 def photo_like(w, h):
@@ -99,13 +101,14 @@ def main():
           f"py360convert {getattr(py360convert, '__version__', '?')}, numpy {np.__version__}")
     ours_m = (tour.cubemap, tour.sampling)
     theirs_m = [m for name, m in sys.modules.items() if name.startswith("py360convert")]
-    print(f"{'conversion':18} {'tour ms':>9} {'py360 ms':>9} {'ratio':>6}   "
-          "(median warm, alternating; min; cold first call, caches cleared)")
+    print(f"{'conversion':18} {'tour ms':>9} {'py360 ms':>9} {'ratio':>6}   (median warm, "
+          "alternating; fastest; CPU time of all threads; cold first call, caches cleared)")
     for name, ours, other in rows:
         oc, pc = cold(ours, *ours_m), cold(other, *theirs_m)
-        (om, omin), (pm, pmin) = warm([ours, other], a.repeat)
+        (om, omin, ocpu), (pm, pmin, pcpu) = warm([ours, other], a.repeat)
         print(f"{name:18} {1e3 * om:9.1f} {1e3 * pm:9.1f} {pm / om:5.1f}×   "
-              f"(min {1e3 * omin:.1f} vs {1e3 * pmin:.1f} ms; "
+              f"(min {1e3 * omin:.1f} vs {1e3 * pmin:.1f} ms {pmin / omin:.1f}×; "
+              f"cpu {1e3 * ocpu:.0f} vs {1e3 * pcpu:.0f} ms {pcpu / ocpu:.1f}×; "
               f"cold {1e3 * oc:.0f} vs {1e3 * pc:.0f} ms)")
     print(f"load average after: {', '.join(f'{v:.2f}' for v in os.getloadavg())}")
 

@@ -7,11 +7,17 @@ grown by a border of PAD pixels taken from its neighbours, so that bilinear
 and bicubic filtering run across face edges exactly as within a face (no
 seams, no clamped edges). Panoramas wrap in yaw and are continued across the
 poles the same way.
+
+Large conversions avoid copying anything they can avoid: cube → equirect
+remaps each face straight from the caller's array and redoes only the pixels
+at the seams from thin strips (sample_faces), and the work is split in bands
+of rows shared by both cores (remap_all).
 """
 
 from __future__ import annotations
 
 import os
+import threading
 from concurrent.futures import ThreadPoolExecutor
 from functools import lru_cache
 
@@ -186,27 +192,34 @@ def remap_banded(image: np.ndarray, map1: np.ndarray, map2, interpolation: str,
 
 
 _pool: ThreadPoolExecutor | None = None
+_pool_size = 0
 
 
 def remap_all(calls) -> None:
     """Run cv2.remap calls (source, map1, map2, mode, dst, border) on as many
     threads as OpenCV uses. A call this small runs on one thread inside
-    OpenCV (it splits work in pieces of 64K pixels), so we share them out;
-    cv2 releases the GIL while it works."""
-    global _pool
+    OpenCV (it splits work in pieces of 64K pixels), so we share them out:
+    each thread takes the next call when it is free, which keeps both cores
+    busy even when calls differ in cost or another process takes a core for
+    a while. cv2 releases the GIL while it works."""
+    global _pool, _pool_size
     workers = max(1, min(cv2.getNumThreads(), os.cpu_count() or 1, len(calls)))
+    order = iter(calls)
+    lock = threading.Lock()
 
-    def run(part):
-        for src, m1, m2, mode, dst, border in part:
+    def run():
+        while True:
+            with lock:
+                call = next(order, None)
+            if call is None:
+                return
+            src, m1, m2, mode, dst, border = call
             cv2.remap(src, m1, m2, mode, dst=dst, borderMode=border)
 
-    if workers == 1:
-        return run(calls)
-    if _pool is None or _pool._max_workers < workers - 1:
-        _pool = ThreadPoolExecutor(workers - 1, thread_name_prefix="tour-remap")
-    # Interleaved shares: every thread walks the output in the same order.
-    futures = [_pool.submit(run, calls[i::workers]) for i in range(1, workers)]
-    run(calls[::workers])
+    if _pool_size < workers - 1:
+        _pool, _pool_size = ThreadPoolExecutor(workers - 1, thread_name_prefix="tour-remap"), workers - 1
+    futures = [_pool.submit(run) for _ in range(workers - 1)]
+    run()
     for f in futures:
         f.result()
 
@@ -260,15 +273,12 @@ def sample_equirect(image: np.ndarray, d: np.ndarray, interpolation: str = "bili
 STRIP = 3 * PAD
 
 
-
-def _strip_coords(k, x, y, n: int, edge=None):
+def _strip_coords(k, x, y, n: int):
     """Seam-strip coordinates (column, row) of padded pixel (x, y) of face k,
-    on the strip of the given edge (0 top, 1 bottom, 2 left, 3 right) or of
-    the nearest one."""
+    on the strip of its nearest edge (0 top, 1 bottom, 2 left, 3 right)."""
     x, y = np.asarray(x, np.float64), np.asarray(y, np.float64)
     depth = np.stack([y, n - 1 - y, x, n - 1 - x])
-    if edge is None:
-        edge = np.argmin(depth, axis=0)
+    edge = np.argmin(depth, axis=0)
     v = np.take_along_axis(depth, edge[None], axis=0)[0]
     u = np.where(edge < 2, x, y)
     return u + PAD, (np.asarray(k) * 4 + edge) * STRIP + v + PAD
