@@ -121,6 +121,13 @@ def cube_directions(n: int) -> np.ndarray:
     return np.stack([face_directions(f, n) for f in FACES])
 
 
+# Each face's right and up are ± a world axis: (axis, sign) of each, by face index.
+_RIGHT_AXIS, _RIGHT_SIGN, _UP_AXIS, _UP_SIGN = (
+    np.array([int(np.flatnonzero(_FRAME[k, row])[0]) for k in range(6)]) if sign is None
+    else np.array([_FRAME[k, row].sum() for k in range(6)])
+    for row, sign in ((1, None), (1, 1), (2, None), (2, 1)))
+
+
 def face_of(d: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Which face each direction meets and where.
 
@@ -128,15 +135,15 @@ def face_of(d: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     up, both in [-1, 1]. Ties on an edge go to the first face in FACES order.
     """
     d = np.asarray(d, dtype=np.float64)
-    ad = np.abs(d)
-    axis = np.argmax(ad, axis=-1)  # 0 x, 1 y, 2 z
+    axis = np.argmax(np.abs(d), axis=-1)  # 0 x, 1 y, 2 z
     comp = np.take_along_axis(d, axis[..., None], axis=-1)[..., 0]
     index = 2 * axis + (comp < 0)
-    fr = _FRAME[index]  # (..., 3, 3)
     depth = np.abs(comp)
-    a = np.einsum("...k,...k->...", d, fr[..., 1, :]) / depth
-    b = np.einsum("...k,...k->...", d, fr[..., 2, :]) / depth
-    return index, a, b
+    # The frames' right and up are signed world axes, so a and b are signed
+    # components of d: no 3×3 products per direction.
+    a = np.take_along_axis(d, _RIGHT_AXIS[index][..., None], axis=-1)[..., 0]
+    b = np.take_along_axis(d, _UP_AXIS[index][..., None], axis=-1)[..., 0]
+    return index, a * _RIGHT_SIGN[index] / depth, b * _UP_SIGN[index] / depth
 
 
 def face_pixel(a, b, n: int):
