@@ -4,5 +4,14 @@ from .cubemap import CubeMap
 from .errors import TourError
 from .geometry import FACES
 
-__all__ = ["CubeMap", "TourError", "FACES"]
+__all__ = ["CubeMap", "TourError", "FACES", "Viewer"]
+
+
+def __getattr__(name):
+    # The viewer pulls in VTK: import it only when asked for.
+    if name == "Viewer":
+        from .viewer import Viewer
+
+        return Viewer
+    raise AttributeError(f"module 'tour' has no attribute {name!r}")
 __version__ = "0.1.0"

@@ -1,0 +1,169 @@
+"""What each key, click and menu item does to a Viewer.
+
+Kept apart from viewer.py so that the table of actions reads in one place;
+every function takes the viewer and changes its state through its methods.
+"""
+
+from __future__ import annotations
+
+from .. import geometry as g
+from .camera import pixel_direction
+from .viewer import ZOOM
+
+FINE_STEP = 1.0
+
+
+def _turn(v, dyaw: float = 0.0, dpitch: float = 0.0, shift: bool = False) -> None:
+    step = FINE_STEP if shift else v.step_deg
+    look = v.scene.look
+    v.look(yaw=look.yaw + dyaw * step, pitch=look.pitch + dpitch * step)
+
+
+def _toggle(v, name: str) -> bool:
+    on = not v._toggles[name]
+    v._toggles[name] = on
+    return on
+
+
+def _floor_step(v, direction: int) -> None:
+    floors = sorted(v.tour.floors.values(), key=lambda f: f.z)
+    if len(floors) < 2:
+        v.scene.hud.say("this tour has one floor")
+        return
+    ids = [f.id for f in floors]
+    i = ids.index(v.floor) if v.floor in ids else 0
+    i = max(0, min(len(ids) - 1, i + direction))
+    show_floor(v, ids[i])
+
+
+def show_floor(v, floor: str) -> None:
+    """Show another floor's plan in the inset (the node stays)."""
+    v.floor = floor
+    v.scene.show_floor(floor)
+
+
+def _link(v, keysym: str) -> None:
+    links = v.tour.neighbours(v.node)
+    k = int(keysym) - 1
+    if k < len(links):
+        v.goto(links[k])
+    else:
+        v.scene.hud.say(f"{v.tour.nodes[v.node].label()} has {len(links)} links")
+
+
+def _fullscreen(v) -> None:
+    on = _toggle(v, "fullscreen")
+    if not v.offscreen:
+        v.scene.window.SetFullScreen(on)
+
+
+def quit_viewer(v) -> None:
+    v.closed = True
+    if v.interactor is not None:
+        v.interactor.TerminateApp()
+
+
+def _help(v) -> None:
+    v.scene.hud.help.SetVisibility(_toggle(v, "help"))
+
+
+def _fps(v) -> None:
+    v.scene.hud.fps.SetVisibility(_toggle(v, "fps"))
+    v.scene.hud.set_fps(0.0)
+
+
+def _plan(v) -> None:
+    v.scene.plan.set_visible(_toggle(v, "plan"))
+    v.scene.set_look(v.scene.look)
+
+
+def _construction(v) -> None:
+    v.scene.set_construction(_toggle(v, "construction"))
+
+
+def _type_view(v) -> None:
+    v._prompt = ""
+    v.scene.hud.set_prompt("")
+
+
+ACTIONS = {
+    "turn_left": lambda v, k, s: _turn(v, dyaw=-1, shift=s),
+    "turn_right": lambda v, k, s: _turn(v, dyaw=1, shift=s),
+    "turn_up": lambda v, k, s: _turn(v, dpitch=1, shift=s),
+    "turn_down": lambda v, k, s: _turn(v, dpitch=-1, shift=s),
+    "widen": lambda v, k, s: v.look(fov=v.scene.look.fov * ZOOM),
+    "narrow": lambda v, k, s: v.look(fov=v.scene.look.fov / ZOOM),
+    "reset": lambda v, k, s: v.reset(),
+    "type_view": lambda v, k, s: _type_view(v),
+    "toggle_construction": lambda v, k, s: _construction(v),
+    "toggle_plan": lambda v, k, s: _plan(v),
+    "floor_up": lambda v, k, s: _floor_step(v, 1),
+    "floor_down": lambda v, k, s: _floor_step(v, -1),
+    "link": lambda v, k, s: _link(v, k),
+    "back": lambda v, k, s: v.back(),
+    "toggle_help": lambda v, k, s: _help(v),
+    "toggle_fps": lambda v, k, s: _fps(v),
+    "snapshot": lambda v, k, s: v.save_snapshot(),
+    "toggle_fullscreen": lambda v, k, s: _fullscreen(v),
+    "quit": lambda v, k, s: quit_viewer(v),
+}
+
+
+def run_action(v, action: str, keysym: str = "", shift: bool = False) -> None:
+    ACTIONS[action](v, keysym, shift)
+
+
+def menu_items(v) -> list[tuple[str, str]]:
+    """The right-click menu: links first, then toggles, snapshot, quit."""
+    items = [(f"Go to {v.tour.nodes[n].label()}", f"goto:{n}") for n in v.tour.neighbours(v.node)]
+    if v.history:
+        items.append(("Back", "back"))
+    mark = lambda on: "[x]" if on else "[ ]"  # noqa: E731
+    t = v._toggles
+    items += [(f"{mark(t['construction'])} Construction lines", "toggle_construction"),
+              (f"{mark(t['plan'])} Plan", "toggle_plan"),
+              (f"{mark(t['help'])} Help", "toggle_help"),
+              (f"{mark(t['fps'])} Frames per second", "toggle_fps"),
+              (f"{mark(t['fullscreen'])} Fullscreen", "toggle_fullscreen"),
+              ("Save snapshot", "snapshot"),
+              ("Quit", "quit")]
+    return items
+
+
+def click(v, x: float, y: float, button: str = "left") -> None:
+    """A click at window pixel (x, y), top-left origin."""
+    scene = v.scene
+    if button == "right":
+        scene.menu.show(menu_items(v), int(x), int(y), v.size)
+        return
+    if button != "left":
+        return
+    if scene.menu.open:
+        i = scene.menu.item_at(x, y)
+        action = None if i is None else scene.menu.items[i][1]
+        scene.menu.close()
+        if action is None:
+            return
+        if action.startswith("goto:"):
+            v.goto(action[5:])
+        else:
+            run_action(v, action)
+        return
+    floor = scene.plan.tab_at(x, y)
+    if floor is not None:
+        return show_floor(v, floor)
+    if scene.plan.contains(x, y):
+        node_id = scene.plan.node_at(x, y)
+        if node_id is not None:
+            v.goto(node_id)
+        return
+    w, h = v.size
+    hit = scene.hotspots.pick(pixel_direction(scene.look, w, h, x, y))
+    if hit is not None:
+        v.goto(hit.target)
+
+
+def look_toward(v, node_id: str) -> None:
+    """Turn to face a node (keeps pitch and fov)."""
+    (ax, ay, _), (bx, by, _) = v.tour.eye(v.node), v.tour.eye(node_id)
+    v.look(yaw=g.yaw_pitch((bx - ax, by - ay, 0.0))[0])

@@ -1,0 +1,175 @@
+"""Decoded faces of the nodes near you, ready before you jump.
+
+A FaceCache decodes nodes in a background thread pool (Pillow and OpenCV
+release the GIL) into display pyramids, and keeps them within a byte budget,
+evicting the least recently used. A node not yet decoded can be shown at once
+from a quick low-resolution decode (JPEG draft mode decodes at 1/8 scale).
+"""
+
+from __future__ import annotations
+
+import threading
+from collections import OrderedDict
+from concurrent.futures import Future, ThreadPoolExecutor
+from typing import Callable
+
+from ..cubemap import CubeMap
+from ..errors import TourError
+from .skybox import Pyramid
+
+
+class FaceCache:
+    """Pyramids by node id within ``budget`` bytes.
+
+    ``load(node_id)`` returns the node's CubeMap (it may raise TourError or
+    OSError); ``preview(node_id)`` returns a small CubeMap quickly, or None
+    when the node's files allow no quick decode.
+    """
+
+    def __init__(self, load: Callable[[str], CubeMap], budget: int,
+                 preview: Callable[[str], CubeMap | None] | None = None, workers: int = 2):
+        self._load, self._preview = load, preview
+        self.budget = int(budget)
+        self._ready: OrderedDict[str, Pyramid] = OrderedDict()
+        self._pending: dict[str, Future] = {}
+        self._errors: dict[str, str] = {}
+        self._lock = threading.Lock()
+        self._pool = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="tour-decode")
+        self.pinned: set[str] = set()
+
+    # --- queries ----------------------------------------------------------
+
+    def get(self, node_id: str) -> Pyramid | None:
+        """The full-resolution pyramid if decoded (marks it recently used)."""
+        with self._lock:
+            p = self._ready.get(node_id)
+            if p is not None:
+                self._ready.move_to_end(node_id)
+            return p
+
+    def error(self, node_id: str) -> str | None:
+        """Why the node failed to decode, if it did."""
+        with self._lock:
+            return self._errors.get(node_id)
+
+    @property
+    def nbytes(self) -> int:
+        with self._lock:
+            return sum(p.nbytes for p in self._ready.values())
+
+    def ids(self) -> list[str]:
+        with self._lock:
+            return list(self._ready)
+
+    # --- work -------------------------------------------------------------
+
+    def fetch(self, node_id: str) -> Future:
+        """Start decoding a node in the background (once); a future of its pyramid."""
+        with self._lock:
+            if node_id in self._ready:
+                f: Future = Future()
+                f.set_result(self._ready[node_id])
+                return f
+            if node_id in self._pending:
+                return self._pending[node_id]
+            self._errors.pop(node_id, None)
+            f = self._pool.submit(self._decode, node_id)
+            self._pending[node_id] = f
+            return f
+
+    def load_now(self, node_id: str) -> Pyramid:
+        """The full pyramid, decoding in the caller's time if needed (TourError on failure)."""
+        p = self.get(node_id)
+        if p is not None:
+            return p
+        self.fetch(node_id).result()
+        p = self.get(node_id)
+        if p is None:
+            raise TourError(self.error(node_id) or f"node {node_id}: faces could not be decoded")
+        return p
+
+    def preview(self, node_id: str) -> Pyramid | None:
+        """A quick low-resolution pyramid, or None (TourError if the files are bad)."""
+        if self._preview is None:
+            return None
+        try:
+            cube = self._preview(node_id)
+        except (TourError, OSError, ValueError) as e:
+            raise TourError(_message(node_id, e)) from None
+        return None if cube is None else Pyramid(cube, preview=True)
+
+    def prefetch(self, node_ids: list[str], fit: bool = True) -> None:
+        """Decode these nodes in the background, in order, as many as fit the budget."""
+        per_node = max((p.nbytes for p in list(self._ready.values())), default=0)
+        room = len(node_ids) if not fit or not per_node else max(0, self.budget // per_node - 1)
+        for node_id in node_ids[:room]:
+            if self.error(node_id) is None:
+                self.fetch(node_id)
+
+    def close(self) -> None:
+        self._pool.shutdown(wait=True, cancel_futures=True)
+
+    def _decode(self, node_id: str) -> Pyramid | None:
+        try:
+            pyramid = Pyramid(self._load(node_id))
+        except (TourError, OSError, ValueError, MemoryError) as e:
+            with self._lock:
+                self._errors[node_id] = _message(node_id, e)
+                self._pending.pop(node_id, None)
+            return None
+        with self._lock:
+            self._ready[node_id] = pyramid
+            self._ready.move_to_end(node_id)
+            self._pending.pop(node_id, None)
+            self._evict()
+        return pyramid
+
+    def _evict(self) -> None:
+        total = sum(p.nbytes for p in self._ready.values())
+        for node_id in list(self._ready):
+            if total <= self.budget:
+                break
+            if node_id in self.pinned or len(self._ready) == 1:
+                continue
+            total -= self._ready.pop(node_id).nbytes
+
+
+def _message(node_id: str, e: Exception) -> str:
+    text = str(e)
+    return text if text.startswith("node ") else f"node {node_id}: {text}"
+
+
+def jpeg_preview(node, scale: int = 8) -> CubeMap | None:
+    """Six JPEG faces decoded at 1/scale with Pillow's draft mode, or None if
+    the node's faces are not six JPEG files in our own naming and convention
+    (then the full decode is the first thing shown)."""
+    from pathlib import Path
+
+    import numpy as np
+    from PIL import Image
+
+    from ..geometry import FACES
+
+    if node.convention not in (None, "ours") or node.layout is not None \
+            or node.naming not in (None, "px"):
+        return None
+    src = node.faces
+    if isinstance(src, (list, tuple)) and len(src) == 6:
+        paths = [Path(p) for p in src]
+    elif isinstance(src, (str, Path)) and "{face}" in str(src):
+        paths = [Path(str(src).replace("{face}", f)) for f in FACES]
+    elif isinstance(src, (str, Path)) and Path(src).is_dir():
+        paths = [next(iter(sorted(Path(src).glob(f"{f}.jp*g"))), None) for f in FACES]
+        if None in paths:
+            return None
+    else:
+        return None
+    if any(p.suffix.lower() not in (".jpg", ".jpeg") for p in paths):
+        return None
+    faces = {}
+    for face, path in zip(FACES, paths):
+        with Image.open(path) as im:
+            n = im.size[0]
+            im.draft("RGB", (max(1, n // scale), max(1, n // scale)))
+            faces[face] = np.asarray(im.convert("RGB"))
+    return CubeMap(faces)

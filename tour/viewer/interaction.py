@@ -1,0 +1,103 @@
+"""The window's event loop: VTK interactor events to Viewer methods.
+
+An observer on vtkInteractorStyleUser replaces VTK's default handlers; a
+no-op CharEvent observer also silences VTK's own keys ('r' moves the camera,
+'w' wireframe, 'e' exit, 'f' fly-to, '3' stereo). A repeating timer drives
+the fade, swaps in full decodes as they land and expires HUD messages.
+"""
+
+from __future__ import annotations
+
+import vtk
+
+from .actions import click
+
+CLICK_SLOP = 3     # pixels a press may move and still be a click
+TIMER_MS = 30
+
+
+class Interaction:
+    """Mouse and key plumbing of one viewer's window."""
+
+    def __init__(self, viewer):
+        self.v = viewer
+        iren = vtk.vtkRenderWindowInteractor()
+        iren.SetRenderWindow(viewer.scene.window)
+        style = vtk.vtkInteractorStyleUser()
+        iren.SetInteractorStyle(style)
+        self.iren, self.style = iren, style
+        self.pressed: str | None = None
+        self.start = self.last = (0, 0)
+        self.dragging = False
+        for event, handler in (
+                ("KeyPressEvent", self.on_key), ("CharEvent", lambda *a: None),
+                ("KeyReleaseEvent", lambda *a: None),
+                ("LeftButtonPressEvent", lambda *a: self.on_press("left")),
+                ("LeftButtonReleaseEvent", lambda *a: self.on_release("left")),
+                ("MiddleButtonPressEvent", lambda *a: self.on_press("middle")),
+                ("MiddleButtonReleaseEvent", lambda *a: self.on_release("middle")),
+                ("RightButtonPressEvent", lambda *a: self.on_press("right")),
+                ("RightButtonReleaseEvent", lambda *a: self.on_release("right")),
+                ("MouseMoveEvent", self.on_move),
+                ("MouseWheelForwardEvent", lambda *a: self.on_wheel(1)),
+                ("MouseWheelBackwardEvent", lambda *a: self.on_wheel(-1)),
+                ("TimerEvent", self.on_timer),
+                ("ConfigureEvent", self.on_resize)):
+            style.AddObserver(event, handler)
+        viewer.interactor = iren
+
+    def position(self) -> tuple[int, int]:
+        """The event position with (0, 0) at the top-left pixel."""
+        x, y = self.iren.GetEventPosition()
+        return int(x), self.v.size[1] - 1 - int(y)
+
+    def redraw(self) -> None:
+        if not self.v.closed:
+            self.v.render()
+
+    def on_key(self, *_):
+        self.v.press(self.iren.GetKeySym() or "", shift=bool(self.iren.GetShiftKey()))
+        self.redraw()
+
+    def on_press(self, button: str):
+        self.pressed, self.dragging = button, False
+        self.start = self.last = self.position()
+
+    def on_release(self, button: str):
+        if self.pressed == button and not self.dragging:
+            click(self.v, *self.start, button=button)
+        self.pressed, self.dragging = None, False
+        self.redraw()
+
+    def on_move(self, *_):
+        p = self.position()
+        if self.pressed in ("left", "middle") and not self.v.scene.menu.open:
+            if not self.dragging and max(abs(p[0] - self.start[0]), abs(p[1] - self.start[1])) > CLICK_SLOP:
+                self.dragging = True
+            if self.dragging:
+                self.v.drag(self.last, p, self.pressed)
+                self.last = p
+                self.redraw()
+                return
+        if self.v.hover(*p):
+            self.redraw()
+
+    def on_wheel(self, clicks: int):
+        self.v.scroll(clicks)
+        self.redraw()
+
+    def on_timer(self, *_):
+        if self.v._poll() or self.v.scene.fade.active or self.v.state.fps:
+            self.redraw()
+
+    def on_resize(self, *_):
+        v = self.v
+        v.scene.show_floor(v.floor if v.tour.floors else None)
+        v.scene.set_look(v.scene.look)
+
+    def start_loop(self) -> None:
+        """Show the window and block until it closes."""
+        self.iren.Initialize()
+        self.iren.CreateRepeatingTimer(TIMER_MS)
+        self.v.render()
+        self.iren.Start()

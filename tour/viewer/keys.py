@@ -1,0 +1,70 @@
+"""Key bindings: VTK keysyms to viewer actions, and the help text made from them.
+
+One table serves the window, the ``press`` API and the help overlay, so the
+help always lists exactly what the keys do.
+"""
+
+from __future__ import annotations
+
+#: (keysyms, label, action, help text) in the order the help lists them.
+BINDINGS = [
+    (("Left",), "Left", "turn_left", "turn left by the step (Shift: 1°)"),
+    (("Right",), "Right", "turn_right", "turn right by the step (Shift: 1°)"),
+    (("Up",), "Up", "turn_up", "look up by the step (Shift: 1°)"),
+    (("Down",), "Down", "turn_down", "look down by the step (Shift: 1°)"),
+    (("less", "minus", "KP_Subtract"), "< -", "widen", "widen the aperture"),
+    (("greater", "plus", "equal", "KP_Add"), "> +", "narrow", "narrow the aperture"),
+    (("r",), "r", "reset", "reset to the node's initial view"),
+    (("v",), "v", "type_view", "type a view: x y z, or yaw pitch; Enter"),
+    (("c",), "c", "toggle_construction", "construction lines (cube edges)"),
+    (("p",), "p", "toggle_plan", "plan inset"),
+    (("Prior",), "PageUp", "floor_up", "plan of the floor above"),
+    (("Next",), "PageDown", "floor_down", "plan of the floor below"),
+    (tuple("123456789"), "1-9", "link", "jump along the n-th link"),
+    (("BackSpace",), "Backspace", "back", "back through the history"),
+    (("h", "question"), "h ?", "toggle_help", "this help"),
+    (("F",), "F", "toggle_fps", "frames per second"),
+    (("s",), "s", "snapshot", "save a PNG of the view"),
+    (("f",), "f", "toggle_fullscreen", "fullscreen"),
+    (("q", "Escape"), "q Esc", "quit", "quit"),
+]
+
+MOUSE_HELP = [
+    ("left-drag", "turn (grab the picture)"),
+    ("middle-drag", "roll"),
+    ("wheel", "aperture"),
+    ("click a hotspot", "jump to that node"),
+    ("click the plan", "jump to a node, or change floor on a tab"),
+    ("right-click", "menu: links, toggles, snapshot, quit"),
+]
+
+ACTIONS = {k: action for keys, _, action, _ in BINDINGS for k in keys}
+
+#: Characters that keysyms type in the view prompt (``v``).
+TYPED = {"space": " ", "minus": "-", "period": ".", "comma": ",", "plus": "+",
+         "KP_Subtract": "-", "KP_Decimal": ".", "KP_Add": "+"}
+
+
+def action_of(keysym: str, shift: bool = False) -> str | None:
+    """The action a key performs; Shift+f is F."""
+    if shift and len(keysym) == 1 and keysym.isalpha():
+        keysym = keysym.upper()
+    if keysym in ACTIONS:
+        return ACTIONS[keysym]
+    return ACTIONS.get(keysym.lower()) if len(keysym) == 1 else None
+
+
+def typed_char(keysym: str) -> str | None:
+    """The character a keysym types, for the view prompt."""
+    if len(keysym) == 1:
+        return keysym
+    if keysym.startswith("KP_") and keysym[3:].isdigit():
+        return keysym[3:]
+    return TYPED.get(keysym)
+
+
+def help_text() -> str:
+    """Every key and mouse action, one a line."""
+    lines = ["Keys"] + [f"  {label:<10} {text}" for _, label, _, text in BINDINGS]
+    lines += ["Mouse"] + [f"  {what:<16} {text}" for what, text in MOUSE_HELP]
+    return "\n".join(lines)

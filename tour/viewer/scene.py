@@ -1,0 +1,170 @@
+"""The scene of one view: what the viewer draws, without the interaction.
+
+A Scene holds the render window and its layers: the node's cube (two
+skyboxes, so a jump can fade), the construction lines and hotspots over it,
+the plan inset, and the HUD on top. The viewer drives one; ``tour snapshot``
+can build one headless, so an exported view is exactly what the viewer shows.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import vtk
+from vtk.util import numpy_support
+
+from .. import geometry as g
+from .camera import Look, apply
+from .construction import cube_edges
+from .hotspots import Hotspots
+from .hud import Hud
+from .menu import Menu
+from .plan_inset import PlanInset
+from .skybox import Pyramid, Skybox
+from .transition import Fade
+
+
+class Scene:
+    """Layers: 0 the cube; 1 construction lines, hotspots, plan inset; 2 HUD."""
+
+    def __init__(self, tour, size=(1280, 720), offscreen: bool = True,
+                 transition: str = "none"):
+        self.tour = tour
+        self.window = vtk.vtkRenderWindow()
+        self.window.SetMultiSamples(0)  # multisampling drops llvmpipe under 1 fps
+        self.window.SetOffScreenRendering(1 if offscreen else 0)
+        self.window.SetNumberOfLayers(3)
+        self.window.SetSize(*size)
+        self.window.SetWindowName(f"tour: {tour.name}")
+        self.sky_renderer = vtk.vtkRenderer()
+        self.sky_renderer.SetBackground(0, 0, 0)
+        self.overlay = vtk.vtkRenderer()
+        self.overlay.SetLayer(1)
+        self.hud_renderer = vtk.vtkRenderer()
+        self.hud_renderer.SetLayer(2)
+        self.hud_renderer.InteractiveOff()
+        for r in (self.sky_renderer, self.overlay):
+            r.SetActiveCamera(self.sky_renderer.GetActiveCamera())
+            r.AutomaticLightCreationOff()
+        self.window.AddRenderer(self.sky_renderer)
+        self.window.AddRenderer(self.overlay)
+        self.skies = [Skybox(), Skybox()]
+        for s in self.skies:
+            self.sky_renderer.AddActor(s.actor)
+            s.actor.SetVisibility(False)
+        self.current_sky = 0
+        self.edges = cube_edges()
+        self.overlay.AddActor(self.edges)
+        self.hotspots = Hotspots(self.overlay)
+        self.plan = PlanInset(self.window, tour, self.hud_renderer)
+        self.window.AddRenderer(self.hud_renderer)
+        self.hud = Hud(self.hud_renderer)
+        self.menu = Menu(self.hud_renderer)
+        self.fade = Fade(transition)
+        self.look = Look()
+        self.node: str | None = None
+        self.yaw_offset = 0.0
+
+    @property
+    def size(self) -> tuple[int, int]:
+        w, h = self.window.GetSize()
+        return int(w), int(h)
+
+    @property
+    def sky(self) -> Skybox:
+        return self.skies[self.current_sky]
+
+    # --- state --------------------------------------------------------------
+
+    def set_look(self, look: Look) -> None:
+        """Point the camera; draws the pyramid level this fov needs."""
+        self.look = look
+        apply(self.sky_renderer.GetActiveCamera(), look)
+        w, h = self.size
+        for s in self.skies:
+            if s.actor.GetVisibility():
+                s.relevel(look.fov, h)
+        if self.node is not None:
+            self.plan.set_cone(self.node, look.yaw, g.horizontal_fov(look.fov, w, h))
+
+    def show_node(self, node_id: str, pyramid: Pyramid, fade: bool = False) -> None:
+        """Show a node's cube (fading in over the last one if asked), its
+        hotspots, its floor's plan and its title."""
+        node = self.tour.nodes[node_id]
+        old, new = self.sky, self.skies[1 - self.current_sky]
+        fading = fade and self.fade.mode == "fade" and old.pyramid is not None
+        new.show(pyramid, self.look.fov, self.size[1], node.yaw_offset)
+        new.actor.SetVisibility(True)
+        # The incoming cube is drawn smaller, so in front of the outgoing one.
+        new.actor.SetScale(0.5)
+        old.actor.SetScale(1.0)
+        new.actor.GetProperty().SetOpacity(0.0 if fading else 1.0)
+        old.actor.SetVisibility(fading)
+        if fading:
+            self.fade.start()
+        self.current_sky = 1 - self.current_sky
+        self.node, self.yaw_offset = node_id, node.yaw_offset
+        self.edges.SetOrientation(0.0, 0.0, -node.yaw_offset)
+        self.hotspots.show(self.tour, node_id)
+        self.plan.current = node_id
+        self.plan.show(node.floor if self.tour.floors else None, self.size)
+        floor = self.tour.floors.get(node.floor) if node.floor else None
+        self.hud.set_title(node.label(), (floor.name or floor.id) if floor else None)
+        self.set_look(self.look)
+
+    def refine(self, pyramid: Pyramid) -> None:
+        """Swap in a better pyramid of the node shown (no fade)."""
+        self.sky.show(pyramid, self.look.fov, self.size[1], self.yaw_offset)
+
+    def show_floor(self, floor: str | None) -> None:
+        self.plan.show(floor, self.size)
+        if self.node is not None:
+            self.set_look(self.look)
+
+    def step(self) -> bool:
+        """Advance the fade; True while it still needs frames."""
+        if not self.fade.active:
+            self.skies[1 - self.current_sky].actor.SetVisibility(False)
+            self.sky.actor.GetProperty().SetOpacity(1.0)
+            return False
+        self.sky.actor.GetProperty().SetOpacity(self.fade.opacity())
+        return True
+
+    # --- toggles ------------------------------------------------------------
+
+    def set_construction(self, on: bool) -> None:
+        self.edges.SetVisibility(on)
+
+    def set_chrome(self, on: bool) -> None:
+        """Show or hide the HUD layer (title, help, fps, messages, menu)."""
+        self.hud_renderer.SetDraw(on)
+
+    # --- frames -------------------------------------------------------------
+
+    def render(self) -> None:
+        self.step()
+        self.window.Render()
+
+    def screenshot(self) -> np.ndarray:
+        """The last frame rendered, H×W×3 uint8, row 0 at the top."""
+        f = vtk.vtkWindowToImageFilter()
+        f.SetInput(self.window)
+        f.ReadFrontBufferOff()
+        f.ShouldRerenderOff()
+        f.Update()
+        img = f.GetOutput()
+        w, h, _ = img.GetDimensions()
+        a = numpy_support.vtk_to_numpy(img.GetPointData().GetScalars()).reshape(h, w, -1)
+        return np.ascontiguousarray(a[::-1, :, :3])
+
+    def capture(self, chrome: bool = False) -> np.ndarray:
+        """Render now and return the frame; without the HUD unless ``chrome``."""
+        was = self.hud_renderer.GetDraw()
+        self.set_chrome(chrome)
+        self.render()
+        out = self.screenshot()
+        self.set_chrome(was)
+        return out
+
+    def close(self) -> None:
+        self.hotspots.clear()
+        self.window.Finalize()

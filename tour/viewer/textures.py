@@ -1,0 +1,51 @@
+"""numpy images to VTK textures without copying more than once."""
+
+from __future__ import annotations
+
+import numpy as np
+import vtk
+from vtk.util import numpy_support
+
+
+def image_data(image: np.ndarray) -> vtk.vtkImageData:
+    """A vtkImageData of an (h, w[, c]) uint8 image, row 0 at the top.
+
+    VTK's images start at the bottom row, so the rows are flipped once here.
+    """
+    image = np.asarray(image)
+    if image.ndim == 2:
+        image = image[..., None]
+    h, w, c = image.shape
+    flat = np.ascontiguousarray(image[::-1]).reshape(-1, c)
+    data = vtk.vtkImageData()
+    data.SetDimensions(w, h, 1)
+    array = numpy_support.numpy_to_vtk(flat, deep=0)
+    data.GetPointData().SetScalars(array)
+    data._numpy = flat  # keep the buffer alive as long as the image
+    return data
+
+
+def texture(image: np.ndarray, interpolate: bool = True) -> vtk.vtkTexture:
+    """A clamped, linearly filtered texture with no mipmaps and no anisotropy
+    (both are ruinously slow on Mesa llvmpipe)."""
+    t = vtk.vtkTexture()
+    t.SetInputData(image_data(image))
+    t.SetInterpolate(bool(interpolate))
+    t.MipmapOff()
+    t.RepeatOff()
+    t.EdgeClampOn()
+    return t
+
+
+def to_uint8(image: np.ndarray) -> np.ndarray:
+    """Display values: uint8 passes through, HDR is clipped and gamma-encoded."""
+    image = np.asarray(image)
+    if image.dtype == np.uint8:
+        out = image
+    else:
+        out = (np.clip(image, 0.0, 1.0) ** (1 / 2.2) * 255.0 + 0.5).astype(np.uint8)
+    if out.ndim == 2:
+        out = out[..., None]
+    if out.shape[2] == 1:
+        out = np.repeat(out, 3, axis=2)
+    return out[..., :3]

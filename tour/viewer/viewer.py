@@ -1,0 +1,324 @@
+"""The Viewer: a tour in a VTK window, driven by keys, the mouse or its API.
+
+Every input (a key, a click, a drag) goes through the same methods whether it
+comes from the window (see interaction.py) or from a script or test, so the
+API is the viewer. Pixel coordinates are window pixels with (0, 0) at the
+top-left, as in screenshots and xdotool.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .. import geometry as g
+from ..errors import TourError
+from ..model import View
+from .cache import FaceCache, jpeg_preview
+from .camera import FOV_MAX, FOV_MIN, Look, grab
+from .camera import pixel_direction, project
+from .keys import action_of, typed_char
+from .scene import Scene
+
+#: Aperture change per wheel click or < > key.
+ZOOM = 1.1
+
+
+@dataclass(frozen=True)
+class State:
+    """What the viewer shows: node, world view angles, the floor in the plan
+    inset, and the toggles."""
+
+    node: str
+    yaw: float
+    pitch: float
+    roll: float
+    fov: float
+    floor: str | None
+    construction: bool = False
+    plan: bool = True
+    help: bool = False
+    fps: bool = False
+    fullscreen: bool = False
+    menu: bool = False
+    prompt: str | None = None
+    closed: bool = False
+
+
+class Viewer:
+    """A tour in a window (or offscreen); see the module docstring.
+
+    >>> v = Viewer(tour, size=(640, 360), offscreen=True, transition="none")  # doctest: +SKIP
+    >>> v.press("Right"); v.state.yaw                                         # doctest: +SKIP
+    5.0
+    """
+
+    def __init__(self, tour, size=(1280, 720), offscreen: bool = False, node: str | None = None,
+                 view: dict | None = None, construction: bool = False, step: float = 5.0,
+                 transition: str = "fade", cache_mb: int = 1024, snapshots=".",
+                 loader=None, preview=None, hotspots: bool = True):
+        self.tour, self.step_deg = tour, float(step)
+        self.snapshots = Path(snapshots)
+        load = loader or (lambda nid: tour.nodes[nid].load_cube())
+        if preview is None and loader is None:
+            preview = lambda nid: jpeg_preview(tour.nodes[nid])  # noqa: E731
+        self.cache = FaceCache(load, cache_mb * 2**20, preview=preview)
+        self.scene = Scene(tour, size, offscreen=offscreen, transition=transition)
+        self.offscreen = offscreen
+        self.history: list[str] = []
+        self._refining = None
+        self._frame_times: list[float] = []
+        self._toggles = dict(construction=construction, plan=True, help=False, fps=False,
+                             fullscreen=False)
+        self._prompt: str | None = None
+        self.closed = False
+        self.interactor = None
+        self.scene.set_construction(construction)
+        self.scene.hotspots.set_visible(hotspots)
+        start = node or tour.start
+        tour.node(start)  # TourError naming the nodes if there is no such node
+        self.node = start
+        self.floor = tour.nodes[start].floor
+        self._jump(start, strict=True)
+        self.reset()
+        if view:
+            self.look(**view)
+
+    # --- state --------------------------------------------------------------
+
+    @property
+    def state(self) -> State:
+        k = self._toggles
+        look = self.scene.look
+        return State(self.node, look.yaw, look.pitch, look.roll, look.fov, self.floor,
+                     k["construction"], k["plan"], k["help"], k["fps"], k["fullscreen"],
+                     self.scene.menu.open, self._prompt, self.closed)
+
+    @property
+    def size(self) -> tuple[int, int]:
+        return self.scene.size
+
+    @property
+    def message(self) -> str:
+        """The HUD message shown now ('' if none)."""
+        return self.scene.hud.said
+
+    def look(self, yaw=None, pitch=None, roll=None, fov=None) -> None:
+        """Set any of the view angles (world yaw; degrees)."""
+        self.scene.set_look(self.scene.look.changed(yaw=yaw, pitch=pitch, roll=roll, fov=fov))
+
+    def reset(self) -> None:
+        """The node's initial view (its ``view:``), keeping nothing."""
+        v = self.tour.nodes[self.node].view or View()
+        self.scene.set_look(Look(v.yaw, v.pitch, v.roll, v.fov))
+
+    # --- jumps --------------------------------------------------------------
+
+    def goto(self, node_id: str) -> bool:
+        """Jump to a node keeping the world yaw, pitch and fov; False (with a
+        HUD message) if the node is unknown or its faces cannot be read."""
+        if node_id not in self.tour.nodes:
+            self.scene.hud.say(f"no node {node_id!r} in this tour")
+            return False
+        if node_id == self.node:
+            return True
+        previous = self.node
+        if not self._jump(node_id):
+            return False
+        self.history.append(previous)
+        return True
+
+    def back(self) -> bool:
+        """Back to the node before the last jump."""
+        while self.history:
+            node_id = self.history.pop()
+            if self._jump(node_id):
+                return True
+        self.scene.hud.say("no earlier node in the history")
+        return False
+
+    def _jump(self, node_id: str, strict: bool = False) -> bool:
+        pyramid, refining = self.cache.get(node_id), None
+        try:
+            if pyramid is None:
+                pending = self.cache.fetch(node_id)
+                pyramid = self.cache.preview(node_id) if not pending.done() else None
+                if pyramid is None:
+                    pyramid = self.cache.load_now(node_id)
+                else:
+                    refining = (node_id, pending)
+        except TourError as e:
+            if strict:
+                raise
+            self.scene.hud.say(f"cannot go to {self.tour.nodes[node_id].label()}: {e}")
+            return False
+        self.cache.pinned = {node_id}
+        self._refining = refining
+        self.node = node_id
+        self.floor = self.tour.nodes[node_id].floor
+        self.scene.show_node(node_id, pyramid, fade=not strict)
+        self.cache.prefetch(self.tour.neighbours(node_id))
+        return True
+
+    def settle(self, timeout: float = 30.0) -> None:
+        """Wait until the node shown is at full resolution (for scripts and tests)."""
+        if self._refining is not None:
+            self._refining[1].result(timeout)
+        self._poll()
+
+    def _poll(self) -> bool:
+        """Swap in a full decode that has landed; True if the picture changed."""
+        changed = self.scene.hud.tick()
+        if self._refining is not None and self._refining[1].done():
+            node_id, future = self._refining
+            self._refining = None
+            pyramid = future.result()
+            if node_id == self.node and pyramid is not None:
+                self.scene.refine(pyramid)
+                changed = True
+            elif node_id == self.node:
+                self.scene.hud.say(self.cache.error(node_id) or "faces could not be decoded")
+                changed = True
+        return changed
+
+    # --- input --------------------------------------------------------------
+
+    def press(self, keysym: str, shift: bool = False) -> None:
+        """A key, by its VTK/X keysym ("Left", "r", "F", "Prior", "BackSpace", …)."""
+        if self._prompt is not None:
+            return self._type(keysym)
+        if self.scene.menu.open and keysym == "Escape":
+            return self.scene.menu.close()
+        action = action_of(keysym, shift)
+        if action is None:
+            return
+        from .actions import run_action
+
+        run_action(self, action, keysym, shift)
+
+    def _type(self, keysym: str) -> None:
+        if keysym == "Escape":
+            self._prompt = None
+        elif keysym in ("Return", "KP_Enter"):
+            text, self._prompt = self._prompt, None
+            self.look_typed(text)
+        elif keysym == "BackSpace":
+            self._prompt = self._prompt[:-1]
+        elif (ch := typed_char(keysym)) is not None:
+            self._prompt += ch
+        self.scene.hud.set_prompt(self._prompt)
+
+    def look_typed(self, text: str) -> bool:
+        """Look along a typed direction: "x y z" (a vector) or "yaw pitch"."""
+        try:
+            values = [float(v) for v in text.replace(",", " ").split()]
+            if len(values) == 3:
+                yaw, pitch = g.yaw_pitch(values)
+            elif len(values) == 2:
+                yaw, pitch = values
+            else:
+                raise ValueError
+        except ValueError:
+            self.scene.hud.say(f"not a view: {text!r}; type x y z, or yaw pitch")
+            return False
+        self.look(yaw=yaw, pitch=pitch)
+        return True
+
+    def click(self, x: float, y: float, button: str = "left") -> None:
+        """A click at window pixel (x, y), top-left origin."""
+        from .actions import click
+
+        click(self, x, y, button)
+
+    def drag(self, p0, p1, button: str = "left") -> None:
+        """Drag from p0 to p1: left turns (grab the picture), middle rolls."""
+        w, h = self.size
+        look = self.scene.look
+        if button == "left":
+            self.scene.set_look(grab(look, w, h, p0, p1))
+        elif button == "middle":
+            self.scene.set_look(look.changed(roll=look.roll + (p1[0] - p0[0]) * look.fov / h))
+
+    def scroll(self, clicks: int) -> None:
+        """The wheel: each click forward narrows the aperture by ZOOM, backward widens."""
+        fov = self.scene.look.fov / ZOOM ** clicks
+        self.look(fov=float(np.clip(fov, FOV_MIN, FOV_MAX)))
+
+    def hover(self, x: float, y: float) -> bool:
+        """The pointer at (x, y): highlights a hotspot or menu item; True if changed."""
+        if self.scene.menu.open:
+            return self.scene.menu.hover(x, y)
+        w, h = self.size
+        ray = None if self.scene.plan.contains(x, y) else pixel_direction(self.scene.look, w, h, x, y)
+        return self.scene.hotspots.hover(ray)
+
+    def hotspot_pixel(self, target: str) -> tuple[float, float] | None:
+        """Window pixel of the centre of the hotspot toward ``target`` (None if
+        there is none or it is out of view)."""
+        w, h = self.size
+        for hs in self.scene.hotspots.items:
+            if hs.target == target:
+                p = project(self.scene.look, w, h, hs.centre)
+                if p is not None and 0 <= p[0] < w and 0 <= p[1] < h:
+                    return p
+        return None
+
+    def plan_pixel(self, node_id: str) -> tuple[float, float] | None:
+        """Window pixel of a node's disc in the plan inset (None if not shown)."""
+        plan = self.scene.plan
+        n = self.tour.nodes[node_id]
+        if not plan.visible or (plan.floor is not None and n.floor != plan.floor):
+            return None
+        return plan.to_window(n.x, n.y)
+
+    # --- frames -------------------------------------------------------------
+
+    def render(self) -> None:
+        """Draw a frame (swapping in a landed full decode first)."""
+        self._poll()
+        t = time.perf_counter()
+        self.scene.render()
+        self._frame_times = (self._frame_times + [time.perf_counter() - t])[-30:]
+        if self._toggles["fps"]:
+            self.scene.hud.set_fps(len(self._frame_times) / sum(self._frame_times))
+
+    def screenshot(self, chrome: bool = False) -> np.ndarray:
+        """The view as H×W×3 uint8: the cube and the overlays shown (hotspots,
+        plan inset, construction lines); the HUD text only with ``chrome``."""
+        self._poll()
+        return self.scene.capture(chrome=chrome)
+
+    def snapshot_name(self) -> str:
+        s = self.state
+        return f"{s.node}_yaw{s.yaw:+06.1f}_pitch{s.pitch:+05.1f}_fov{s.fov:05.1f}.png"
+
+    def save_snapshot(self) -> Path:
+        """Write screenshot() as a PNG named after the state; returns its path."""
+        from PIL import Image
+
+        self.snapshots.mkdir(parents=True, exist_ok=True)
+        path = self.snapshots / self.snapshot_name()
+        fd, tmp = tempfile.mkstemp(suffix=".png", dir=self.snapshots)
+        os.close(fd)
+        try:
+            Image.fromarray(self.screenshot()).save(tmp, format="PNG")
+            os.replace(tmp, path)
+        finally:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+        self.scene.hud.say(f"saved {path}")
+        return path
+
+    def close(self) -> None:
+        """Close the window and stop the decoders."""
+        if not self.closed:
+            self.closed = True
+            if self.interactor is not None:
+                self.interactor.TerminateApp()
+        self.cache.close()
+        self.scene.close()
