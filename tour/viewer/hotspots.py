@@ -95,7 +95,7 @@ class Hotspots:
             if centre[2] >= -0.05:  # a marker at or above eye level cannot sit on a floor we see
                 centre[2] = -tour.eye_height
             distance = float(np.hypot(centre[0], centre[1]))
-            radius = max(0.25, 0.06 * distance)
+            radius = max(0.35, 0.08 * distance)
             h = Hotspot(target, other.label(), centre, radius)
             for a in h.actors:
                 a.SetVisibility(self.visible)

@@ -54,7 +54,7 @@ class Pyramid:
 
     def level_for(self, fov: float, height: int) -> int:
         """Index of the level to draw for a vertical fov in a window this tall."""
-        need = height / math.tan(math.radians(fov) / 2)
+        need = height / math.tan(math.radians(fov) / 2) - 1e-6
         best = 0
         for i, (n, _) in enumerate(self.levels):
             if n >= need:
