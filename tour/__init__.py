@@ -4,7 +4,15 @@ from .cubemap import CubeMap
 from .errors import TourError
 from .geometry import FACES
 
-__all__ = ["CubeMap", "TourError", "FACES", "Viewer"]
+__all__ = ["CubeMap", "TourError", "FACES", "load", "Viewer"]
+__version__ = "0.1.0"
+
+
+def load(path):
+    """Read a tour file (YAML) into a ``tour.model.Tour`` (see tour.tourfile)."""
+    from .tourfile import load as load_tour
+
+    return load_tour(path)
 
 
 def __getattr__(name):
@@ -14,4 +22,3 @@ def __getattr__(name):
 
         return Viewer
     raise AttributeError(f"module 'tour' has no attribute {name!r}")
-__version__ = "0.1.0"
