@@ -82,8 +82,7 @@ class FaceCache:
         p = self.get(node_id)
         if p is not None:
             return p
-        self.fetch(node_id).result()
-        p = self.get(node_id)
+        p = self.fetch(node_id).result()   # may be evicted already; the caller holds it
         if p is None:
             raise TourError(self.error(node_id) or f"node {node_id}: faces could not be decoded")
         return p
@@ -140,36 +139,41 @@ def _message(node_id: str, e: Exception) -> str:
 
 
 def jpeg_preview(node, scale: int = 8) -> CubeMap | None:
-    """Six JPEG faces decoded at 1/scale with Pillow's draft mode, or None if
-    the node's faces are not six JPEG files in our own naming and convention
-    (then the full decode is the first thing shown)."""
+    """A node's six JPEG faces decoded at 1/scale with Pillow's draft mode
+    (a few milliseconds for 2048² faces), or None when its faces are not six
+    JPEG files (one layout image, PNG, HDR…): then the full decode comes first.
+
+    Files are found as tour.faceio.load_cube finds them (list, ``{face}``
+    pattern, folder with any naming) and turned to our convention."""
+    import os
     from pathlib import Path
 
     import numpy as np
     from PIL import Image
 
-    from ..geometry import FACES
+    from .. import conventions, naming as namings
 
-    if node.convention not in (None, "ours") or node.layout is not None \
-            or node.naming not in (None, "px"):
-        return None
-    src = node.faces
+    src, convention = node.faces, node.convention
     if isinstance(src, (list, tuple)) and len(src) == 6:
-        paths = [Path(p) for p in src]
-    elif isinstance(src, (str, Path)) and "{face}" in str(src):
-        paths = [Path(str(src).replace("{face}", f)) for f in FACES]
-    elif isinstance(src, (str, Path)) and Path(src).is_dir():
-        paths = [next(iter(sorted(Path(src).glob(f"{f}.jp*g"))), None) for f in FACES]
-        if None in paths:
-            return None
+        paths = dict(zip(("px", "nx", "py", "ny", "pz", "nz"), map(Path, src)))
+    elif isinstance(src, (str, os.PathLike)) and "{face}" in os.fspath(src):
+        n = namings.get(node.naming)
+        paths = {k: Path(os.fspath(src).replace("{face}", name)) for k, name in zip(n.keys, n.names)}
+        convention = convention or n.convention
+    elif isinstance(src, (str, os.PathLike)) and Path(src).is_dir():
+        n, paths = namings.detect(Path(src), node.naming)
+        convention = convention or n.convention
     else:
         return None
-    if any(p.suffix.lower() not in (".jpg", ".jpeg") for p in paths):
+    if any(p.suffix.lower() not in (".jpg", ".jpeg") for p in paths.values()):
         return None
     faces = {}
-    for face, path in zip(FACES, paths):
-        with Image.open(path) as im:
-            n = im.size[0]
-            im.draft("RGB", (max(1, n // scale), max(1, n // scale)))
-            faces[face] = np.asarray(im.convert("RGB"))
-    return CubeMap(faces)
+    for key, path in paths.items():
+        try:
+            with Image.open(path) as im:
+                n = im.size[0]
+                im.draft("RGB", (max(1, n // scale), max(1, n // scale)))
+                faces[key] = np.asarray(im.convert("RGB"))
+        except OSError as e:
+            raise TourError(f"{path}: cannot read this JPEG ({e}); re-export the face") from None
+    return CubeMap(conventions.to_ours(faces, convention))
