@@ -1,0 +1,98 @@
+"""`tour run` as a person uses it: a real window under Xvfb, keys and clicks
+sent with xdotool, a snapshot saved with `s`, the window closed with `q`."""
+
+import os
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+import tour
+from tour.viewer import Viewer
+from viewer_tours import which_node, write_tour
+
+pytestmark = pytest.mark.slow
+
+SIZE = (640, 360)
+
+
+@pytest.fixture
+def display():
+    if not (shutil.which("Xvfb") and shutil.which("xdotool")):
+        pytest.skip("needs Xvfb and xdotool (Debian: xvfb xdotool)")
+    r, w = os.pipe()
+    xvfb = subprocess.Popen(["Xvfb", "-displayfd", str(w), "-screen", "0", "1600x1000x24",
+                             "-nolisten", "tcp"], pass_fds=(w,), stderr=subprocess.DEVNULL)
+    os.close(w)
+    with os.fdopen(r) as f:
+        number = f.readline().strip()   # Xvfb picks a free display and tells us
+    yield f":{number}"
+    xvfb.terminate()
+    xvfb.wait(10)
+
+
+def xdotool(env, *args):
+    return subprocess.run(["xdotool", *map(str, args)], env=env, check=True,
+                          capture_output=True, text=True, timeout=30).stdout
+
+
+def test_click_through_the_tour_snapshot_and_quit(display, tmp_path):
+    path = write_tour(tmp_path / "house", n=128, two_floors=True)
+    # Where things are drawn, from the same scene offscreen (same size, same layout).
+    ghost = Viewer(tour.load(path), size=SIZE, offscreen=True, transition="none")
+    plan_b = ghost.plan_pixel("b")
+    ghost.goto("b")
+    ghost.look(yaw=0, pitch=-15)
+    hotspot_c = ghost.hotspot_pixel("c")
+    ghost.goto("c")
+    ghost.settle()
+    expected = ghost.screenshot()
+    ghost.close()
+
+    env = dict(os.environ, DISPLAY=display, PYTHONPATH=str(Path(tour.__file__).parent.parent))
+    shots = tmp_path / "shots"
+    shots.mkdir()
+    proc = subprocess.Popen([sys.executable, "-m", "tour", "run", str(path), "--transition", "none",
+                             "--size", f"{SIZE[0]}x{SIZE[1]}"], cwd=shots, env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        window = xdotool(env, "search", "--sync", "--name", "tour: Test house").split()[0]
+        time.sleep(1.0)                                       # first frame
+
+        def click(x, y):
+            xdotool(env, "mousemove", "--window", window, int(round(x)), int(round(y)))
+            time.sleep(0.2)
+            xdotool(env, "click", 1)
+            time.sleep(0.8)
+
+        def keys(*names):
+            for k in names:
+                xdotool(env, "key", k)
+                time.sleep(0.15)
+
+        click(*plan_b)                                        # the plan inset: a -> b
+        keys("v", "0", "space", "minus", "1", "5", "Return")  # look north, 15° down
+        time.sleep(0.5)
+        click(*hotspot_c)                                     # the hotspot: b -> c
+        keys("s")
+        time.sleep(1.0)
+        keys("q")
+        out, err = proc.communicate(timeout=30)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert proc.returncode == 0, err
+    saved = sorted(p.name for p in shots.iterdir())
+    assert saved == ["c_yaw+000.0_pitch-15.0_fov090.0.png"], (saved, err)
+    image = np.asarray(Image.open(shots / saved[0]))
+    assert image.shape == (SIZE[1], SIZE[0], 3)
+    assert which_node(image) == "c"
+    # What the window saved is what the offscreen scene draws for that state.
+    mse = ((image.astype(float) - expected) ** 2).mean()
+    assert mse <= 255 ** 2 / 10 ** 4, mse                    # PSNR ≥ 40 dB
