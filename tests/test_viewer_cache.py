@@ -112,3 +112,23 @@ def test_a_broken_start_node_is_an_error_before_any_window(tmp_path):
     (tmp_path / "a" / "px.jpg").unlink()
     with pytest.raises(TourError, match="px.jpg"):
         Viewer(tour.load(path), size=(W, H), offscreen=True)
+
+
+def test_idle_time_uploads_neighbours_so_a_jump_is_a_swap():
+    from viewer_tours import four_node_tour, loader
+
+    v = Viewer(four_node_tour(), size=(W, H), offscreen=True, transition="none",
+               loader=loader(cubes(64)))
+    try:
+        wait_for(lambda: v.cache.get("b") is not None)
+        assert v.idle()                  # uploads b's texture
+        assert not v.idle()              # nothing left to do
+        pyramid = v.cache.get("b")
+        level = pyramid.level_for(v.state.fov, H)
+        assert v.scene.textures.has(pyramid, level)
+        before = v.scene.textures.nbytes
+        v.goto("b")
+        assert v.scene.sky.pyramid is pyramid
+        assert v.scene.textures.nbytes == before   # the jump uploaded nothing new
+    finally:
+        v.close()

@@ -87,12 +87,12 @@ def test_the_plan_shows_the_current_node_and_a_view_cone(viewer):
     x, y = (int(round(v)) for v in viewer.plan_pixel("a"))
     img = viewer.screenshot()
     assert tuple(img[y, x]) == (255, 64, 51)        # the current node, highlighted red
-    ahead = img[y, x + 12].astype(int)              # the cone points east at yaw 90
-    behind = img[y, x - 12].astype(int)
+    ahead = img[y - 4, x + 12].astype(int)          # the cone points east at yaw 90
+    behind = img[y - 4, x - 12].astype(int)         # (4 px north of the a–b link line)
     assert ahead[0] > behind[0] + 40
     viewer.look(yaw=-90)
-    img = viewer.screenshot()
-    assert int(img[y, x - 12, 0]) > int(img[y, x + 12, 0]) + 40
+    img = viewer.screenshot().astype(int)
+    assert img[y - 4, x - 12, 0] > img[y - 4, x + 12, 0] + 40
 
 
 def test_the_plan_without_a_plan_image_shows_a_grid_and_links(node_cubes):

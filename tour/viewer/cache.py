@@ -101,6 +101,11 @@ class FaceCache:
         """Decode these nodes in the background, in order, as many as fit the budget."""
         per_node = max((p.nbytes for p in list(self._ready.values())), default=0)
         room = len(node_ids) if not fit or not per_node else max(0, self.budget // per_node - 1)
+        wanted = set(node_ids[:room])
+        with self._lock:   # drop queued decodes nobody wants any more (not yet started)
+            for node_id, f in list(self._pending.items()):
+                if node_id not in wanted and node_id not in self.pinned and f.cancel():
+                    del self._pending[node_id]
         for node_id in node_ids[:room]:
             if self.error(node_id) is None:
                 self.fetch(node_id)

@@ -89,6 +89,8 @@ class Interaction:
     def on_timer(self, *_):
         if self.v._poll() or self.v.scene.fade.active or self.v.state.fps:
             self.redraw()
+        elif self.pressed is None:
+            self.v.idle()
 
     def on_resize(self, *_):
         v = self.v

@@ -43,6 +43,7 @@ class PlanInset:
         self._cone = _actor(vtk.vtkPolyData(), (1.0, 0.85, 0.2), 0.45)
         self._extent = (0.0, 0.0, 1.0, 1.0)
         self._plan_failed: set = set()
+        self._backdrops: dict = {}
 
     # --- floors -----------------------------------------------------------
 
@@ -67,28 +68,32 @@ class PlanInset:
         self.floor = floor
         self._extent = xmin, ymin, xmax, ymax = self.extent(floor)
         self._layout(size)
-        # Layers above 0 do not clear their viewport: a backing rectangle does.
-        self._add(_actor(_fan([(xmin, ymin), (xmax, ymin), (xmax, ymax), (xmin, ymax)], -0.1),
-                         (0.16, 0.16, 0.19)))
-        image = self._plan_image(floor)
-        if image is not None:
-            self._add(_image_quad(image, self._extent))
-        else:
-            self._add(_grid(self._extent))
-        nodes = self.nodes_on(floor)
-        ids = {n.id for n in nodes}
-        r = 0.022 * (ymax - ymin)
-        pairs = {tuple(sorted((a, b))) for a in ids for b in self.tour.neighbours(a) if b in ids}
-        nodes_by = self.tour.nodes
-        self._add(_lines([((nodes_by[a].x, nodes_by[a].y), (nodes_by[b].x, nodes_by[b].y))
-                          for a, b in sorted(pairs)], (0.95, 0.95, 0.95)))
+        if floor not in self._backdrops:   # built once per floor: plan texture, grid, links
+            self._backdrops[floor] = self._backdrop(floor)
+        for a in self._backdrops[floor]:
+            self._add(a)
         self._add(self._cone)
-        for n in nodes:
-            current = n.id == self.current
-            self._add(_disc((n.x, n.y), r * (1.5 if current else 1.0), 0.4 if current else 0.3,
-                            (1.0, 0.25, 0.2) if current else (0.25, 0.6, 1.0)))
+        here = self.tour.nodes.get(self.current)
+        if here is not None and (floor is None or here.floor == floor):
+            self._add(_actor(_discs([(here.x, here.y)], 0.033 * (ymax - ymin), 0.4), (1.0, 0.25, 0.2)))
         self._tabs_for(size)
         self.set_visible(self.visible)
+
+    def _backdrop(self, floor) -> list:
+        xmin, ymin, xmax, ymax = self._extent
+        # Layers above 0 do not clear their viewport: a backing rectangle does.
+        out = [_actor(_fan([(xmin, ymin), (xmax, ymin), (xmax, ymax), (xmin, ymax)], -0.1),
+                      (0.16, 0.16, 0.19))]
+        image = self._plan_image(floor)
+        out.append(_image_quad(image, self._extent) if image is not None else _grid(self._extent))
+        ids = {n.id for n in self.nodes_on(floor)}
+        pairs = {tuple(sorted((a, b))) for a in ids for b in self.tour.neighbours(a) if b in ids}
+        at = self.tour.nodes
+        out.append(_lines([((at[a].x, at[a].y), (at[b].x, at[b].y)) for a, b in sorted(pairs)],
+                          (0.95, 0.95, 0.95)))
+        centres = [(n.x, n.y) for n in self.nodes_on(floor)]
+        out.append(_actor(_discs(centres, 0.022 * (ymax - ymin), 0.3), (0.25, 0.6, 1.0)))
+        return out
 
     def _plan_image(self, floor):
         f = self.tour.floors.get(floor) if floor else None
@@ -252,10 +257,22 @@ def _fan(points, z) -> vtk.vtkPolyData:
     return poly
 
 
-def _disc(centre, radius, z, color) -> vtk.vtkActor:
-    a = np.linspace(0, 2 * np.pi, 33)
-    pts = [centre] + [(centre[0] + radius * math.cos(t), centre[1] + radius * math.sin(t)) for t in a]
-    return _actor(_fan(pts, z), color)
+def _discs(centres, radius, z) -> vtk.vtkPolyData:
+    """Filled discs (32-gon fans) at the centres, one polydata."""
+    t = np.linspace(0, 2 * np.pi, 33)[:-1]
+    ring = np.stack([np.cos(t), np.sin(t)], -1) * radius
+    pts = vtk.vtkPoints()
+    cells = vtk.vtkCellArray()
+    for cx, cy in centres:
+        base = pts.InsertNextPoint(cx, cy, z)
+        for dx, dy in ring:
+            pts.InsertNextPoint(cx + dx, cy + dy, z)
+        for i in range(32):
+            cells.InsertNextCell(3, [base, base + 1 + i, base + 1 + (i + 1) % 32])
+    poly = vtk.vtkPolyData()
+    poly.SetPoints(pts)
+    poly.SetPolys(cells)
+    return poly
 
 
 def _lines(segments, color) -> vtk.vtkActor:

@@ -19,7 +19,7 @@ from .hotspots import Hotspots
 from .hud import Hud
 from .menu import Menu
 from .plan_inset import PlanInset
-from .skybox import Pyramid, Skybox
+from .skybox import Pyramid, Skybox, TexturePool
 from .transition import Fade
 
 
@@ -27,7 +27,7 @@ class Scene:
     """Layers: 0 the cube; 1 construction lines, hotspots, plan inset; 2 HUD."""
 
     def __init__(self, tour, size=(1280, 720), offscreen: bool = True,
-                 transition: str = "none"):
+                 transition: str = "none", texture_mb: int = 256):
         self.tour = tour
         self.window = vtk.vtkRenderWindow()
         self.window.SetMultiSamples(0)  # multisampling drops llvmpipe under 1 fps
@@ -47,7 +47,8 @@ class Scene:
             r.AutomaticLightCreationOff()
         self.window.AddRenderer(self.sky_renderer)
         self.window.AddRenderer(self.overlay)
-        self.skies = [Skybox(), Skybox()]
+        self.textures = TexturePool(texture_mb * 2**20)
+        self.skies = [Skybox(self.textures), Skybox(self.textures)]
         for s in self.skies:
             self.sky_renderer.AddActor(s.actor)
             s.actor.SetVisibility(False)
@@ -114,6 +115,15 @@ class Scene:
     def refine(self, pyramid: Pyramid) -> None:
         """Swap in a better pyramid of the node shown (no fade)."""
         self.sky.show(pyramid, self.look.fov, self.size[1], self.yaw_offset)
+
+    def preload(self, pyramid: Pyramid) -> bool:
+        """Upload the level of a node's pyramid that the current fov needs
+        (True if that took an upload): a later jump to it is a swap."""
+        level = pyramid.level_for(self.look.fov, self.size[1])
+        if self.textures.has(pyramid, level):
+            return False
+        self.textures.preload(pyramid, level, self.sky_renderer)
+        return True
 
     def show_floor(self, floor: str | None) -> None:
         self.plan.show(floor, self.size)

@@ -12,6 +12,7 @@ reach the window's pixels per degree.
 from __future__ import annotations
 
 import math
+from collections import OrderedDict
 
 import numpy as np
 import vtk
@@ -95,10 +96,61 @@ def _quads(n: int, k: int = 1) -> vtk.vtkPolyData:
     return poly
 
 
+class TexturePool:
+    """Atlases uploaded as textures, by (pyramid, level), within a byte budget.
+
+    Uploading a 1024² level takes ~30 ms on llvmpipe; uploading the current
+    level of each cached neighbour ahead of time (``preload``, at idle) makes a
+    jump to it just a texture swap. Textures on screen are never dropped.
+    """
+
+    def __init__(self, budget: int):
+        self.budget = int(budget)
+        self._items: OrderedDict = OrderedDict()   # key -> (pyramid, texture, bytes)
+        self.in_use: set = set()
+
+    def _key(self, pyramid: Pyramid, level: int):
+        return (id(pyramid), level)
+
+    def has(self, pyramid: Pyramid, level: int) -> bool:
+        return self._key(pyramid, level) in self._items
+
+    def get(self, pyramid: Pyramid, level: int) -> vtk.vtkTexture:
+        key = self._key(pyramid, level)
+        if key not in self._items:
+            atlas = pyramid.levels[level][1]
+            self._items[key] = (pyramid, texture(atlas), atlas.nbytes)
+        self._items.move_to_end(key)
+        self._trim()
+        return self._items[key][1]
+
+    def preload(self, pyramid: Pyramid, level: int, renderer) -> None:
+        """Upload now (the caller's frame time), so a later jump only swaps."""
+        t = self.get(pyramid, level)
+        renderer.GetRenderWindow().MakeCurrent()
+        t.Load(renderer)
+
+    @property
+    def nbytes(self) -> int:
+        return sum(b for _, _, b in self._items.values())
+
+    def _trim(self) -> None:
+        total = self.nbytes
+        for key in list(self._items):
+            if total <= self.budget:
+                break
+            _, t, b = self._items[key]
+            if t in self.in_use:
+                continue
+            del self._items[key]
+            total -= b
+
+
 class Skybox:
     """One textured cube actor showing one pyramid level of a node."""
 
-    def __init__(self, scale: float = 1.0):
+    def __init__(self, pool: TexturePool, scale: float = 1.0):
+        self.pool = pool
         self.actor = vtk.vtkActor()
         self.mapper = vtk.vtkPolyDataMapper()
         self.actor.SetMapper(self.mapper)
@@ -121,11 +173,15 @@ class Skybox:
         self.yaw_offset = yaw_offset
         if pyramid is self.pyramid and level == self.level:
             return False
-        n, atlas = pyramid.levels[level]
+        n = pyramid.levels[level][0]
         if n not in self._sizes:
             self._sizes[n] = _quads(n)
         self.mapper.SetInputData(self._sizes[n])
-        self.actor.SetTexture(texture(atlas))
+        old = self.actor.GetTexture()
+        self.pool.in_use.discard(old)
+        tex = self.pool.get(pyramid, level)
+        self.pool.in_use.add(tex)
+        self.actor.SetTexture(tex)
         self.pyramid, self.level = pyramid, level
         return True
 

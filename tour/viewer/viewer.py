@@ -68,7 +68,8 @@ class Viewer:
         if preview is None and loader is None:
             preview = lambda nid: jpeg_preview(tour.nodes[nid])  # noqa: E731
         self.cache = FaceCache(load, cache_mb * 2**20, preview=preview)
-        self.scene = Scene(tour, size, offscreen=offscreen, transition=transition)
+        self.scene = Scene(tour, size, offscreen=offscreen, transition=transition,
+                           texture_mb=max(32, cache_mb // 4))
         self.offscreen = offscreen
         self.history: list[str] = []
         self._refining = None
@@ -146,12 +147,12 @@ class Viewer:
         pyramid, refining = self.cache.get(node_id), None
         try:
             if pyramid is None:
-                pending = self.cache.fetch(node_id)
-                pyramid = self.cache.preview(node_id) if not pending.done() else None
+                # The quick preview first: the full decode would compete for the CPU.
+                pyramid = self.cache.preview(node_id)
                 if pyramid is None:
                     pyramid = self.cache.load_now(node_id)
                 else:
-                    refining = (node_id, pending)
+                    refining = (node_id, self.cache.fetch(node_id))
         except TourError as e:
             if strict:
                 raise
@@ -164,6 +165,15 @@ class Viewer:
         self.scene.show_node(node_id, pyramid, fade=not strict)
         self.cache.prefetch(self.tour.neighbours(node_id))
         return True
+
+    def idle(self) -> bool:
+        """Work to do while nobody is turning: upload one decoded neighbour's
+        texture so that jumping there is a swap. True if there was work."""
+        for node_id in self.tour.neighbours(self.node):
+            pyramid = self.cache.get(node_id)
+            if pyramid is not None and self.scene.preload(pyramid):
+                return True
+        return False
 
     def settle(self, timeout: float = 30.0) -> None:
         """Wait until the node shown is at full resolution (for scripts and tests)."""
