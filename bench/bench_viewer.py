@@ -49,7 +49,9 @@ def machine(window) -> str:
     caps = window.ReportCapabilities() or ""
     gl = next((ln.split(":", 1)[1].strip() for ln in caps.splitlines()
                if "renderer string" in ln), "unknown")
-    return f"{cpu}; {os.cpu_count()} cores; GL renderer: {gl}; VTK {vtk.vtkVersion.GetVTKVersion()}"
+    load = " ".join(f"{x:.1f}" for x in os.getloadavg())
+    return (f"{cpu}; {os.cpu_count()} cores (load average {load}); GL renderer: {gl}; "
+            f"VTK {vtk.vtkVersion.GetVTKVersion()}")
 
 
 def procedural_cube(n: int, seed: int) -> CubeMap:

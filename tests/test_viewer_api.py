@@ -243,3 +243,61 @@ def test_escape_closes_the_menu_before_quitting(viewer):
     assert not viewer.state.menu and not viewer.state.closed
     viewer.press("Escape")
     assert viewer.state.closed
+
+
+def test_a_snapshot_into_an_unwritable_place_is_a_message(viewer, tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("not a folder")
+    viewer.snapshots = blocker / "shots"
+    viewer.press("s")
+    assert "snapshot not saved" in viewer.message and not viewer.state.closed
+
+
+def test_fps_readout_shows_a_rate(viewer):
+    viewer.press("F")
+    for _ in range(3):
+        viewer.render()
+    assert "fps" in viewer.scene.hud.fps.GetInput()
+    assert float(viewer.scene.hud.fps.GetInput().split()[0]) > 0
+
+
+def test_fade_transition_blends_the_two_nodes_within_300_ms(node_cubes):
+    import time
+
+    v = Viewer(four_node_tour(), size=(W, H), offscreen=True, transition="fade",
+               loader=loader(node_cubes))
+    try:
+        v.scene.plan.set_visible(False)
+        v.scene.hotspots.set_visible(False)
+        t0 = time.perf_counter()
+        v.goto("b")
+        v.render()
+        mid = v.screenshot()
+        assert time.perf_counter() - t0 < 0.3
+        assert v.scene.fade.active
+        b_mean = np.array([60, 200, 60])
+        m = mid.reshape(-1, 3).mean(0)
+        assert np.linalg.norm(m - b_mean) > 20          # not yet all b
+        time.sleep(0.35)
+        v.render()
+        assert not v.scene.fade.active
+        assert which_node(v.screenshot()) == "b"
+        assert np.linalg.norm(v.screenshot().reshape(-1, 3).mean(0) - b_mean) < 40
+    finally:
+        v.close()
+
+
+def test_hdr_faces_are_shown_tone_mapped(node_cubes):
+    from tour import CubeMap
+
+    hdr = CubeMap({f: np.full((32, 32, 3), 0.25, np.float32) for f in node_cubes["a"].faces})
+    v = Viewer(four_node_tour(), size=(W, H), offscreen=True, transition="none",
+               loader=lambda nid: hdr)
+    v.scene.plan.set_visible(False)
+    v.scene.hotspots.set_visible(False)
+    value = v.screenshot()[H // 2, W // 2]
+    v.close()
+    from tour.images import tone_map
+
+    expected = tone_map(np.full((1, 1, 3), 0.25, np.float32))[0, 0].astype(int)
+    assert np.all(np.abs(value.astype(int) - expected) <= 1)

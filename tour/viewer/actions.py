@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from .. import geometry as g
 from .camera import pixel_direction
+from .keys import typed_char
 from .viewer import ZOOM
 
 FINE_STEP = 1.0
@@ -81,6 +82,15 @@ def _construction(v) -> None:
     v.scene.set_construction(_toggle(v, "construction"))
 
 
+def _snapshot(v) -> None:
+    from ..errors import TourError
+
+    try:
+        v.save_snapshot()
+    except (TourError, OSError) as e:   # the viewer goes on; the HUD says why
+        v.scene.hud.say(f"snapshot not saved: {e}")
+
+
 def _type_view(v) -> None:
     v._prompt = ""
     v.scene.hud.set_prompt("")
@@ -103,7 +113,7 @@ ACTIONS = {
     "back": lambda v, k, s: v.back(),
     "toggle_help": lambda v, k, s: _help(v),
     "toggle_fps": lambda v, k, s: _fps(v),
-    "snapshot": lambda v, k, s: v.save_snapshot(),
+    "snapshot": lambda v, k, s: _snapshot(v),
     "toggle_fullscreen": lambda v, k, s: _fullscreen(v),
     "quit": lambda v, k, s: quit_viewer(v),
 }
@@ -167,3 +177,34 @@ def look_toward(v, node_id: str) -> None:
     """Turn to face a node (keeps pitch and fov)."""
     (ax, ay, _), (bx, by, _) = v.tour.eye(v.node), v.tour.eye(node_id)
     v.look(yaw=g.yaw_pitch((bx - ax, by - ay, 0.0))[0])
+
+
+def type_key(v, keysym: str) -> None:
+    """A key while the view prompt (``v``) is open: edit, Enter applies, Esc cancels."""
+    if keysym == "Escape":
+        v._prompt = None
+    elif keysym in ("Return", "KP_Enter"):
+        text, v._prompt = v._prompt, None
+        look_typed(v, text)
+    elif keysym == "BackSpace":
+        v._prompt = v._prompt[:-1]
+    elif (ch := typed_char(keysym)) is not None:
+        v._prompt += ch
+    v.scene.hud.set_prompt(v._prompt)
+
+
+def look_typed(v, text: str) -> bool:
+    """Look along "x y z" (a vector) or "yaw pitch"; a HUD message if neither."""
+    try:
+        values = [float(x) for x in text.replace(",", " ").split()]
+        if len(values) == 3:
+            yaw, pitch = g.yaw_pitch(values)
+        elif len(values) == 2:
+            yaw, pitch = values
+        else:
+            raise ValueError
+    except ValueError:
+        v.scene.hud.say(f"not a view: {text!r}; type x y z, or yaw pitch")
+        return False
+    v.look(yaw=yaw, pitch=pitch)
+    return True

@@ -14,7 +14,8 @@ from pathlib import Path
 import numpy as np
 import vtk
 
-from .textures import texture
+from . import shapes
+
 
 HEIGHT = 0.30          # fraction of the window height
 MAX_WIDTH = 0.45       # fraction of the window width
@@ -40,7 +41,7 @@ class PlanInset:
         self.box = (0, 0, 1, 1)        # x, y (top-left), w, h in window pixels
         self._actors: list = []
         self._tabs: list[vtk.vtkTextActor] = []
-        self._cone = _actor(vtk.vtkPolyData(), (1.0, 0.85, 0.2), 0.45)
+        self._cone = shapes.actor(vtk.vtkPolyData(), (1.0, 0.85, 0.2), 0.45)
         self._extent = (0.0, 0.0, 1.0, 1.0)
         self._plan_failed: set = set()
         self._backdrops: dict = {}
@@ -75,24 +76,25 @@ class PlanInset:
         self._add(self._cone)
         here = self.tour.nodes.get(self.current)
         if here is not None and (floor is None or here.floor == floor):
-            self._add(_actor(_discs([(here.x, here.y)], 0.033 * (ymax - ymin), 0.4), (1.0, 0.25, 0.2)))
+            disc = shapes.discs([(here.x, here.y)], 0.033 * (ymax - ymin), 0.4)
+            self._add(shapes.actor(disc, (1.0, 0.25, 0.2)))
         self._tabs_for(size)
         self.set_visible(self.visible)
 
     def _backdrop(self, floor) -> list:
         xmin, ymin, xmax, ymax = self._extent
         # Layers above 0 do not clear their viewport: a backing rectangle does.
-        out = [_actor(_fan([(xmin, ymin), (xmax, ymin), (xmax, ymax), (xmin, ymax)], -0.1),
-                      (0.16, 0.16, 0.19))]
+        backing = shapes.fan([(xmin, ymin), (xmax, ymin), (xmax, ymax), (xmin, ymax)], -0.1)
+        out = [shapes.actor(backing, (0.16, 0.16, 0.19))]
         image = self._plan_image(floor)
-        out.append(_image_quad(image, self._extent) if image is not None else _grid(self._extent))
+        out.append(shapes.grid(self._extent) if image is None else shapes.image_quad(image, self._extent))
         ids = {n.id for n in self.nodes_on(floor)}
         pairs = {tuple(sorted((a, b))) for a in ids for b in self.tour.neighbours(a) if b in ids}
         at = self.tour.nodes
-        out.append(_lines([((at[a].x, at[a].y), (at[b].x, at[b].y)) for a, b in sorted(pairs)],
+        out.append(shapes.lines([((at[a].x, at[a].y), (at[b].x, at[b].y)) for a, b in sorted(pairs)],
                           (0.95, 0.95, 0.95)))
         centres = [(n.x, n.y) for n in self.nodes_on(floor)]
-        out.append(_actor(_discs(centres, 0.022 * (ymax - ymin), 0.3), (0.25, 0.6, 1.0)))
+        out.append(shapes.actor(shapes.discs(centres, 0.022 * (ymax - ymin), 0.3), (0.25, 0.6, 1.0)))
         return out
 
     def _plan_image(self, floor):
@@ -222,90 +224,10 @@ class PlanInset:
         half = min(hfov, 179.0) / 2
         angles = np.radians(np.linspace(yaw - half, yaw + half, 24))
         pts = [(n.x, n.y)] + [(n.x + r * math.sin(a), n.y + r * math.cos(a)) for a in angles]
-        self._cone.GetMapper().SetInputData(_fan(pts, 0.2))
+        self._cone.GetMapper().SetInputData(shapes.fan(pts, 0.2))
 
     def set_visible(self, on: bool) -> None:
         self.visible = on
         self.renderer.SetDraw(on)
         for t in self._tabs:
             t.SetVisibility(on)
-
-
-def _actor(poly, color, opacity=1.0, width=1.0) -> vtk.vtkActor:
-    mapper = vtk.vtkPolyDataMapper()
-    mapper.SetInputData(poly)
-    a = vtk.vtkActor()
-    a.SetMapper(mapper)
-    p = a.GetProperty()
-    p.LightingOff()
-    p.SetColor(*color)
-    p.SetOpacity(opacity)
-    p.SetLineWidth(width)
-    return a
-
-
-def _fan(points, z) -> vtk.vtkPolyData:
-    pts = vtk.vtkPoints()
-    for x, y in points:
-        pts.InsertNextPoint(x, y, z)
-    cells = vtk.vtkCellArray()
-    for i in range(1, len(points) - 1):
-        cells.InsertNextCell(3, [0, i, i + 1])
-    poly = vtk.vtkPolyData()
-    poly.SetPoints(pts)
-    poly.SetPolys(cells)
-    return poly
-
-
-def _discs(centres, radius, z) -> vtk.vtkPolyData:
-    """Filled discs (32-gon fans) at the centres, one polydata."""
-    t = np.linspace(0, 2 * np.pi, 33)[:-1]
-    ring = np.stack([np.cos(t), np.sin(t)], -1) * radius
-    pts = vtk.vtkPoints()
-    cells = vtk.vtkCellArray()
-    for cx, cy in centres:
-        base = pts.InsertNextPoint(cx, cy, z)
-        for dx, dy in ring:
-            pts.InsertNextPoint(cx + dx, cy + dy, z)
-        for i in range(32):
-            cells.InsertNextCell(3, [base, base + 1 + i, base + 1 + (i + 1) % 32])
-    poly = vtk.vtkPolyData()
-    poly.SetPoints(pts)
-    poly.SetPolys(cells)
-    return poly
-
-
-def _lines(segments, color) -> vtk.vtkActor:
-    pts = vtk.vtkPoints()
-    cells = vtk.vtkCellArray()
-    for (x0, y0), (x1, y1) in segments:
-        i = pts.InsertNextPoint(x0, y0, 0.1)
-        pts.InsertNextPoint(x1, y1, 0.1)
-        cells.InsertNextCell(2, [i, i + 1])
-    poly = vtk.vtkPolyData()
-    poly.SetPoints(pts)
-    poly.SetLines(cells)
-    return _actor(poly, color, width=2.0)
-
-
-def _grid(extent) -> vtk.vtkActor:
-    """A neutral grid, one line a metre (or coarser on large floors)."""
-    xmin, ymin, xmax, ymax = extent
-    step = 10 ** math.floor(math.log10(max(xmax - xmin, ymax - ymin) / 2)) or 1.0
-    segs = [((x, ymin), (x, ymax)) for x in np.arange(math.ceil(xmin / step) * step, xmax, step)]
-    segs += [((xmin, y), (xmax, y)) for y in np.arange(math.ceil(ymin / step) * step, ymax, step)]
-    a = _lines(segs, (0.32, 0.32, 0.36))
-    a.GetProperty().SetLineWidth(1.0)
-    return a
-
-
-def _image_quad(image, extent) -> vtk.vtkActor:
-    xmin, ymin, xmax, ymax = extent
-    plane = vtk.vtkPlaneSource()
-    plane.SetOrigin(xmin, ymin, 0.0)
-    plane.SetPoint1(xmax, ymin, 0.0)
-    plane.SetPoint2(xmin, ymax, 0.0)
-    plane.Update()
-    a = _actor(plane.GetOutput(), (1, 1, 1))
-    a.SetTexture(texture(image))
-    return a

@@ -38,12 +38,12 @@ def texture(image: np.ndarray, interpolate: bool = True) -> vtk.vtkTexture:
 
 
 def to_uint8(image: np.ndarray) -> np.ndarray:
-    """Display values: uint8 passes through, HDR is clipped and gamma-encoded."""
+    """Display values: uint8 passes through, HDR is tone mapped as
+    ``tour convert`` writes it at exposure 0 (tour.images.tone_map)."""
+    from ..images import tone_map
+
     image = np.asarray(image)
-    if image.dtype == np.uint8:
-        out = image
-    else:
-        out = (np.clip(image, 0.0, 1.0) ** (1 / 2.2) * 255.0 + 0.5).astype(np.uint8)
+    out = image if image.dtype == np.uint8 else tone_map(image)
     if out.ndim == 2:
         out = out[..., None]
     if out.shape[2] == 1:

@@ -8,8 +8,6 @@ top-left, as in screenshots and xdotool.
 
 from __future__ import annotations
 
-import os
-import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -22,7 +20,7 @@ from ..model import View
 from .cache import FaceCache, jpeg_preview
 from .camera import FOV_MAX, FOV_MIN, Look, grab
 from .camera import pixel_direction, project
-from .keys import action_of, typed_char
+from .keys import action_of
 from .scene import Scene
 
 #: Aperture change per wheel click or < > key.
@@ -200,44 +198,21 @@ class Viewer:
 
     def press(self, keysym: str, shift: bool = False) -> None:
         """A key, by its VTK/X keysym ("Left", "r", "F", "Prior", "BackSpace", …)."""
+        from .actions import run_action, type_key
+
         if self._prompt is not None:
-            return self._type(keysym)
+            return type_key(self, keysym)
         if self.scene.menu.open and keysym == "Escape":
             return self.scene.menu.close()
         action = action_of(keysym, shift)
-        if action is None:
-            return
-        from .actions import run_action
-
-        run_action(self, action, keysym, shift)
-
-    def _type(self, keysym: str) -> None:
-        if keysym == "Escape":
-            self._prompt = None
-        elif keysym in ("Return", "KP_Enter"):
-            text, self._prompt = self._prompt, None
-            self.look_typed(text)
-        elif keysym == "BackSpace":
-            self._prompt = self._prompt[:-1]
-        elif (ch := typed_char(keysym)) is not None:
-            self._prompt += ch
-        self.scene.hud.set_prompt(self._prompt)
+        if action is not None:
+            run_action(self, action, keysym, shift)
 
     def look_typed(self, text: str) -> bool:
         """Look along a typed direction: "x y z" (a vector) or "yaw pitch"."""
-        try:
-            values = [float(v) for v in text.replace(",", " ").split()]
-            if len(values) == 3:
-                yaw, pitch = g.yaw_pitch(values)
-            elif len(values) == 2:
-                yaw, pitch = values
-            else:
-                raise ValueError
-        except ValueError:
-            self.scene.hud.say(f"not a view: {text!r}; type x y z, or yaw pitch")
-            return False
-        self.look(yaw=yaw, pitch=pitch)
-        return True
+        from .actions import look_typed
+
+        return look_typed(self, text)
 
     def click(self, x: float, y: float, button: str = "left") -> None:
         """A click at window pixel (x, y), top-left origin."""
@@ -303,24 +278,12 @@ class Viewer:
         self._poll()
         return self.scene.capture(chrome=chrome)
 
-    def snapshot_name(self) -> str:
-        s = self.state
-        return f"{s.node}_yaw{s.yaw:+06.1f}_pitch{s.pitch:+05.1f}_fov{s.fov:05.1f}.png"
-
     def save_snapshot(self) -> Path:
-        """Write screenshot() as a PNG named after the state; returns its path."""
-        from PIL import Image
+        """Write screenshot() as a PNG named after the state (see snapshots.py)
+        into the snapshots folder; returns its path."""
+        from .snapshots import save_png, snapshot_name
 
-        self.snapshots.mkdir(parents=True, exist_ok=True)
-        path = self.snapshots / self.snapshot_name()
-        fd, tmp = tempfile.mkstemp(suffix=".png", dir=self.snapshots)
-        os.close(fd)
-        try:
-            Image.fromarray(self.screenshot()).save(tmp, format="PNG")
-            os.replace(tmp, path)
-        finally:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
+        path = save_png(self.screenshot(), self.snapshots / snapshot_name(self.state))
         self.scene.hud.say(f"saved {path}")
         return path
 
