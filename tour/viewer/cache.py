@@ -143,6 +143,15 @@ def _message(node_id: str, e: Exception) -> str:
     return text if text.startswith("node ") else f"node {node_id}: {text}"
 
 
+def tour_cache(tour, cache_mb: int, loader=None, preview=None) -> FaceCache:
+    """A cache over a tour's nodes: faces read from their files (with JPEG
+    previews) unless a ``loader`` (node id -> CubeMap) is given."""
+    load = loader or (lambda nid: tour.nodes[nid].load_cube())
+    if preview is None and loader is None:
+        preview = lambda nid: jpeg_preview(tour.nodes[nid])  # noqa: E731
+    return FaceCache(load, cache_mb * 2**20, preview=preview)
+
+
 def jpeg_preview(node, scale: int = 8) -> CubeMap | None:
     """A node's six JPEG faces decoded at 1/scale with Pillow's draft mode
     (a few milliseconds for 2048² faces), or None when its faces are not six

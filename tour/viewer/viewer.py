@@ -17,7 +17,7 @@ import numpy as np
 from .. import geometry as g
 from ..errors import TourError
 from ..model import View
-from .cache import FaceCache, jpeg_preview
+from .cache import tour_cache
 from .camera import FOV_MAX, FOV_MIN, Look, grab
 from .camera import pixel_direction, project
 from .keys import action_of
@@ -51,6 +51,10 @@ class State:
 class Viewer:
     """A tour in a window (or offscreen); see the module docstring.
 
+    ``loader`` (node id -> CubeMap) and ``preview`` replace reading faces from
+    the nodes' files; ``cache`` passes a ready FaceCache (``tour run`` checks
+    the start node's faces with it before any window exists).
+
     >>> v = Viewer(tour, size=(640, 360), offscreen=True, transition="none")  # doctest: +SKIP
     >>> v.press("Right"); v.state.yaw                                         # doctest: +SKIP
     5.0
@@ -59,15 +63,10 @@ class Viewer:
     def __init__(self, tour, size=(1280, 720), offscreen: bool = False, node: str | None = None,
                  view: dict | None = None, construction: bool = False, step: float = 5.0,
                  transition: str = "fade", cache_mb: int = 1024, snapshots=".",
-                 loader=None, preview=None, hotspots: bool = True):
+                 loader=None, preview=None, hotspots: bool = True, cache=None):
         self.tour, self.step_deg = tour, float(step)
         self.snapshots = Path(snapshots)
-        load = loader or (lambda nid: tour.nodes[nid].load_cube())
-        if preview is None and loader is None:
-            preview = lambda nid: jpeg_preview(tour.nodes[nid])  # noqa: E731
-        self.cache = FaceCache(load, cache_mb * 2**20, preview=preview)
-        self.scene = Scene(tour, size, offscreen=offscreen, transition=transition,
-                           texture_mb=max(32, cache_mb // 4))
+        self.cache = cache or tour_cache(tour, cache_mb, loader, preview)
         self.offscreen = offscreen
         self.history: list[str] = []
         self._refining = None
@@ -77,13 +76,21 @@ class Viewer:
         self._prompt: str | None = None
         self.closed = False
         self.interactor = None
-        self.scene.set_construction(construction)
-        self.scene.hotspots.set_visible(hotspots)
         start = node or tour.start
         tour.node(start)  # TourError naming the nodes if there is no such node
+        # Bad faces at the start are an error before any window exists.
+        try:
+            first = self.cache.load_now(start)
+        except TourError:
+            self.cache.close()
+            raise
+        self.scene = Scene(tour, size, offscreen=offscreen, transition=transition,
+                           texture_mb=max(32, cache_mb // 4))
+        self.scene.set_construction(construction)
+        self.scene.hotspots.set_visible(hotspots)
         self.node = start
         self.floor = tour.nodes[start].floor
-        self._jump(start, strict=True)
+        self._jump(start, strict=True, pyramid=first)
         self.reset()
         if view:
             self.look(**view)
@@ -141,8 +148,8 @@ class Viewer:
         self.scene.hud.say("no earlier node in the history")
         return False
 
-    def _jump(self, node_id: str, strict: bool = False) -> bool:
-        pyramid, refining = self.cache.get(node_id), None
+    def _jump(self, node_id: str, strict: bool = False, pyramid=None) -> bool:
+        pyramid, refining = pyramid or self.cache.get(node_id), None
         try:
             if pyramid is None:
                 # The quick preview first: the full decode would compete for the CPU.
