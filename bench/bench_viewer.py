@@ -89,13 +89,17 @@ def turning(render, frames: int, budget_s: float) -> float:
     return 1.0 / statistics.median(times[1:] if len(times) > 2 else times)
 
 
-def ours(cube):
-    """A frame function turning our viewer, and what to close."""
-    tour = Tour("bench", {"a": Node("a", 0, 0)}, "a")
+def ours(cube, overlays: bool):
+    """A frame function turning our viewer (with or without the plan inset
+    and two hotspots), and the viewer to close."""
+    links = [Link("b"), Link("c")] if overlays else []
+    nodes = {"a": Node("a", 0, 0, links=links), "b": Node("b", 3, 1), "c": Node("c", -2, 3)}
+    tour = Tour("bench", nodes, "a")
     v = Viewer(tour, size=WINDOW, offscreen=True, transition="none", loader=lambda _: cube)
-    v.scene.plan.set_visible(False)
+    v.scene.plan.set_visible(overlays)
     win = v.scene.window
-    print("  machine:", machine(win))
+    if not overlays:
+        print("  machine:", machine(win))
 
     def frame(i):
         v.look(yaw=i * 1.5, pitch=10 * np.sin(i / 20))
@@ -245,14 +249,22 @@ def memory(n, folder: Path, nodes=200, jumps=1000, budget_mb=128) -> None:
           f"({mb(per_node):.1f} MB per node's pyramid)")
     print(f"  RSS after the first node (base): {mb(base):.0f} MB")
     print("  RSS every 100 jumps (MB): " + " ".join(f"{mb(s):.0f}" for s in samples))
-    print(f"  max over base: {mb(max(samples) - base):.0f} MB (budget {budget_mb} MB); "
+    pool = max(32, budget_mb // 4)
+    print(f"  max over base: {mb(max(samples) - base):.0f} MB (cache budget {budget_mb} MB "
+          f"+ texture pool {pool} MB = {budget_mb + pool} MB); "
           f"growth over the second half of the jumps: {mb(samples[-1] - samples[len(samples) // 2 - 1]):+.0f} MB")
 
 
 def main(argv=None) -> int:
     a = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     a.add_argument("--quick", action="store_true", help="512² faces, fewer frames and jumps")
+    a.add_argument("--memory-only", action="store_true", help=argparse.SUPPRESS)
     args = a.parse_args(argv)
+    if args.memory_only:     # in a fresh process, so the base is not the other parts' leftovers
+        with tempfile.TemporaryDirectory() as tmp:
+            memory(256 if args.quick else 512, Path(tmp), jumps=300 if args.quick else 1000,
+                   budget_mb=64 if args.quick else 128)
+        return 0
     n = 512 if args.quick else 2048
     frames = 60 if args.quick else 240
     print(f"faces {n}², window {WINDOW[0]}×{WINDOW[1]} offscreen (EGL), turning continuously")
@@ -262,18 +274,22 @@ def main(argv=None) -> int:
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         # Interleaved blocks, so both see the same load on this shared machine.
-        ours_frame, viewer = ours(cube)
+        ours_frame, viewer = ours(cube, overlays=False)
+        full_frame, full_viewer = ours(cube, overlays=True)
         bare_frame, bare_window = bare_skybox(cube)
-        a, b = [], []
+        a, b, c = [], [], []
         for _ in range(4):
             a.append(turning(ours_frame, frames // 4, 10))
+            c.append(turning(full_frame, frames // 4, 10))
             b.append(turning(bare_frame, frames // 4, 10))
-        ours_fps, bare = statistics.median(a), statistics.median(b)
+        ours_fps, full_fps, bare = statistics.median(a), statistics.median(c), statistics.median(b)
         drawn = viewer.scene.sky.drawn_size
         viewer.close()
+        full_viewer.close()
         bare_window.Finalize()
         naive = fps_pyvista(cube, tmp, 10)
         print(f"  ours (atlas cube, pyramid level {drawn}², filtered):  {ours_fps:7.1f} fps median")
+        print(f"  ours with the plan inset and two hotspots:            {full_fps:7.1f} fps")
         print(f"  bare vtkSkybox, no anti-aliasing (level 0 only):      {bare:7.1f} fps  "
               f"ours/bare = {ours_fps / bare:.2f}")
         print(f"  naive pyvista skybox (default Plotter):               {naive:7.2f} fps  "
@@ -283,9 +299,11 @@ def main(argv=None) -> int:
         print(f"jump latency, click to first frame (median; transition none):")
         print(f"  to a prefetched neighbour:                 {warm:6.1f} ms (target ≤ 30)")
         print(f"  to a cold node of six {n}² JPEGs (1/8 draft): {cold:6.1f} ms (target ≤ 150)")
-        print("memory:")
-        memory(256 if args.quick else 512, tmp, jumps=300 if args.quick else 1000,
-               budget_mb=64 if args.quick else 128)
+    print("memory:", flush=True)
+    import subprocess
+
+    subprocess.run([sys.executable, __file__, "--memory-only"] + (["--quick"] if args.quick else []),
+                   check=True)
     return 0
 
 

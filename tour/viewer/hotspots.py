@@ -31,7 +31,7 @@ class Hotspot:
         ring.SetRadius(radius)
         ring.SetCenter(*centre)
         ring.GeneratePolygonOff()
-        self.disc = _actor(disc, opacity=0.55)
+        self.disc = _actor(disc)   # opaque: no translucent pass per frame
         self.ring = _actor(ring, width=3)
         self.text = vtk.vtkBillboardTextActor3D()
         self.text.SetInput(label)
@@ -51,7 +51,7 @@ class Hotspot:
     def highlight(self, on: bool) -> None:
         c = HOVER if on else COLOR
         self.disc.GetProperty().SetColor(*c)
-        self.ring.GetProperty().SetColor(*c)
+        self.ring.GetProperty().SetColor(*(0.1 * np.array(c)))
         self.text.GetTextProperty().SetColor(*c)
         self.text.GetTextProperty().SetFrame(on)
 

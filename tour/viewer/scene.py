@@ -58,6 +58,10 @@ class Scene:
         self.hotspots = Hotspots(self.overlay)
         self.plan = PlanInset(self.window, tour, self.hud_renderer)
         self.window.AddRenderer(self.hud_renderer)
+        # Order-independent translucency (VTK's default) renders full-window
+        # framebuffers per frame: far too slow on llvmpipe for a fade and labels.
+        for r in (self.sky_renderer, self.overlay, self.plan.renderer, self.hud_renderer):
+            r.SetUseOIT(False)
         self.hud = Hud(self.hud_renderer)
         self.menu = Menu(self.hud_renderer)
         self.fade = Fade(transition)
