@@ -50,7 +50,7 @@ def room(renderer):
     box(renderer, (x0, y0 - 0.2, 0), (x1, y0, 3), (0.8, 0.75, 0.7))
     box(renderer, (x0, y1, 0), (x1, y1 + 0.2, 3), (0.7, 0.78, 0.72))
     box(renderer, (x0, y0, 3), (x1, y1, 3.2), (0.95, 0.95, 0.95))           # ceiling
-    box(renderer, (4.8, 0, 0), (5.2, 4.2, 3), (0.85, 0.85, 0.8))            # a dividing wall
+    box(renderer, (4.8, 5.2, 0), (5.2, 7.0, 3), (0.85, 0.85, 0.8))          # a dividing wall
     box(renderer, (1.0, 5.0, 0), (3.5, 6.0, 0.8), (0.55, 0.3, 0.2))         # sofa
     box(renderer, (1.5, 3.2, 0), (2.7, 4.0, 0.45), (0.3, 0.3, 0.35))        # table
     box(renderer, (7.0, 1.0, 0), (9.5, 2.0, 0.9), (0.9, 0.9, 0.92))         # kitchen counter

@@ -23,7 +23,7 @@ def _text(size: int, corner: str) -> vtk.vtkTextActor:
     tp.SetFontFamilyToCourier() if corner == "centre" else tp.SetFontFamilyToArial()
     a.GetPositionCoordinate().SetCoordinateSystemToNormalizedViewport()
     x, y, hj, vj = {"top-left": (0.01, 0.985, 0, 2), "top-right": (0.99, 0.985, 2, 2),
-                    "bottom-left": (0.01, 0.015, 0, 0), "centre": (0.5, 0.5, 1, 1),
+                    "bottom-left": (0.01, 0.015, 0, 0), "centre": (0.3, 0.5, 0, 1),
                     "bottom-centre": (0.5, 0.08, 1, 0)}[corner]
     a.SetPosition(x, y)
     tp.SetJustification(hj)
