@@ -12,6 +12,7 @@ reach the window's pixels per degree.
 from __future__ import annotations
 
 import math
+import weakref
 from collections import OrderedDict
 
 import numpy as np
@@ -31,7 +32,11 @@ MIN_LEVEL = 32
 
 
 class Pyramid:
-    """Display atlases of one cube at sizes N, N/2, … down to MIN_LEVEL."""
+    """Display atlases of one cube at sizes N, N/2, … down to MIN_LEVEL.
+
+    Atlases are kept bottom row first, as VTK images are, so a texture shares
+    their memory instead of copying them.
+    """
 
     def __init__(self, cube: CubeMap, preview: bool = False):
         cube = CubeMap({f: to_uint8(a) for f, a in cube.faces.items()})
@@ -40,7 +45,7 @@ class Pyramid:
         n = cube.size
         while True:
             level = cube.resized(n)
-            self.levels.append((n, level.atlas()))
+            self.levels.append((n, np.ascontiguousarray(level.atlas()[::-1])))
             if n // 2 < MIN_LEVEL or n % 2:
                 break
             n //= 2
@@ -106,11 +111,17 @@ class TexturePool:
 
     def __init__(self, budget: int):
         self.budget = int(budget)
-        self._items: OrderedDict = OrderedDict()   # key -> (pyramid, texture, bytes)
+        # (id, level) -> (weak reference to the pyramid, texture, bytes). Weak, so
+        # a pyramid the cache dropped is freed; checked, as ids are reused.
+        self._items: OrderedDict = OrderedDict()
         self.in_use: set = set()
 
     def _key(self, pyramid: Pyramid, level: int):
-        return (id(pyramid), level)
+        key = (id(pyramid), level)
+        item = self._items.get(key)
+        if item is not None and item[0]() is not pyramid:
+            del self._items[key]
+        return key
 
     def has(self, pyramid: Pyramid, level: int) -> bool:
         return self._key(pyramid, level) in self._items
@@ -119,7 +130,7 @@ class TexturePool:
         key = self._key(pyramid, level)
         if key not in self._items:
             atlas = pyramid.levels[level][1]
-            self._items[key] = (pyramid, texture(atlas), atlas.nbytes)
+            self._items[key] = (weakref.ref(pyramid), texture(atlas, bottom_up=True), atlas.nbytes)
         self._items.move_to_end(key)
         self._trim()
         return self._items[key][1]

@@ -7,16 +7,18 @@ import vtk
 from vtk.util import numpy_support
 
 
-def image_data(image: np.ndarray) -> vtk.vtkImageData:
+def image_data(image: np.ndarray, bottom_up: bool = False) -> vtk.vtkImageData:
     """A vtkImageData of an (h, w[, c]) uint8 image, row 0 at the top.
 
-    VTK's images start at the bottom row, so the rows are flipped once here.
+    VTK's images start at the bottom row, so the rows are flipped (copied)
+    here, unless the image is already ``bottom_up`` and contiguous: then VTK
+    shares its memory.
     """
     image = np.asarray(image)
     if image.ndim == 2:
         image = image[..., None]
     h, w, c = image.shape
-    flat = np.ascontiguousarray(image[::-1]).reshape(-1, c)
+    flat = np.ascontiguousarray(image if bottom_up else image[::-1]).reshape(-1, c)
     data = vtk.vtkImageData()
     data.SetDimensions(w, h, 1)
     array = numpy_support.numpy_to_vtk(flat, deep=0)
@@ -25,11 +27,11 @@ def image_data(image: np.ndarray) -> vtk.vtkImageData:
     return data
 
 
-def texture(image: np.ndarray, interpolate: bool = True) -> vtk.vtkTexture:
+def texture(image: np.ndarray, interpolate: bool = True, bottom_up: bool = False) -> vtk.vtkTexture:
     """A clamped, linearly filtered texture with no mipmaps and no anisotropy
     (both are ruinously slow on Mesa llvmpipe)."""
     t = vtk.vtkTexture()
-    t.SetInputData(image_data(image))
+    t.SetInputData(image_data(image, bottom_up))
     t.SetInterpolate(bool(interpolate))
     t.MipmapOff()
     t.RepeatOff()
