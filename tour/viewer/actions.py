@@ -53,9 +53,24 @@ def _link(v, keysym: str) -> None:
 
 
 def _fullscreen(v) -> None:
+    # Not vtkRenderWindow.SetFullScreen: on X11 it recreates the window and the
+    # interactor stops receiving events. Cover the screen instead, and restore.
     on = _toggle(v, "fullscreen")
-    if not v.offscreen:
-        v.scene.window.SetFullScreen(on)
+    if v.offscreen:
+        return
+    win = v.scene.window
+    if on:
+        v._windowed = (tuple(win.GetPosition()), tuple(win.GetSize()))
+        win.SetPosition(0, 0)
+        win.SetSize(*win.GetScreenSize())
+    elif getattr(v, "_windowed", None):
+        (x, y), size = v._windowed
+        win.SetPosition(x, y)
+        win.SetSize(*size)
+    if v.interactor is not None:
+        from .interaction import relayout
+
+        relayout(v)
 
 
 def quit_viewer(v) -> None:

@@ -8,6 +8,7 @@ import itertools
 import numpy as np
 import vtk
 
+from . import shapes
 from .skybox import SKY
 
 
@@ -24,13 +25,6 @@ def cube_edges(scale: float = SKY) -> vtk.vtkActor:
     poly = vtk.vtkPolyData()
     poly.SetPoints(points)
     poly.SetLines(lines)
-    mapper = vtk.vtkPolyDataMapper()
-    mapper.SetInputData(poly)
-    actor = vtk.vtkActor()
-    actor.SetMapper(mapper)
-    prop = actor.GetProperty()
-    prop.LightingOff()
-    prop.SetColor(1.0, 0.2, 0.2)
-    prop.SetLineWidth(2.0)
+    actor = shapes.actor(poly, (1.0, 0.2, 0.2), width=2.0)
     actor.SetVisibility(False)
     return actor

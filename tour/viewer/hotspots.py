@@ -12,6 +12,8 @@ import math
 import numpy as np
 import vtk
 
+from . import shapes
+
 COLOR = (1.0, 0.85, 0.2)
 HOVER = (0.2, 1.0, 0.4)
 
@@ -65,15 +67,8 @@ class Hotspot:
 
 
 def _actor(source, opacity: float = 1.0, width: float = 1.0) -> vtk.vtkActor:
-    mapper = vtk.vtkPolyDataMapper()
-    mapper.SetInputConnection(source.GetOutputPort())
-    actor = vtk.vtkActor()
-    actor.SetMapper(mapper)
-    prop = actor.GetProperty()
-    prop.LightingOff()
-    prop.SetOpacity(opacity)
-    prop.SetLineWidth(width)
-    return actor
+    source.Update()
+    return shapes.actor(source.GetOutput(), COLOR, opacity, width)
 
 
 class Hotspots:

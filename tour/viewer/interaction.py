@@ -16,6 +16,12 @@ CLICK_SLOP = 3     # pixels a press may move and still be a click
 TIMER_MS = 30
 
 
+def relayout(v) -> None:
+    """Lay the plan inset out again and redraw the level the new height needs."""
+    v.scene.show_floor(v.floor if v.tour.floors else None)
+    v.scene.set_look(v.scene.look)
+
+
 class Interaction:
     """Mouse and key plumbing of one viewer's window."""
 
@@ -93,9 +99,7 @@ class Interaction:
             self.v.idle()
 
     def on_resize(self, *_):
-        v = self.v
-        v.scene.show_floor(v.floor if v.tour.floors else None)
-        v.scene.set_look(v.scene.look)
+        relayout(self.v)
 
     def start_loop(self) -> None:
         """Show the window and block until it closes."""

@@ -1,4 +1,4 @@
-"""Flat shapes for the plan inset, as unlit VTK actors and polydata:
+"""Simple unlit shapes for the overlays (plan inset, hotspots, cube edges):
 fans, discs, line sets, a grid and a textured image quad."""
 
 from __future__ import annotations
@@ -12,6 +12,7 @@ from .textures import texture
 
 
 def actor(poly, color, opacity=1.0, width=1.0) -> vtk.vtkActor:
+    """An unlit actor of a polydata in one colour (no shading on overlays)."""
     mapper = vtk.vtkPolyDataMapper()
     mapper.SetInputData(poly)
     a = vtk.vtkActor()
