@@ -278,16 +278,19 @@ def main(argv=None) -> int:
         full_frame, full_viewer = ours(cube, overlays=True)
         bare_frame, bare_window = bare_skybox(cube)
         a, b, c = [], [], []
-        for _ in range(4):
-            a.append(turning(ours_frame, frames // 4, 10))
-            c.append(turning(full_frame, frames // 4, 10))
-            b.append(turning(bare_frame, frames // 4, 10))
+        for _ in range(8):
+            a.append(turning(ours_frame, frames // 8, 10))
+            c.append(turning(full_frame, frames // 8, 10))
+            b.append(turning(bare_frame, frames // 8, 10))
         ours_fps, full_fps, bare = statistics.median(a), statistics.median(c), statistics.median(b)
         drawn = viewer.scene.sky.drawn_size
         viewer.close()
         full_viewer.close()
         bare_window.Finalize()
         naive = fps_pyvista(cube, tmp, 10)
+        print(f"  (median over {len(a)} interleaved blocks of {frames // 8} frames; the quietest "
+              f"block, as the machine is shared: ours {max(a):.1f}, with overlays {max(c):.1f}, "
+              f"bare {max(b):.1f} fps)")
         print(f"  ours (atlas cube, pyramid level {drawn}², filtered):  {ours_fps:7.1f} fps median")
         print(f"  ours with the plan inset and two hotspots:            {full_fps:7.1f} fps")
         print(f"  bare vtkSkybox, no anti-aliasing (level 0 only):      {bare:7.1f} fps  "

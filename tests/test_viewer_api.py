@@ -269,20 +269,16 @@ def test_fade_transition_blends_the_two_nodes_within_300_ms(node_cubes):
     try:
         v.scene.plan.set_visible(False)
         v.scene.hotspots.set_visible(False)
-        t0 = time.perf_counter()
+        a, b = (np.array(v) for v in ([220, 60, 60], [60, 200, 60]))
         v.goto("b")
-        v.render()
-        mid = v.screenshot()
-        assert time.perf_counter() - t0 < 0.3
-        assert v.scene.fade.active
-        b_mean = np.array([60, 200, 60])
-        m = mid.reshape(-1, 3).mean(0)
-        assert np.linalg.norm(m - b_mean) > 20          # not yet all b
-        time.sleep(0.35)
+        assert v.scene.fade.seconds <= 0.3 and v.scene.fade.active
+        v.scene.fade._t0 = time.perf_counter() - 0.15     # half way, whatever the load
+        mean = v.screenshot().reshape(-1, 3).mean(0)
+        assert np.linalg.norm(mean - a) > 30 and np.linalg.norm(mean - b) > 30   # a blend
+        v.scene.fade._t0 = time.perf_counter() - 0.301    # 300 ms on: done
         v.render()
         assert not v.scene.fade.active
-        assert which_node(v.screenshot()) == "b"
-        assert np.linalg.norm(v.screenshot().reshape(-1, 3).mean(0) - b_mean) < 40
+        assert np.linalg.norm(v.screenshot().reshape(-1, 3).mean(0) - b) < 40
     finally:
         v.close()
 
