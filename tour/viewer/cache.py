@@ -1,0 +1,193 @@
+"""Decoded faces of the nodes near you, ready before you jump.
+
+A FaceCache decodes nodes in a background thread pool (Pillow and OpenCV
+release the GIL) into display pyramids, and keeps them within a byte budget,
+evicting the least recently used. A node not yet decoded can be shown at once
+from a quick low-resolution decode (JPEG draft mode decodes at 1/8 scale).
+"""
+
+from __future__ import annotations
+
+import threading
+from collections import OrderedDict
+from concurrent.futures import Future, ThreadPoolExecutor
+from typing import Callable
+
+from ..cubemap import CubeMap
+from ..errors import TourError
+from .skybox import Pyramid
+
+
+class FaceCache:
+    """Pyramids by node id within ``budget`` bytes.
+
+    ``load(node_id)`` returns the node's CubeMap (it may raise TourError or
+    OSError); ``preview(node_id)`` returns a small CubeMap quickly, or None
+    when the node's files allow no quick decode.
+    """
+
+    def __init__(self, load: Callable[[str], CubeMap], budget: int,
+                 preview: Callable[[str], CubeMap | None] | None = None, workers: int = 2):
+        self._load, self._preview = load, preview
+        self.budget = int(budget)
+        self._ready: OrderedDict[str, Pyramid] = OrderedDict()
+        self._pending: dict[str, Future] = {}
+        self._errors: dict[str, str] = {}
+        self._lock = threading.Lock()
+        self._pool = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="tour-decode")
+        self.pinned: set[str] = set()
+
+    # --- queries ----------------------------------------------------------
+
+    def get(self, node_id: str) -> Pyramid | None:
+        """The full-resolution pyramid if decoded (marks it recently used)."""
+        with self._lock:
+            p = self._ready.get(node_id)
+            if p is not None:
+                self._ready.move_to_end(node_id)
+            return p
+
+    def error(self, node_id: str) -> str | None:
+        """Why the node failed to decode, if it did."""
+        with self._lock:
+            return self._errors.get(node_id)
+
+    @property
+    def nbytes(self) -> int:
+        with self._lock:
+            return sum(p.nbytes for p in self._ready.values())
+
+    def ids(self) -> list[str]:
+        with self._lock:
+            return list(self._ready)
+
+    # --- work -------------------------------------------------------------
+
+    def fetch(self, node_id: str) -> Future:
+        """Start decoding a node in the background (once); a future of its pyramid."""
+        with self._lock:
+            if node_id in self._ready:
+                f: Future = Future()
+                f.set_result(self._ready[node_id])
+                return f
+            if node_id in self._pending:
+                return self._pending[node_id]
+            self._errors.pop(node_id, None)
+            f = self._pool.submit(self._decode, node_id)
+            self._pending[node_id] = f
+            return f
+
+    def load_now(self, node_id: str) -> Pyramid:
+        """The full pyramid, decoding in the caller's time if needed (TourError on failure)."""
+        p = self.get(node_id)
+        if p is not None:
+            return p
+        p = self.fetch(node_id).result()   # may be evicted already; the caller holds it
+        if p is None:
+            raise TourError(self.error(node_id) or f"node {node_id}: faces could not be decoded")
+        return p
+
+    def preview(self, node_id: str) -> Pyramid | None:
+        """A quick low-resolution pyramid, or None (TourError if the files are bad)."""
+        if self._preview is None:
+            return None
+        try:
+            cube = self._preview(node_id)
+        except (TourError, OSError, ValueError) as e:
+            raise TourError(_message(node_id, e)) from None
+        return None if cube is None else Pyramid(cube, preview=True)
+
+    def prefetch(self, node_ids: list[str], fit: bool = True) -> None:
+        """Decode these nodes in the background, in order, as many as fit the budget."""
+        per_node = max((p.nbytes for p in list(self._ready.values())), default=0)
+        room = len(node_ids) if not fit or not per_node else max(0, self.budget // per_node - 1)
+        wanted = set(node_ids[:room])
+        with self._lock:   # drop queued decodes nobody wants any more (not yet started)
+            for node_id, f in list(self._pending.items()):
+                if node_id not in wanted and node_id not in self.pinned and f.cancel():
+                    del self._pending[node_id]
+        for node_id in node_ids[:room]:
+            if self.error(node_id) is None:
+                self.fetch(node_id)
+
+    def close(self) -> None:
+        self._pool.shutdown(wait=True, cancel_futures=True)
+
+    def _decode(self, node_id: str) -> Pyramid | None:
+        try:
+            pyramid = Pyramid(self._load(node_id))
+        except (TourError, OSError, ValueError, MemoryError) as e:
+            with self._lock:
+                self._errors[node_id] = _message(node_id, e)
+                self._pending.pop(node_id, None)
+            return None
+        with self._lock:
+            self._ready[node_id] = pyramid
+            self._ready.move_to_end(node_id)
+            self._pending.pop(node_id, None)
+            self._evict()
+        return pyramid
+
+    def _evict(self) -> None:
+        total = sum(p.nbytes for p in self._ready.values())
+        for node_id in list(self._ready):
+            if total <= self.budget:
+                break
+            if node_id in self.pinned or len(self._ready) == 1:
+                continue
+            total -= self._ready.pop(node_id).nbytes
+
+
+def _message(node_id: str, e: Exception) -> str:
+    text = str(e)
+    return text if text.startswith("node ") else f"node {node_id}: {text}"
+
+
+def tour_cache(tour, cache_mb: int, loader=None, preview=None) -> FaceCache:
+    """A cache over a tour's nodes: faces read from their files (with JPEG
+    previews) unless a ``loader`` (node id -> CubeMap) is given."""
+    load = loader or (lambda nid: tour.nodes[nid].load_cube())
+    if preview is None and loader is None:
+        preview = lambda nid: jpeg_preview(tour.nodes[nid])  # noqa: E731
+    return FaceCache(load, cache_mb * 2**20, preview=preview)
+
+
+def jpeg_preview(node, scale: int = 8) -> CubeMap | None:
+    """A node's six JPEG faces decoded at 1/scale with Pillow's draft mode
+    (a few milliseconds for 2048² faces), or None when its faces are not six
+    JPEG files (one layout image, PNG, HDR…): then the full decode comes first.
+
+    Files are found as tour.faceio.load_cube finds them (list, ``{face}``
+    pattern, folder with any naming) and turned to our convention."""
+    import os
+    from pathlib import Path
+
+    import numpy as np
+    from PIL import Image
+
+    from .. import conventions, naming as namings
+
+    src, convention = node.faces, node.convention
+    if isinstance(src, (list, tuple)) and len(src) == 6:
+        paths = dict(zip(("px", "nx", "py", "ny", "pz", "nz"), map(Path, src)))
+    elif isinstance(src, (str, os.PathLike)) and "{face}" in os.fspath(src):
+        n = namings.get(node.naming)
+        paths = {k: Path(os.fspath(src).replace("{face}", name)) for k, name in zip(n.keys, n.names)}
+        convention = convention or n.convention
+    elif isinstance(src, (str, os.PathLike)) and Path(src).is_dir():
+        n, paths = namings.detect(Path(src), node.naming)
+        convention = convention or n.convention
+    else:
+        return None
+    if any(p.suffix.lower() not in (".jpg", ".jpeg") for p in paths.values()):
+        return None
+    faces = {}
+    for key, path in paths.items():
+        try:
+            with Image.open(path) as im:
+                n = im.size[0]
+                im.draft("RGB", (max(1, n // scale), max(1, n // scale)))
+                faces[key] = np.asarray(im.convert("RGB"))
+        except OSError as e:
+            raise TourError(f"{path}: cannot read this JPEG ({e}); re-export the face") from None
+    return CubeMap(conventions.to_ours(faces, convention))
