@@ -41,6 +41,24 @@ def xdotool(env, *args):
                           capture_output=True, text=True, timeout=30).stdout
 
 
+def wait_for(env, title, seconds=60):
+    """Block until the viewer's window title says it shows ``title``'s node
+    (the viewer names the node in its title): no fixed sleeps that a loaded
+    machine outruns."""
+    subprocess.run(["xdotool", "search", "--sync", "--name", title], env=env, check=True,
+                   capture_output=True, timeout=seconds)
+
+
+def wait_for_file(folder, seconds=60):
+    end = time.monotonic() + seconds
+    while time.monotonic() < end:
+        found = [p for p in folder.iterdir() if p.suffix == ".png"]
+        if found:
+            return found
+        time.sleep(0.1)
+    raise AssertionError(f"no snapshot appeared in {folder} within {seconds} s")
+
+
 def test_click_through_the_tour_snapshot_and_quit(display, tmp_path):
     path = write_tour(tmp_path / "house", n=128, two_floors=True)
     # Where things are drawn, from the same scene offscreen (same size, same layout).
@@ -61,7 +79,7 @@ def test_click_through_the_tour_snapshot_and_quit(display, tmp_path):
                              "--size", f"{SIZE[0]}x{SIZE[1]}"], cwd=shots, env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
-        window = xdotool(env, "search", "--sync", "--name", "tour: Test house").split()[0]
+        window = xdotool(env, "search", "--sync", "--name", "tour: Test house - a$").split()[0]
         time.sleep(1.0)                                       # first frame
 
         def click(x, y):
@@ -76,13 +94,16 @@ def test_click_through_the_tour_snapshot_and_quit(display, tmp_path):
                 time.sleep(0.15)
 
         click(*plan_b)                                        # the plan inset: a -> b
+        wait_for(env, "tour: Test house - b$")
         keys("v", "0", "space", "minus", "1", "5", "Return")  # look north, 15° down
         time.sleep(0.5)
         click(*hotspot_c)                                     # the hotspot: b -> c
+        wait_for(env, "tour: Test house - c$")
         keys("s")
-        time.sleep(1.0)
+        wait_for_file(shots)
+        time.sleep(0.5)
         keys("q")
-        out, err = proc.communicate(timeout=30)
+        out, err = proc.communicate(timeout=60)
     finally:
         if proc.poll() is None:
             proc.kill()

@@ -114,6 +114,9 @@ class Scene:
         self.plan.show(node.floor if self.tour.floors else None, self.size)
         floor = self.tour.floors.get(node.floor) if node.floor else None
         self.hud.set_title(node.label(), (floor.name or floor.id) if floor else None)
+        # The title names the node too: window managers, and scripts driving
+        # the window (xdotool search --name), can tell where the viewer is.
+        self.window.SetWindowName(f"tour: {self.tour.name} - {node_id}")
         self.set_look(self.look)
 
     def refine(self, pyramid: Pyramid) -> None:
