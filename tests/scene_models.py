@@ -332,3 +332,36 @@ def fidelity_rad(path) -> str:
     with open(path, "w") as f:
         f.write(text)
     return str(path)
+
+
+#: the flush-roof model: a sloping slab (two triangles) with three battens
+#: (each two triangles of their own) flush with its underside, as the
+#: FZK-Haus rafters lie in its roof; colours of the slab and the battens.
+ROOF_RGB = (0.8, 0.3, 0.1)
+BATTEN_RGB = (0.1, 0.3, 0.9)
+BATTENS = (-1.6, 0.1, 1.7)  # batten centres along x (m), each 0.3 m wide
+
+
+def flush_roof(path) -> str:
+    """An OBJ+MTL (one importer actor per material) of the slab under
+    z = 2.5 + 0.5 y over x, y in [-4, 4], and battens along y flush with it."""
+    path = str(path)
+    mtl = path[:-4] + ".mtl"
+    with open(mtl, "w") as f:
+        for name, rgb in (("roof", ROOF_RGB), ("batten", BATTEN_RGB)):
+            f.write(f"newmtl {name}\nKd {rgb[0]} {rgb[1]} {rgb[2]}\nKa 0 0 0\nKs 0 0 0\n")
+    z = lambda y: 2.5 + 0.5 * y  # noqa: E731
+    quads = [("roof", (-4, 4, -4, 4))] + [("batten", (c - 0.15, c + 0.15, -3.7, 3.9))
+                                         for c in BATTENS]
+    lines = [f"mtllib {mtl.rsplit('/', 1)[-1]}"]
+    v = 0
+    for name, (x0, x1, y0, y1) in quads:
+        lines.append(f"usemtl {name}")
+        for x, y in ((x0, y0), (x1, y0), (x1, y1), (x0, y1)):
+            lines.append(f"v {x} {y} {z(y)}")
+        # wound to face down, toward the eye below
+        lines += [f"f {v + 1} {v + 3} {v + 2}", f"f {v + 1} {v + 4} {v + 3}"]
+        v += 4
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    return path

@@ -29,3 +29,28 @@ def test_direct_views_match_the_reprojected_faces(tmp_path):
         baked = cube.view(yaw=yaw, pitch=pitch, roll=roll, fov=60, size=(256, 256),
                           interpolation="bicubic")
         assert psnr(direct, baked) >= 35, (yaw, pitch, roll, psnr(direct, baked))
+
+
+def test_flush_parts_do_not_z_fight(tmp_path):
+    # battens flush with a sloping slab's underside: each batten must show as
+    # one solid band (no slab stripes through it), the slab around it clean
+    from scene_models import BATTEN_RGB, BATTENS, ROOF_RGB, flush_roof
+
+    r = open_renderer(flush_roof(tmp_path / "roof.obj"), options=["ssaa=1"])
+    n = 256
+    eye = np.array([0.0, 0.0, 1.0])
+    image = r.face(eye, "pz", n).astype(float)
+    # pz: image right is -x, image up is +y; a pixel's ray meets the slab at
+    # the height of its y, so find each pixel's (x, y) on the slab
+    d = g.face_directions("pz", n)
+    t = (2.5 - eye[2]) / (d[..., 2] - 0.5 * d[..., 1])
+    x, y = eye[0] + t * d[..., 0], eye[1] + t * d[..., 1]
+    batten = np.zeros((n, n), bool)
+    for c in BATTENS:
+        batten |= (np.abs(x - c) < 0.15 - 0.03) & (y > -3.6) & (y < 3.8)
+    roof = (np.min([np.abs(x - c) for c in BATTENS], axis=0) > 0.15 + 0.03)
+    blue = image[..., 2] > image[..., 0]
+    assert batten.sum() > 2000 and roof.sum() > 20000
+    assert blue[batten].mean() > 0.995, f"slab shows through the battens: {1 - blue[batten].mean():.1%}"
+    assert (~blue[roof]).mean() > 0.995, f"battens show through the slab: {blue[roof].mean():.1%}"
+    assert ROOF_RGB[0] > ROOF_RGB[2] and BATTEN_RGB[2] > BATTEN_RGB[0]

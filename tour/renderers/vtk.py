@@ -6,6 +6,12 @@ and back faces take the front colour, anti-aliasing is supersampling (render
 k times larger, area-average down; window multisampling is very slow on
 llvmpipe). Screen-space ambient occlusion is optional; it is computed over a
 guard band a few pixels wider than the face so its edges match the next face.
+
+Coincident surfaces (the FZK-Haus rafters sit inside the roof slab, their
+undersides flush with its underside) would z-fight into stripes: each actor
+gets a depth offset by its size, so a smaller part is drawn over a larger
+one it is flush with, and the clipping range is fitted to the model around
+each eye for the best depth precision.
 """
 
 from __future__ import annotations
@@ -15,7 +21,7 @@ import math
 import cv2
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkRenderingCore import (vtkLight, vtkRenderer, vtkRenderWindow,
+from vtkmodules.vtkRenderingCore import (vtkLight, vtkMapper, vtkRenderer, vtkRenderWindow,
                                          vtkWindowToImageFilter)
 from vtkmodules.vtkRenderingOpenGL2 import (vtkCameraPass, vtkRenderPassCollection,
                                             vtkSequencePass, vtkShadowMapBakerPass,
@@ -41,6 +47,11 @@ DEFAULT_LIGHTS = (((-0.35, -0.55, 0.76), 0.5, (1.0, 0.96, 0.88)),
                   ((0.6, 0.45, 0.35), 0.25, (0.88, 0.92, 1.0)),
                   ((0.1, 0.2, -1.0), 0.3, (1.0, 1.0, 1.0)))
 NEAR = 0.05  # metres: the near clipping plane (eyes keep 0.3 m from surfaces)
+#: depth offset (slope factor, units) per size level: an actor is one level
+#: nearer for each halving of its bounding-box diagonal below the largest's
+#: (levels are fractional, so parts of any two sizes differ; at most LAYER_LEVELS)
+LAYER_OFFSET = (-1.0, -2.0)
+LAYER_LEVELS = 4.0
 
 
 class VTKRenderer(Renderer):
@@ -68,6 +79,7 @@ class VTKRenderer(Renderer):
         for actor in actors:
             _material(actor, self.config["ambient"])
             self.renderer.AddActor(actor)
+        _layer_by_size(actors)
         for light in lights or _default_lights():
             light.SetLightTypeToSceneLight()
             self.renderer.AddLight(light)
@@ -85,10 +97,13 @@ class VTKRenderer(Renderer):
         self.window.AddRenderer(self.renderer)
         bounds = self.renderer.ComputeVisiblePropBounds()
         self.extent = math.dist(bounds[0::2], bounds[1::2]) or 1.0
+        self.corners = np.array([(x, y, z) for x in bounds[0:2] for y in bounds[2:4]
+                                 for z in bounds[4:6]], float)
 
     @classmethod
     def fingerprint(cls) -> dict:
-        return {"defaults": DEFAULTS, "lights": DEFAULT_LIGHTS, "near": NEAR}
+        return {"defaults": DEFAULTS, "lights": DEFAULT_LIGHTS, "near": NEAR,
+                "layers": [LAYER_OFFSET, LAYER_LEVELS], "far": "fitted"}
 
     def view(self, eye, forward, up, fov: float, size: tuple[int, int]) -> np.ndarray:
         w, h = size
@@ -105,9 +120,18 @@ class VTKRenderer(Renderer):
         camera.SetFocalPoint(*(eye + np.asarray(forward, float)))
         camera.SetViewUp(*np.asarray(up, float))
         camera.SetViewAngle(wide)
-        camera.SetClippingRange(NEAR, 2.5 * self.extent + 1.0)
+        # far: just past the model's farthest bounding-box corner from this eye
+        far = float(np.linalg.norm(self.corners - eye, axis=1).max()) * 1.01 + 0.1
+        camera.SetClippingRange(NEAR, max(far, 2 * NEAR))
         self.window.SetSize(W, H)
-        self.window.Render()
+        # the offsets take effect only in polygon-offset mode, a process-wide
+        # setting: switch it on for this render and restore it
+        mode = vtkMapper.GetResolveCoincidentTopology()
+        vtkMapper.SetResolveCoincidentTopologyToPolygonOffset()
+        try:
+            self.window.Render()
+        finally:
+            vtkMapper.SetResolveCoincidentTopology(mode)
         grab = vtkWindowToImageFilter()
         grab.SetInput(self.window)
         grab.SetInputBufferTypeToRGB()
@@ -148,6 +172,21 @@ def _material(actor, ambient: float) -> None:
     p.SetAmbient(ambient)  # importers often set 1, which washes everything out
     p.BackfaceCullingOff()
     p.SetInterpolationToGouraud()
+
+
+def _layer_by_size(actors) -> None:
+    """Give each actor a depth offset by its size (see LAYER_OFFSET), so a
+    part flush with a larger surface (a rafter in a roof slab, a frame in a
+    wall) is drawn over it instead of z-fighting with it."""
+    sizes = [math.dist(a.GetBounds()[0::2], a.GetBounds()[1::2]) for a in actors]
+    largest = max(sizes, default=0.0)
+    for actor, size in zip(actors, sizes):
+        level = 0.0
+        if size > 0 and largest > 0:
+            level = min(LAYER_LEVELS, math.log2(largest / size))
+        factor, units = LAYER_OFFSET
+        actor.GetMapper().SetRelativeCoincidentTopologyPolygonOffsetParameters(
+            factor * level, units * level)
 
 
 def _shadow_passes(renderer) -> None:
