@@ -213,7 +213,11 @@ def walls_model(path, levels: int = 1) -> str:
     outer walls and one inner wall at x = 4 with a door (y 1.5..2.5, 2.1 m
     high), written as OBJ; ``levels`` storeys. Slabs are boxes 0.2 m thick,
     faces wound outward."""
-    boxes = walls_boxes(levels)
+    return boxes_obj(walls_boxes(levels), path)
+
+
+def boxes_obj(boxes, path) -> str:
+    """Boxes (xmin, xmax, ymin, ymax, zmin, zmax) as an OBJ, faces wound outward."""
     lines, base = [], 1
     corners = [(0, 2, 4), (1, 2, 4), (1, 3, 4), (0, 3, 4), (0, 2, 5), (1, 2, 5), (1, 3, 5), (0, 3, 5)]
     quads = [(1, 4, 3, 2), (5, 6, 7, 8), (1, 2, 6, 5), (2, 3, 7, 6), (3, 4, 8, 7), (4, 1, 5, 8)]
@@ -226,6 +230,27 @@ def walls_model(path, levels: int = 1) -> str:
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
     return str(path)
+
+
+HALL_DOOR = (1.3, 2.3)  # x range of the door from the hall into the closet
+
+
+def hall_boxes() -> list[tuple]:
+    """A long hall (x 0..10, y 0..3) and a closet north of its west end
+    (x 0..3, y 3.2..5) through a door; rooms 2.6 m high, slabs 0.2 m."""
+    d0, d1 = HALL_DOOR
+    return [
+        (-0.2, 10.2, -0.2, 3.2, -0.2, 0.0), (-0.2, 10.2, -0.2, 3.2, 2.6, 2.8),  # hall slabs
+        (-0.2, 3.2, 3.2, 5.2, -0.2, 0.0), (-0.2, 3.2, 3.2, 5.2, 2.6, 2.8),     # closet slabs
+        (-0.2, 10.2, -0.2, 0.0, 0.0, 2.6),    # south wall
+        (-0.2, 0.0, -0.2, 5.2, 0.0, 2.6),     # west wall
+        (10.0, 10.2, -0.2, 3.2, 0.0, 2.6),    # east wall
+        (3.0, 10.2, 3.0, 3.2, 0.0, 2.6),      # hall north wall east of the closet
+        (3.0, 3.2, 3.2, 5.2, 0.0, 2.6),       # closet east wall
+        (-0.2, 3.2, 5.0, 5.2, 0.0, 2.6),      # closet north wall
+        (0.0, d0, 3.0, 3.2, 0.0, 2.6), (d1, 3.0, 3.0, 3.2, 0.0, 2.6),  # wall with the door
+        (d0, d1, 3.0, 3.2, 2.1, 2.6),         # lintel
+    ]
 
 
 def psnr(a, b) -> float:

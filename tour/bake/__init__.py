@@ -17,7 +17,7 @@ from pathlib import Path
 from .. import geometry as g
 from ..errors import TourError
 from ..images import write_image
-from ..model import Floor, Link, Node, Tour
+from ..model import Floor, Link, Node, Tour, View
 from ..renderers.base import file_digest, renderer_class, renderer_name
 from .manifest import Manifest, remove_stale_temporaries, settings_key
 from .work import NodeJob
@@ -86,7 +86,7 @@ def _nodes_from_tour(path) -> Tour:
 def _nodes_from_grid(scene: Path, name: str, up: str, spacing: float, eye: float,
                      out: Path) -> Tour:
     from ..renderers.vtk_scene import SUPPORTED, load_mesh
-    from .placement import Obstacles, grid_nodes
+    from .placement import VIEW_PITCH, Obstacles, grid_nodes, start_node
     from .plan import draw_plan
 
     if scene.suffix.lower() not in SUPPORTED:
@@ -108,17 +108,10 @@ def _nodes_from_grid(scene: Path, name: str, up: str, spacing: float, eye: float
     nodes = {}
     for n in grid:
         nodes[n.id] = Node(n.id, n.eye[0], n.eye[1], n.eye[2], floor=n.floor,
+                           view=View(yaw=n.yaw, pitch=VIEW_PITCH, fov=90.0),
                            links=[Link(t) for t in n.links])
-    return Tour(name=scene.stem, nodes=nodes, start=_central(grid, floors[0].id).id,
+    return Tour(name=scene.stem, nodes=nodes, start=start_node(grid, floors[0].id).id,
                 eye_height=eye, floors=tour_floors)
-
-
-def _central(grid, floor: str):
-    """The node of ``floor`` nearest the middle of that floor's nodes: a good start."""
-    here = [n for n in grid if n.floor == floor] or grid
-    mx = sum(n.eye[0] for n in here) / len(here)
-    my = sum(n.eye[1] for n in here) / len(here)
-    return min(here, key=lambda n: (n.eye[0] - mx) ** 2 + (n.eye[1] - my) ** 2)
 
 
 def _render(t: Tour, scene, name, up, size, options, out, workers, scheduler, force,

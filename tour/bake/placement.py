@@ -19,6 +19,13 @@ two eyes, and the same segment lowered to knee height, meet no surface.
 Stairs: a node of one floor and the nearest node of the next floor are linked
 when they are within ``stair_reach`` horizontally and the straight segment
 between the two eyes is unobstructed (it runs up over the stair flight).
+
+Initial views: free horizontal rays from each eye every ``VIEW_STEP``
+degrees; a node first looks (slightly down) along the yaw whose free
+distance, averaged over the neighbouring samples, is longest: into the room,
+not at the nearest wall, and not through a narrow slit. The start node is
+the ground-floor node with the most open space around it: the largest area
+seen within ``OPEN_RADIUS`` (a doorway or a corner sees only part of a room).
 """
 
 from __future__ import annotations
@@ -35,6 +42,11 @@ from ..errors import TourError
 
 STOREY = 2.0  # metres: peaks closer than this to a larger one are not floors
 HEADROOM = 1.8  # metres: a floor has at least this much free space above it
+VIEW_STEP = 10  # degrees between the free rays that choose a node's first view
+VIEW_SPREAD = 2  # a direction's score averages this many samples either side
+VIEW_REACH = 30.0  # metres: rays longer than this count as this long
+VIEW_PITCH = -10.0  # degrees: the first view looks slightly down into the room
+OPEN_RADIUS = 6.0  # metres: how far the start node's open space is counted
 
 
 @dataclass
@@ -54,6 +66,11 @@ class GridNode:
     eye: tuple[float, float, float]
     cell: tuple[int, int]
     links: list[str] = field(default_factory=list)
+    #: yaw (degrees, DESIGN.md §2) of the most open direction: the first view
+    yaw: float = 0.0
+    #: floor area (m²) seen from the eye within OPEN_RADIUS: large in the
+    #: middle of a big room, small in a doorway, a corridor or a corner
+    openness: float = 0.0
 
 
 def triangles(mesh) -> tuple[np.ndarray, np.ndarray]:
@@ -192,7 +209,48 @@ def grid_nodes(mesh, spacing: float, eye: float = 1.6, clearance: float = 0.3,
                     node.links.append(other.id)
         nodes.extend(here.values())
     _link_stairs(obstacles, floors, nodes, stair_reach or 1.5 * spacing)
-    return floors, _reachable(nodes)
+    nodes = _reachable(nodes)
+    for node in nodes:
+        free = free_distances(obstacles, node.eye)
+        node.yaw = open_yaw(free)
+        node.openness = round(visible_area(free), 3)
+    return floors, nodes
+
+
+def free_distances(ob: Obstacles, eye, step: int = VIEW_STEP,
+                   reach: float = VIEW_REACH) -> np.ndarray:
+    """Free horizontal distance from ``eye`` along yaw 0, step, 2 step, ...
+    degrees (capped at ``reach``)."""
+    eye = np.asarray(eye, float)
+    out = []
+    for yaw in range(0, 360, step):
+        t = np.radians(yaw)
+        hit = ob.first_hit(eye, eye + reach * np.array([np.sin(t), np.cos(t), 0.0]))
+        out.append(reach if hit is None else hit[0])
+    return np.array(out)
+
+
+def open_yaw(free: np.ndarray, spread: int = VIEW_SPREAD) -> float:
+    """The yaw (degrees) of the sample whose free distance, averaged with
+    ``spread`` samples either side (wrapping round), is largest."""
+    k = len(free)
+    window = np.arange(-spread, spread + 1)
+    score = np.array([free[(i + window) % k].mean() for i in range(k)])
+    return float(360.0 * int(np.argmax(score)) / k)
+
+
+def visible_area(free: np.ndarray, radius: float = OPEN_RADIUS) -> float:
+    """Area (m²) of the region seen from the eye within ``radius``, from the
+    free distances of equally spaced rays (a fan of thin sectors)."""
+    r = np.minimum(free, radius)
+    return float(0.5 * np.sum(r ** 2) * 2 * np.pi / len(free))
+
+
+def start_node(nodes: list[GridNode], floor: str) -> GridNode:
+    """The node of ``floor`` (any, if it has none) with the most open space
+    around it, then the most links: where a visitor should arrive."""
+    here = [n for n in nodes if n.floor == floor] or nodes
+    return max(here, key=lambda n: (n.openness, len(n.links)))
 
 
 def _reachable(nodes: list[GridNode]) -> list[GridNode]:
