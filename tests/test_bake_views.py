@@ -77,3 +77,25 @@ def test_baked_tour_carries_the_views_and_the_start(tmp_path):
     for n in nodes:
         v = tour.nodes[n.id].view
         assert (v.yaw, v.pitch, v.roll, v.fov) == (n.yaw, VIEW_PITCH, 0.0, 90.0)
+
+
+def test_a_room_behind_a_closed_door_is_left_out(tmp_path, capfd):
+    # the walls model's two rooms with a door leaf shut in the doorway: the
+    # tour keeps only the room of the start, every kept node reachable
+    from scene_models import walls_boxes
+
+    from tour.bake import _nodes_from_grid
+
+    scene = tmp_path / "shut.obj"
+    boxes_obj(walls_boxes() + [(3.97, 4.03, 1.5, 2.5, 0.0, 2.1)], scene)
+    tour = _nodes_from_grid(scene, "vtk", "z", 0.7, 1.6, tmp_path)
+    sides = {tour.nodes[k].x < 4 for k in tour.nodes}
+    assert len(sides) == 1 and len(tour.nodes) >= 10
+    assert "left out" in capfd.readouterr().err
+    seen, todo = set(), [tour.start]
+    while todo:
+        k = todo.pop()
+        if k not in seen:
+            seen.add(k)
+            todo.extend(tour.neighbours(k))
+    assert seen == set(tour.nodes)

@@ -86,7 +86,7 @@ def _nodes_from_tour(path) -> Tour:
 def _nodes_from_grid(scene: Path, name: str, up: str, spacing: float, eye: float,
                      out: Path) -> Tour:
     from ..renderers.vtk_scene import SUPPORTED, load_mesh
-    from .placement import VIEW_PITCH, Obstacles, grid_nodes, start_node
+    from .placement import VIEW_PITCH, Obstacles, grid_nodes, reachable_from, start_node
     from .plan import draw_plan
 
     if scene.suffix.lower() not in SUPPORTED:
@@ -97,6 +97,13 @@ def _nodes_from_grid(scene: Path, name: str, up: str, spacing: float, eye: float
     if not grid:
         raise TourError(f"{scene}: no grid point at {eye} m above a floor has free space "
                         f"around it; try a smaller --grid than {spacing} or check --up")
+    start = start_node(grid, floors[0].id).id
+    walkable = reachable_from(grid, start)
+    if len(walkable) < len(grid):
+        left = sorted({n.id for n in grid} - {n.id for n in walkable})
+        print(f"bake: {len(left)} nodes left out, no link reaches them from the start "
+              f"{start} (rooms behind closed doors?): {' '.join(left)}", file=sys.stderr)
+    grid = walkable
     (out / "plans").mkdir(exist_ok=True)
     obstacles = Obstacles(mesh)
     tour_floors = {}
@@ -110,7 +117,7 @@ def _nodes_from_grid(scene: Path, name: str, up: str, spacing: float, eye: float
         nodes[n.id] = Node(n.id, n.eye[0], n.eye[1], n.eye[2], floor=n.floor,
                            view=View(yaw=n.yaw, pitch=VIEW_PITCH, fov=90.0),
                            links=[Link(t) for t in n.links])
-    return Tour(name=scene.stem, nodes=nodes, start=start_node(grid, floors[0].id).id,
+    return Tour(name=scene.stem, nodes=nodes, start=start,
                 eye_height=eye, floors=tour_floors)
 
 

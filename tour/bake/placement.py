@@ -26,6 +26,9 @@ distance, averaged over the neighbouring samples, is longest: into the room,
 not at the nearest wall, and not through a narrow slit. The start node is
 the ground-floor node with the most open space around it: the largest area
 seen within ``OPEN_RADIUS`` (a doorway or a corner sees only part of a room).
+Rooms no link reaches from the start (closed door leaves are solid, so a
+room behind one is sealed off) are left out of the tour: a visitor could
+never walk there.
 """
 
 from __future__ import annotations
@@ -244,6 +247,25 @@ def visible_area(free: np.ndarray, radius: float = OPEN_RADIUS) -> float:
     free distances of equally spaced rays (a fan of thin sectors)."""
     r = np.minimum(free, radius)
     return float(0.5 * np.sum(r ** 2) * 2 * np.pi / len(free))
+
+
+def reachable_from(nodes: list[GridNode], start: str) -> list[GridNode]:
+    """The nodes a visitor can walk to from ``start`` (links count both ways)."""
+    near: dict[str, set[str]] = {n.id: set() for n in nodes}
+    for n in nodes:
+        for t in n.links:
+            near[n.id].add(t)
+            near[t].add(n.id)
+    seen, todo = set(), [start]
+    while todo:
+        k = todo.pop()
+        if k not in seen:
+            seen.add(k)
+            todo.extend(near[k] - seen)
+    kept = [n for n in nodes if n.id in seen]
+    for n in kept:
+        n.links = [t for t in n.links if t in seen]
+    return kept
 
 
 def start_node(nodes: list[GridNode], floor: str) -> GridNode:
