@@ -83,3 +83,23 @@ def test_storeys_are_found_and_linked_only_within_a_storey(tmp_path):
     floor_of = {n.id: n.floor for n in nodes}
     # no stair in this model: the slab between storeys blocks every link
     assert all(floor_of[t] == n.floor for n in nodes for t in n.links)
+
+
+def test_a_grid_out_of_step_with_the_door_gets_a_bridge_in_the_doorway(tmp_path):
+    # at 1 m the grid's x = 4 column lies in the inner wall: no grid link can
+    # pass the door, so a bridge node goes in the doorway and joins the rooms
+    from tour.bake.placement import groups
+
+    _, nodes = grid_nodes(load_mesh(walls_model(tmp_path / "walls.obj")), spacing=1.0)
+    assert len(groups(nodes)) == 1
+    bridges = [n for n in nodes if n.cell == (-1, -1)]
+    assert len(bridges) == 1
+    x, y, z = bridges[0].eye
+    assert abs(x - 4) <= 0.5 and 1.5 < y < 2.5 and z == pytest.approx(1.6)  # at the door
+    eyes = {n.id: np.array(n.eye) for n in nodes}
+    for n in nodes:
+        assert min(box_distance(eyes[n.id], b) for b in walls_boxes()) >= 0.3 - 1e-9
+        for t in n.links:
+            assert not any(segment_hits_box(eyes[n.id], eyes[t], b) for b in walls_boxes())
+    sides = {eyes[t][0] < 4 for t in bridges[0].links}
+    assert sides == {True, False}

@@ -16,6 +16,11 @@ dropped. A grid candidate at eye height above a floor is kept when:
 
 Grid neighbours (8-neighbourhood) are linked when the segment between the
 two eyes, and the same segment lowered to knee height, meet no surface.
+Doorways: a grid coarser than a door, or out of step with it, misses it and
+leaves rooms apart; while a floor's nodes fall into separate groups, a
+bridge node is added at a free point of a grid four times finer that has
+clear paths to a node of the largest group and to a node of another (in the
+doorway between them), shortest bridge first.
 Stairs: a node of one floor and the nearest node of the next floor are linked
 when they are within ``stair_reach`` horizontally and the straight segment
 between the two eyes is unobstructed (it runs up over the stair flight).
@@ -210,7 +215,11 @@ def grid_nodes(mesh, spacing: float, eye: float = 1.6, clearance: float = 0.3,
                 other = here.get((i + di, j + dj))
                 if other and _clear_path(obstacles, node.eye, other.eye, eye):
                     node.links.append(other.id)
-        nodes.extend(here.values())
+        floor_nodes = list(here.values())
+        fine = [np.array([x, y, level.z + eye]) for y in np.arange(y0, ymax, spacing / 4)
+                for x in np.arange(x0, xmax, spacing / 4)]
+        _bridge(obstacles, level.id, floor_nodes, fine, 1.5 * spacing, eye, clearance, zmax)
+        nodes.extend(floor_nodes)
     _link_stairs(obstacles, floors, nodes, stair_reach or 1.5 * spacing)
     nodes = _reachable(nodes)
     for node in nodes:
@@ -251,17 +260,7 @@ def visible_area(free: np.ndarray, radius: float = OPEN_RADIUS) -> float:
 
 def reachable_from(nodes: list[GridNode], start: str) -> list[GridNode]:
     """The nodes a visitor can walk to from ``start`` (links count both ways)."""
-    near: dict[str, set[str]] = {n.id: set() for n in nodes}
-    for n in nodes:
-        for t in n.links:
-            near[n.id].add(t)
-            near[t].add(n.id)
-    seen, todo = set(), [start]
-    while todo:
-        k = todo.pop()
-        if k not in seen:
-            seen.add(k)
-            todo.extend(near[k] - seen)
+    seen = next(g for g in groups(nodes) if start in g)
     kept = [n for n in nodes if n.id in seen]
     for n in kept:
         n.links = [t for t in n.links if t in seen]
@@ -273,6 +272,66 @@ def start_node(nodes: list[GridNode], floor: str) -> GridNode:
     around it, then the most links: where a visitor should arrive."""
     here = [n for n in nodes if n.floor == floor] or nodes
     return max(here, key=lambda n: (n.openness, len(n.links)))
+
+
+def groups(nodes: list[GridNode]) -> list[set[str]]:
+    """The connected groups of node ids (links count both ways), largest first."""
+    near: dict[str, set[str]] = {n.id: set() for n in nodes}
+    for n in nodes:
+        for t in n.links:
+            if t in near:
+                near[n.id].add(t)
+                near[t].add(n.id)
+    out, seen = [], set()
+    for n in nodes:
+        if n.id in seen:
+            continue
+        group, todo = set(), [n.id]
+        while todo:
+            k = todo.pop()
+            if k not in group:
+                group.add(k)
+                todo.extend(near[k] - group)
+        seen |= group
+        out.append(group)
+    return sorted(out, key=len, reverse=True)
+
+
+def _bridge(ob: Obstacles, floor: str, nodes: list[GridNode], fine, reach: float,
+            eye: float, clearance: float, ztop: float) -> None:
+    """Join a floor's separate groups of nodes with bridge nodes (see the
+    module docstring); groups no bridge reaches stay apart."""
+    free = None
+    stuck: set[frozenset] = set()
+    while True:
+        parts = groups(nodes)
+        others = [g for g in parts[1:] if frozenset(g) not in stuck]
+        if not others:
+            return
+        if free is None:
+            free = [p for p in fine if _free(ob, p, eye, clearance, ztop)]
+        by_id = {n.id: n for n in nodes}
+        best = None
+        for group in others:
+            for p in free:
+                ends = []
+                for side in (parts[0], group):
+                    near = sorted((float(np.linalg.norm(p - by_id[k].eye)), k) for k in side)
+                    ok = next((c for c in near if c[0] <= reach
+                               and _clear_path(ob, p, by_id[c[1]].eye, eye)), None)
+                    if ok is None:
+                        break
+                    ends.append(ok)
+                if len(ends) == 2 and (best is None or ends[0][0] + ends[1][0] < best[0]):
+                    best = (ends[0][0] + ends[1][0], p, ends[0][1], ends[1][1])
+            if best is not None:
+                break
+            stuck.add(frozenset(group))
+        if best is None:
+            return
+        _, p, a, b = best
+        nodes.append(GridNode(f"{floor}-{len(nodes) + 1:02d}", floor,
+                              tuple(round(float(v), 3) for v in p), (-1, -1), links=[a, b]))
 
 
 def _reachable(nodes: list[GridNode]) -> list[GridNode]:
