@@ -51,6 +51,7 @@ def test_flush_parts_do_not_z_fight(tmp_path):
     roof = (np.min([np.abs(x - c) for c in BATTENS], axis=0) > 0.15 + 0.03)
     blue = image[..., 2] > image[..., 0]
     assert batten.sum() > 2000 and roof.sum() > 20000
-    assert blue[batten].mean() > 0.995, f"slab shows through the battens: {1 - blue[batten].mean():.1%}"
+    assert blue[batten].mean() > 0.995, \
+        f"slab shows through the battens: {1 - blue[batten].mean():.1%}"
     assert (~blue[roof]).mean() > 0.995, f"battens show through the slab: {blue[roof].mean():.1%}"
     assert ROOF_RGB[0] > ROOF_RGB[2] and BATTEN_RGB[2] > BATTEN_RGB[0]
