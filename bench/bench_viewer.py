@@ -299,7 +299,7 @@ def main(argv=None) -> int:
               f"ours/naive = {ours_fps / naive:.0f}")
         pattern = save_jpegs(cube, tmp / "cold")
         warm, cold = jump_latency(cube, pattern, 5 if args.quick else 9)
-        print(f"jump latency, click to first frame (median; transition none):")
+        print("jump latency, click to first frame (median; transition none):")
         print(f"  to a prefetched neighbour:                 {warm:6.1f} ms (target ≤ 30)")
         print(f"  to a cold node of six {n}² JPEGs (1/8 draft): {cold:6.1f} ms (target ≤ 150)")
     print("memory:", flush=True)

@@ -1,6 +1,5 @@
 """Whole-node exports decoded on direction-coloured cubes: exact to 0.05 px."""
 
-import numpy as np
 import pytest
 
 from directions import direction_cube, error_px

@@ -6,7 +6,6 @@ import sys
 import numpy as np
 
 from tours import make_tour, room_cube, TINTS
-from tour import geometry as g
 from tour.images import read_image
 
 

@@ -79,7 +79,11 @@ def test_click_through_the_tour_snapshot_and_quit(display, tmp_path):
                              "--size", f"{SIZE[0]}x{SIZE[1]}"], cwd=shots, env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
-        window = xdotool(env, "search", "--sync", "--name", "tour: Test house - a$").split()[0]
+        try:
+            window = xdotool(env, "search", "--sync", "--name", "tour: Test house - a$").split()[0]
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            raise AssertionError(f"no window; tour run said: {proc.communicate()[1]}") from None
         time.sleep(1.0)                                       # first frame
 
         def click(x, y):

@@ -14,7 +14,7 @@ from scenes import photo_cube
 from tour import conventions
 from tour.info import info
 from tour.validate import validate
-from tours import HOUSE, write_faces, write_house, write_plan
+from tours import HOUSE, write_faces, write_house
 
 ROOT = Path(__file__).resolve().parent.parent
 

@@ -9,7 +9,6 @@ and faces already done with the same settings are skipped.
 
 from __future__ import annotations
 
-import os
 import sys
 import time
 from pathlib import Path

@@ -21,12 +21,13 @@ import math
 import cv2
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkRenderingCore import (vtkLight, vtkMapper, vtkRenderer, vtkRenderWindow,
+from vtkmodules.vtkRenderingCore import (vtkLight, vtkMapper, vtkRenderer,
                                          vtkWindowToImageFilter)
 from vtkmodules.vtkRenderingOpenGL2 import (vtkCameraPass, vtkRenderPassCollection,
                                             vtkSequencePass, vtkShadowMapBakerPass,
                                             vtkShadowMapPass)
 
+from ..render_window import render_window
 from .base import Renderer, parse_options
 from .vtk_scene import load_actors
 
@@ -91,9 +92,7 @@ class VTKRenderer(Renderer):
             self.renderer.SSAOBlurOn()
         if self.config["shadows"]:
             _shadow_passes(self.renderer)
-        self.window = vtkRenderWindow()
-        self.window.SetOffScreenRendering(1)
-        self.window.SetMultiSamples(0)
+        self.window = render_window()
         self.window.AddRenderer(self.renderer)
         bounds = self.renderer.ComputeVisiblePropBounds()
         self.extent = math.dist(bounds[0::2], bounds[1::2]) or 1.0

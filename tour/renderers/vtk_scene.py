@@ -9,7 +9,6 @@ the Open Asset Import Library reads (IFC, DAE, FBX, ...) go through
 
 from __future__ import annotations
 
-import os
 import shutil
 import subprocess
 import tempfile
@@ -28,14 +27,10 @@ from vtkmodules.vtkIOImport import (vtk3DSImporter, vtkGLTFImporter, vtkOBJImpor
 from vtkmodules.vtkIOLegacy import vtkPolyDataReader
 from vtkmodules.vtkIOPLY import vtkPLYReader
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
-from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkRenderer,
-                                         vtkRenderWindow)
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer
 
 from ..errors import TourError
-
-# Without a display VTK tries X first and warns; go straight to EGL.
-if not os.environ.get("DISPLAY"):
-    os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+from ..render_window import render_window
 
 IMPORTERS = {".gltf": vtkGLTFImporter, ".glb": vtkGLTFImporter, ".obj": vtkOBJImporter,
              ".3ds": vtk3DSImporter, ".wrl": vtkVRMLImporter, ".vrml": vtkVRMLImporter}
@@ -106,8 +101,7 @@ def load_actors(path, up: str = "z") -> tuple[list[vtkActor], list]:
 
 
 def _import(path: Path, importer) -> tuple[list, list]:
-    window = vtkRenderWindow()
-    window.SetOffScreenRendering(1)
+    window = render_window()
     renderer = vtkRenderer()
     window.AddRenderer(renderer)
     if isinstance(importer, vtkOBJImporter):

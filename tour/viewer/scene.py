@@ -13,6 +13,7 @@ import vtk
 from vtk.util import numpy_support
 
 from .. import geometry as g
+from ..render_window import render_window
 from .camera import Look, apply
 from .construction import cube_edges
 from .hotspots import Hotspots
@@ -29,9 +30,7 @@ class Scene:
     def __init__(self, tour, size=(1280, 720), offscreen: bool = True,
                  transition: str = "none", texture_mb: int = 256):
         self.tour = tour
-        self.window = vtk.vtkRenderWindow()
-        self.window.SetMultiSamples(0)  # multisampling drops llvmpipe under 1 fps
-        self.window.SetOffScreenRendering(1 if offscreen else 0)
+        self.window = render_window(offscreen)
         self.window.SetNumberOfLayers(3)
         self.window.SetSize(*size)
         self.window.SetWindowName(f"tour: {tour.name}")

@@ -14,7 +14,6 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import geometry as g
 from ..errors import TourError
 from ..model import View
 from .cache import tour_cache

@@ -1,0 +1,31 @@
+"""The one place that makes VTK render windows.
+
+Without a display VTK tries X first, prints "bad X server connection" and
+only then falls back to EGL; offscreen windows here go straight to EGL so
+headless commands stay quiet. Nothing is changed in the process environment,
+so child processes (a `tour run` started from a test, say) still open X windows.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+
+
+def render_window(offscreen: bool = True):
+    """A vtkRenderWindow without multisampling (it cripples Mesa llvmpipe)."""
+    from vtkmodules.vtkRenderingCore import vtkRenderWindow
+
+    window = None
+    if offscreen and sys.platform.startswith("linux") and not os.environ.get("DISPLAY"):
+        try:
+            from vtkmodules.vtkRenderingOpenGL2 import vtkEGLRenderWindow
+
+            window = vtkEGLRenderWindow()
+        except ImportError:  # a VTK build without EGL: let VTK choose
+            window = None
+    if window is None:
+        window = vtkRenderWindow()
+    window.SetOffScreenRendering(1 if offscreen else 0)
+    window.SetMultiSamples(0)
+    return window
