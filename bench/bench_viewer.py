@@ -259,11 +259,12 @@ def main(argv=None) -> int:
     a = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     a.add_argument("--quick", action="store_true", help="512² faces, fewer frames and jumps")
     a.add_argument("--memory-only", action="store_true", help=argparse.SUPPRESS)
+    a.add_argument("--cache-mb", type=int, help="cache budget of the memory run (default 128)")
     args = a.parse_args(argv)
     if args.memory_only:     # in a fresh process, so the base is not the other parts' leftovers
         with tempfile.TemporaryDirectory() as tmp:
             memory(256 if args.quick else 512, Path(tmp), jumps=300 if args.quick else 1000,
-                   budget_mb=64 if args.quick else 128)
+                   budget_mb=args.cache_mb or (64 if args.quick else 128))
         return 0
     n = 512 if args.quick else 2048
     frames = 60 if args.quick else 240

@@ -18,6 +18,27 @@ from ..errors import TourError
 from .skybox import Pyramid
 
 
+def return_large_buffers(threshold: int = 1 << 20) -> None:
+    """Have glibc give freed face buffers back to the system at once.
+
+    glibc raises its mmap threshold each time a large block is freed, after
+    which face-sized arrays come from the heap, where evicted ones leave holes
+    that decoder threads fragment: resident memory then creeps past the cache
+    budget over a long tour. A fixed threshold (which also stops the raising)
+    keeps every buffer over 1 MB mapped on its own. Elsewhere: a no-op.
+    """
+    import ctypes
+    import ctypes.util
+
+    name = ctypes.util.find_library("c")
+    try:
+        libc = ctypes.CDLL(name) if name else None
+        if libc is not None and hasattr(libc, "mallopt"):
+            libc.mallopt(-3, threshold)  # M_MMAP_THRESHOLD
+    except OSError:
+        pass
+
+
 class FaceCache:
     """Pyramids by node id within ``budget`` bytes.
 
@@ -36,6 +57,7 @@ class FaceCache:
         self._lock = threading.Lock()
         self._pool = ThreadPoolExecutor(max_workers=workers, thread_name_prefix="tour-decode")
         self.pinned: set[str] = set()
+        return_large_buffers()
 
     # --- queries ----------------------------------------------------------
 
