@@ -52,12 +52,12 @@ def test_pitch_clamps_and_yaw_wraps(viewer):
 
 
 def test_aperture_keys_and_wheel_stay_within_limits(viewer):
-    viewer.press("greater")
+    viewer.press("less")            # the report's viewer: < decreases the aperture
     assert viewer.state.fov == pytest.approx(90 / 1.1)
-    viewer.press("less")
-    viewer.press("minus")
+    viewer.press("greater")
+    viewer.press("minus")           # zoom out
     assert viewer.state.fov == pytest.approx(90 * 1.1)
-    viewer.press("plus")
+    viewer.press("plus")            # zoom in
     assert viewer.state.fov == pytest.approx(90.0)
     viewer.scroll(1)
     assert viewer.state.fov == pytest.approx(90 / 1.1)

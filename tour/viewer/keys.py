@@ -12,8 +12,10 @@ BINDINGS = [
     (("Right",), "Right", "turn_right", "turn right by the step (Shift: 1°)"),
     (("Up",), "Up", "turn_up", "look up by the step (Shift: 1°)"),
     (("Down",), "Down", "turn_down", "look down by the step (Shift: 1°)"),
-    (("less", "minus", "KP_Subtract"), "< -", "widen", "widen the aperture"),
-    (("greater", "plus", "equal", "KP_Add"), "> +", "narrow", "narrow the aperture"),
+    # As the report's viewer: < decreases the aperture, > increases it; + and -
+    # zoom in and out, as in image viewers.
+    (("less", "plus", "equal", "KP_Add"), "< +", "narrow", "narrow the aperture (zoom in)"),
+    (("greater", "minus", "KP_Subtract"), "> -", "widen", "widen the aperture (zoom out)"),
     (("r",), "r", "reset", "reset to the node's initial view"),
     (("v",), "v", "type_view", "type a view: x y z, or yaw pitch; Enter"),
     (("c",), "c", "toggle_construction", "construction lines (cube edges)"),
