@@ -11,29 +11,16 @@ machine, seconds per node for each, and the speed-up.
 from __future__ import annotations
 
 import argparse
-import os
-import platform
 import tempfile
 import time
 from pathlib import Path
 
 import yaml
+from machine import describe  # bench/ is on the path: the script's own folder
 
 from tour.bake import bake
 
 HOUSE = Path("/usr/share/assimp/models/IFC/AC14-FZK-Haus.ifc")
-
-
-def machine() -> str:
-    cpu = platform.processor() or platform.machine()
-    try:
-        for line in open("/proc/cpuinfo"):
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    return f"{cpu}, {os.cpu_count()} cores, {platform.system()} {platform.release()}"
 
 
 def main() -> None:
@@ -41,7 +28,7 @@ def main() -> None:
     ap.add_argument("--nodes", type=int, default=8)
     ap.add_argument("--size", type=int, default=1024)
     a = ap.parse_args()
-    print("machine:", machine())
+    print("machine:", describe())
     with tempfile.TemporaryDirectory() as tmp:
         # place the nodes once, keep the first N as a --tour for both runs
         placed = bake_nodes(Path(tmp), a.nodes)

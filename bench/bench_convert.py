@@ -17,18 +17,16 @@ import os
 import statistics
 import sys
 import time
-from pathlib import Path
 
 import cv2
 import numpy as np
 import py360convert
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from machine import describe  # noqa: E402
+from machine import describe  # bench/ is on the path: the script's own folder
 
-import tour.cubemap  # noqa: E402
-import tour.sampling  # noqa: E402
-from tour import CubeMap  # noqa: E402
+import tour.cubemap
+import tour.sampling
+from tour import CubeMap
 
 # py360convert's dict keys for our faces (see tour.conventions).
 PY360 = {"F": "py", "R": "px", "B": "ny", "L": "nx", "U": "pz", "D": "nz"}

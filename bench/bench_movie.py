@@ -6,19 +6,17 @@ node's equirectangular panorama) and the same encoder, in the same run.
 """
 
 import argparse
-import sys
 import tempfile
 import time
 from pathlib import Path
 
 import py360convert
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from machine import describe  # noqa: E402
+from machine import describe  # bench/ is on the path: the script's own folder
 
-import tour  # noqa: E402
-from tour import geometry as g  # noqa: E402
-from tour.export.video import open_writer  # noqa: E402
+import tour
+from tour import geometry as g
+from tour.export.video import open_writer
 
 ROOT = Path(__file__).resolve().parent.parent
 

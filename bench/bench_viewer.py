@@ -14,8 +14,6 @@ anti-aliasing.
 from __future__ import annotations
 
 import argparse
-import os
-import platform
 import statistics
 import sys
 import tempfile
@@ -25,6 +23,7 @@ from pathlib import Path
 import numpy as np
 import psutil
 import vtk
+from machine import describe  # bench/ is on the path: the script's own folder
 from PIL import Image
 
 from tour import CubeMap
@@ -37,21 +36,11 @@ WINDOW = (1280, 720)
 
 
 def machine(window) -> str:
-    cpu = platform.processor()
-    try:
-        for line in open("/proc/cpuinfo"):
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
     window.Render()                # capabilities are known once a context exists
     caps = window.ReportCapabilities() or ""
     gl = next((ln.split(":", 1)[1].strip() for ln in caps.splitlines()
                if "renderer string" in ln), "unknown")
-    load = " ".join(f"{x:.1f}" for x in os.getloadavg())
-    return (f"{cpu}; {os.cpu_count()} cores (load average {load}); GL renderer: {gl}; "
-            f"VTK {vtk.vtkVersion.GetVTKVersion()}")
+    return f"{describe()}; GL renderer: {gl}; VTK {vtk.vtkVersion.GetVTKVersion()}"
 
 
 def procedural_cube(n: int, seed: int) -> CubeMap:

@@ -35,3 +35,12 @@ def test_every_command_is_documented():
     commands = parser()._subparsers._group_actions[0].choices
     missing = [c for c in commands if f"`tour {c}" not in README]
     assert not missing, f"README lacks commands: {missing}"
+
+
+def test_every_key_is_documented():
+    from tour.viewer.keys import BINDINGS, MOUSE_HELP
+
+    missing = [label for _, label, _, _ in BINDINGS
+               if not all(f"`{part}`" in README for part in label.split())]
+    missing += [what for what, _ in MOUSE_HELP if f"| {what} |" not in README]
+    assert not missing, f"README lacks keys: {missing}"
