@@ -74,13 +74,15 @@ def test_gl_slot_conventions_follow_the_spec_table(name):
     assert angle(decoded, d).max() < 0.75 * PX * 1.3
 
 
-def test_gl_slots_nearest_texel_is_exact_at_texel_centres():
+@pytest.mark.parametrize("name", list(GL_VIEWERS))
+def test_gl_slots_nearest_texel_is_exact_at_texel_centres(name):
     # At the texel centres of the slots themselves the lookup returns the
     # very texel whose colour is that direction: error ~ 0 (≤ 0.05 px).
-    c = conventions.get("vtk")
-    theirs = c.from_ours(direction_cube(N).faces)
+    lookup, slot_of = GL_VIEWERS[name]
+    theirs = conventions.get(name).from_ours(direction_cube(N).faces)
+    slots = {(slot_of or {k: k for k in theirs})[k]: v for k, v in theirs.items()}
     d = unit(np.concatenate([g.face_directions(f, N).reshape(-1, 3) for f in g.FACES]))
-    decoded = gl_lookup(theirs, d * [1, 1, -1])
+    decoded = gl_lookup(slots, lookup(d))
     assert angle(decoded, d).max() < 0.05 * PX
 
 
