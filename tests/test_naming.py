@@ -15,6 +15,7 @@ def touch_faces(folder, names, template="{}.png"):
 @pytest.mark.parametrize("key,names,template", [
     ("px", ["px", "nx", "py", "ny", "pz", "nz"], "{}.png"),
     ("posx", ["POSX", "NEGX", "POSY", "NEGY", "POSZ", "NEGZ"], "hall_{}.jpg"),
+    ("mx", ["px", "mx", "py", "my", "pz", "mz"], "skybox_{}.jpg"),
     ("make6", ["p+100", "p-100", "p0+10", "p0-10", "p00+1", "p00-1"], "2_3_1.6_{}.png"),
     ("front", ["front", "right", "back", "left", "top", "bottom"], "Room-{}.png"),
     ("ft", ["ft", "bk", "lf", "rt", "up", "dn"], "sky_{}.png"),

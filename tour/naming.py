@@ -37,6 +37,8 @@ NAMINGS: dict[str, Naming] = {n.name: n for n in [
     # Same faces, spelled out as many tools write them (our orientation; say
     # --convention opengl or threejs for sets made for a GL skybox).
     Naming("posx", ("posx", "negx", "posy", "negy", "posz", "negz"), "ours", g.FACES),
+    # Cesium's sky box files: px mx py my pz mz (read in our orientation too).
+    Naming("mx", ("px", "mx", "py", "my", "pz", "mz"), "ours", g.FACES),
     # Radiance make6: -vd 1 0 0 is p+100, and so on (DESIGN.md §2).
     Naming("make6", ("p+100", "p-100", "p0+10", "p0-10", "p00+1", "p00-1"), "ours", g.FACES),
     Naming("front", ("front", "right", "back", "left", "top", "bottom"), "pannellum",
@@ -49,7 +51,7 @@ NAMINGS: dict[str, Naming] = {n.name: n for n in [
 
 ALIASES = {"posx": "posx", "pos": "posx", "radiance": "make6", "p+100": "make6",
            "words": "front", "pannellum": "front", "irrlicht": "ft", "cube2": "ft",
-           "ours": "px", "0..5": "0", "1..6": "1"}
+           "ours": "px", "0..5": "0", "1..6": "1", "cesium": "mx"}
 
 # Numbered namings match any digit suffix (frame numbers, node ids), so they
 # are tried only when no word naming matches.
