@@ -266,6 +266,23 @@ FIDELITY_VIEWS = [(0.0, 0.0, 0.0), (45.0, 0.0, 0.0), (45.0, 35.26, 0.0), (123.0,
                   (-135.0, 60.0, 0.0)]
 
 
+def assert_faces_match_direct_views(renderer, face_size: int, view_size: int, bound: float,
+                                    to_8bit=lambda image: image) -> None:
+    """The fidelity claim: each FIDELITY_VIEWS view rendered directly (fov 60)
+    equals the same view reprojected from the renderer's six baked faces."""
+    from tour import CubeMap
+    from tour import geometry as g
+
+    cube = CubeMap({f: renderer.face(EYE, f, face_size) for f in g.FACES})
+    size = (view_size, view_size)
+    for yaw, pitch, roll in FIDELITY_VIEWS:
+        forward, _, up = g.view_basis(yaw, pitch, roll)
+        direct = to_8bit(renderer.view(EYE, forward, up, 60.0, size))
+        baked = to_8bit(cube.view(yaw=yaw, pitch=pitch, roll=roll, fov=60, size=size,
+                                  interpolation="bicubic"))
+        assert psnr(direct, baked) >= bound, (yaw, pitch, roll, psnr(direct, baked))
+
+
 # --- POV-Ray and Radiance versions of the scenes -----------------------------
 # POV-Ray is y-up and left-handed: our (x, y, z) is written as <x, z, y>.
 

@@ -9,13 +9,9 @@ import pytest
 from PIL import Image
 
 import tour
+from scene_models import psnr
 from tours import make_tour
 from tour.export.movie import plan_frames
-
-
-def psnr(a, b):
-    mse = np.mean((a.astype(np.float64) - b.astype(np.float64)) ** 2)
-    return float("inf") if mse == 0 else 10 * np.log10(255 ** 2 / mse)
 
 
 @pytest.fixture(scope="module")

@@ -6,8 +6,7 @@ import shutil
 
 import pytest
 
-from scene_models import EYE, FIDELITY_VIEWS, fidelity_pov, marker_errors, marker_pov, psnr
-from tour import CubeMap
+from scene_models import EYE, assert_faces_match_direct_views, fidelity_pov, marker_errors, marker_pov
 from tour import geometry as g
 from tour.renderers.base import open_renderer
 
@@ -26,13 +25,7 @@ def test_markers_land_where_the_conventions_say(tmp_path):
 @pytest.mark.slow
 def test_direct_views_match_the_reprojected_faces(tmp_path):
     r = open_renderer(fidelity_pov(tmp_path / "room.pov"))
-    cube = CubeMap({f: r.face(EYE, f, 256) for f in g.FACES})
-    for yaw, pitch, roll in FIDELITY_VIEWS:
-        f, _, up = g.view_basis(yaw, pitch, roll)
-        direct = r.view(EYE, f, up, 60.0, (128, 128))
-        baked = cube.view(yaw=yaw, pitch=pitch, roll=roll, fov=60, size=(128, 128),
-                          interpolation="bicubic")
-        assert psnr(direct, baked) >= 30, (yaw, pitch, roll, psnr(direct, baked))
+    assert_faces_match_direct_views(r, face_size=256, view_size=128, bound=30)
 
 
 def test_a_broken_scene_is_one_clear_error(tmp_path):

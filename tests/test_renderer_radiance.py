@@ -5,8 +5,7 @@ directly (fidelity, compared tone-mapped as people see them)."""
 import numpy as np
 import pytest
 
-from scene_models import EYE, FIDELITY_VIEWS, fidelity_rad, marker_errors, marker_rad, psnr
-from tour import CubeMap
+from scene_models import EYE, assert_faces_match_direct_views, fidelity_rad, marker_errors, marker_rad
 from tour import geometry as g
 from tour.images import tone_map
 from tour.renderers.base import open_renderer
@@ -27,13 +26,7 @@ def test_markers_land_where_the_conventions_say(tmp_path):
 def test_direct_views_match_the_reprojected_faces(tmp_path):
     options = ["ssaa=2", "-ab", "0", "-av", ".1", ".1", ".1"]
     r = open_renderer(fidelity_rad(tmp_path / "room.rad"), options=options)
-    cube = CubeMap({f: r.face(EYE, f, 128) for f in g.FACES})
-    for yaw, pitch, roll in FIDELITY_VIEWS:
-        f, _, up = g.view_basis(yaw, pitch, roll)
-        direct = tone_map(r.view(EYE, f, up, 60.0, (64, 64)))
-        baked = tone_map(cube.view(yaw=yaw, pitch=pitch, roll=roll, fov=60, size=(64, 64),
-                                   interpolation="bicubic"))
-        assert psnr(direct, baked) >= 30, (yaw, pitch, roll, psnr(direct, baked))
+    assert_faces_match_direct_views(r, face_size=128, view_size=64, bound=30, to_8bit=tone_map)
 
 
 def test_an_octree_renders_as_the_scene_does(tmp_path):
