@@ -120,3 +120,50 @@ def test_dask_local_cluster_makes_the_same_faces_as_the_local_pool(walls, tmp_pa
     faces = tour.load(dask / "tour.yaml")
     assert all(n.load_cube().size == 32 for n in faces.nodes.values())
     assert len(rendered(dask)) == 6 * len(faces.nodes) and g.FACES
+
+
+def _bake_cli(*args):
+    return subprocess.run([sys.executable, "-m", "tour", "bake", *map(str, args)],
+                          capture_output=True, text=True,
+                          env={**os.environ, "PYTHONPATH": str(ROOT)})
+
+
+@pytest.mark.parametrize("renderer", ["radiance", "povray"])
+def test_a_model_given_to_a_scene_renderer_is_refused_by_name(walls, tmp_path, renderer):
+    tour_file = tmp_path / "t.yaml"
+    tour_file.write_text("name: t\nnodes:\n  - id: a\n    position: [1, 1]\n    faces: a/\n")
+    result = _bake_cli(walls, "-o", tmp_path / "o", "--renderer", renderer,
+                       "--tour", tour_file, "--size", "8")
+    assert result.returncode == 2
+    assert result.stderr.count("\n") == 1, result.stderr
+    assert "--renderer vtk" in result.stderr and "failed" not in result.stderr
+    assert not (tmp_path / "o").exists()
+
+
+def test_an_output_that_is_a_file_is_refused_in_one_line(walls, tmp_path):
+    target = tmp_path / "o"
+    target.write_text("mine")
+    result = _bake_cli(walls, "-o", target, "--grid", "1", "--size", "8")
+    assert result.returncode == 2
+    assert result.stderr.count("\n") == 1 and "Traceback" not in result.stderr, result.stderr
+    assert "is a file" in result.stderr and target.read_text() == "mine"
+
+
+@pytest.mark.parametrize("args", [("--grid", "0"), ("--size", "0", "--grid", "1"), ()])
+def test_bad_bake_arguments_write_nothing(walls, tmp_path, args):
+    result = _bake_cli(walls, "-o", tmp_path / "o", *args)
+    assert result.returncode == 2 and result.stderr.count("\n") == 1, result.stderr
+    assert not (tmp_path / "o").exists()
+
+
+def test_a_model_without_materials_bakes_quietly(walls, tmp_path):
+    """A plain OBJ (no .mtl) gives no VTK log lines on stderr."""
+    obj = tmp_path / "plain.obj"
+    obj.write_text("".join(line for line in Path(walls).read_text().splitlines(True)
+                           if not line.startswith(("mtllib", "usemtl")))
+                   + "usemtl Default\n")
+    tour_file = tmp_path / "t.yaml"
+    tour_file.write_text("name: t\nnodes:\n  - id: a\n    position: [1, 1]\n    faces: a/\n")
+    result = _bake_cli(obj, "-o", tmp_path / "o", "--tour", tour_file, "--size", "8",
+                       "--workers", "1")
+    assert result.returncode == 0 and result.stderr == "", result.stderr

@@ -45,15 +45,20 @@ def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024
     name = renderer_name(scene, renderer)
     options = list(options)
     out = Path(output)
-    out.mkdir(parents=True, exist_ok=True)
+    if out.exists() and not out.is_dir():
+        raise TourError(f"{out}: is a file, not a folder; give -o a folder for the faces, "
+                        "plans and tour file")
+    if tour is None and grid is None:
+        raise TourError(f"{scene}: say where the eyes go: --grid SPACING (metres) "
+                        "or --tour TOUR (a tour file with node positions)")
+    if tour is None and grid <= 0:
+        raise TourError(f"--grid needs a positive spacing in metres, not {grid}")
     tour_path = Path(tour_file) if tour_file else out / "tour.yaml"
     if tour is not None:
         baked = _nodes_from_tour(tour)
-    elif grid is not None:
-        baked = _nodes_from_grid(scene, name, up, grid, eye, out)
+        out.mkdir(parents=True, exist_ok=True)
     else:
-        raise TourError(f"{scene}: say where the eyes go: --grid SPACING (metres) "
-                        "or --tour TOUR (a tour file with node positions)")
+        baked = _nodes_from_grid(scene, name, up, grid, eye, out)
     for node in baked.nodes.values():
         node.faces = (out / "nodes" / node.id / "{face}.jpg").resolve()
     _render(baked, scene, name, up, size, options, out, workers, scheduler, force,
@@ -96,6 +101,7 @@ def _nodes_from_grid(scene: Path, name: str, up: str, spacing: float, eye: float
     if not grid:
         raise TourError(f"{scene}: no grid point at {eye} m above a floor has free space "
                         f"around it; try a smaller --grid than {spacing} or check --up")
+    out.mkdir(parents=True, exist_ok=True)
     start = start_node(grid, floors[0].id).id
     walkable = reachable_from(grid, start)
     if len(walkable) < len(grid):

@@ -85,8 +85,24 @@ def renderer_name(scene, name: str | None = None) -> str:
     if name is not None:
         if name not in REGISTRY:
             raise TourError(f"no renderer {name!r}; choose one of {', '.join(REGISTRY)}")
-        return name
-    return SUFFIXES.get(Path(scene).suffix.lower(), "vtk")
+    else:
+        name = SUFFIXES.get(Path(scene).suffix.lower(), "vtk")
+    _check_scene_kind(Path(scene), name)
+    return name
+
+
+def _check_scene_kind(scene: Path, name: str) -> None:
+    """Refuse a scene the named back-end cannot read, before any tool fails on it."""
+    from .vtk_scene import SUPPORTED
+
+    suffix = scene.suffix.lower()
+    own = SUFFIXES.get(suffix) or ("vtk" if suffix in SUPPORTED else None)
+    if own is None and name == "vtk":
+        raise TourError(f"{scene}: unknown scene format {suffix!r}; bake reads models "
+                        f"({' '.join(SUPPORTED)}), .pov and .rad/.oct scenes")
+    if own is not None and own != name:
+        raise TourError(f"{scene}: the {name} renderer cannot read a {suffix} file; "
+                        f"use --renderer {own}, or leave --renderer out")
 
 
 def renderer_class(name: str) -> type:
