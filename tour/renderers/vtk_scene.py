@@ -12,10 +12,11 @@ from __future__ import annotations
 import shutil
 import subprocess
 import tempfile
+from contextlib import contextmanager
 from pathlib import Path
 
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (registers the OpenGL back-end)
-from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonCore import vtkLogger, vtkOutputWindow, vtkPoints, vtkStringOutputWindow
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkCommonMath import vtkMatrix4x4
 from vtkmodules.vtkCommonTransforms import vtkTransform
@@ -100,6 +101,23 @@ def load_actors(path, up: str = "z") -> tuple[list[vtkActor], list]:
     return actors, lights
 
 
+@contextmanager
+def vtk_messages():
+    """Keep VTK's warnings and errors off stderr (importers complain about
+    harmless things, like a material the .mtl lacks); yields a function
+    returning the lines held back, for an error message that needs them."""
+    window = vtkStringOutputWindow()
+    previous = vtkOutputWindow.GetInstance()
+    cutoff = vtkLogger.GetCurrentVerbosityCutoff()
+    vtkOutputWindow.SetInstance(window)
+    vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
+    try:
+        yield lambda: [line.strip() for line in window.GetOutput().splitlines() if line.strip()]
+    finally:
+        vtkLogger.SetStderrVerbosity(cutoff)
+        vtkOutputWindow.SetInstance(previous)
+
+
 def _import(path: Path, importer) -> tuple[list, list]:
     window = render_window()
     renderer = vtkRenderer()
@@ -113,11 +131,14 @@ def _import(path: Path, importer) -> tuple[list, list]:
     else:
         importer.SetFileName(str(path))
     importer.SetRenderWindow(window)
-    importer.Update()
+    with vtk_messages() as messages:
+        importer.Update()
     actors = list(renderer.GetActors())
     lights = list(renderer.GetLights())
     if not actors:
-        raise TourError(f"{path}: the file holds no geometry VTK can import")
+        why = " ".join(line for line in messages() if not line.startswith("ERROR: In "))
+        raise TourError(f"{path}: the file holds no geometry VTK can import"
+                        + (f" ({why[:200]})" if why else ""))
     for a in actors:
         renderer.RemoveActor(a)
     return actors, lights
