@@ -1,5 +1,6 @@
 """`tour convert` from Python and through the command line."""
 
+import os
 import subprocess
 import sys
 
@@ -97,3 +98,18 @@ def test_cli_bad_input_is_one_line_exit_2_and_writes_nothing(tmp_path, args, mes
     assert len(r.stderr.strip().splitlines()) == 1, r.stderr
     assert message in r.stderr
     assert listing(tmp_path) == before
+
+
+def test_written_files_get_the_usual_mode_not_private_0600(tmp_path):
+    """A rename keeps a temporary file's 0600; outputs must be readable as a
+    plain open() would make them (0666 less the umask)."""
+    mask = os.umask(0o022)
+    try:
+        cube = CubeMap.from_equirect(np.zeros((32, 64, 3), np.uint8), 16)
+        save_cube(cube, tmp_path / "{face}.png")
+        save_cube(cube, tmp_path / "c.cross.jpg")
+        save_cube(cube.resized(16), tmp_path / "c.hdr")
+        for p in [tmp_path / "px.png", tmp_path / "c.cross.jpg", tmp_path / "c.hdr"]:
+            assert p.stat().st_mode & 0o777 == 0o644, p
+    finally:
+        os.umask(mask)

@@ -125,3 +125,14 @@ def test_alias_bomb_is_refused_quickly(tmp_path):
     p.write_text("\n".join(lines) + "\nname: x\nnodes: []\n")
     with pytest.raises(TourError, match="alias bomb"):
         tour.load(p)
+
+
+def test_saved_tour_file_is_readable_by_others(tmp_path):
+    """Not the private 0600 a temporary file is made with."""
+    t = tour.load(write_house(tmp_path))
+    mask = os.umask(0o022)
+    try:
+        out = tourfile.save(t, tmp_path / "again.yaml")
+    finally:
+        os.umask(mask)
+    assert out.stat().st_mode & 0o777 == 0o644

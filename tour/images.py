@@ -12,7 +12,6 @@ into place, so a failed write leaves nothing behind.
 from __future__ import annotations
 
 import os
-import tempfile
 import warnings
 from pathlib import Path
 
@@ -20,6 +19,7 @@ import cv2
 import numpy as np
 from PIL import Image
 
+from .atomic import temp_beside
 from .errors import TourError
 
 #: Largest image, in pixels, we agree to decode (16384 × 16384).
@@ -264,7 +264,7 @@ def write_image(path, image: np.ndarray, exposure: float = 0.0, quality: int = 9
         image = srgb_decode(image)
     elif not hdr_out and image.dtype != np.uint8:
         image = tone_map(image, exposure)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=suffix, dir=path.parent)
+    fd, tmp = temp_beside(path.parent, f".{path.stem}.", suffix)
     os.close(fd)
     try:
         if suffix in LDR_WRITE:

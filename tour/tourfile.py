@@ -11,12 +11,12 @@ from __future__ import annotations
 
 import math
 import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import yaml
 
+from .atomic import temp_beside
 from .errors import TourError
 from .model import Floor, Link, Node, Tour, View
 from .schema import INVALID, TOUR, Id, Report, YamlList, YamlMap
@@ -426,7 +426,7 @@ def save(tour: Tour, path) -> Path:
     folder = path.parent if str(path.parent) else Path(".")
     if not folder.is_dir():
         raise TourError(f"{path}: the folder {folder} does not exist: create it first")
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
+    fd, tmp = temp_beside(folder, f".{path.name}.", ".tmp")
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as f:
             f.write(text)

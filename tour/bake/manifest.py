@@ -12,9 +12,9 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import tempfile
 from pathlib import Path
 
+from ..atomic import temp_beside
 from ..errors import TourError
 
 NAME = "manifest.json"
@@ -33,7 +33,7 @@ def write_atomic(path: Path, data: bytes) -> None:
     """Write bytes to ``path`` through a temporary file in the same folder and
     a rename, so readers see the old file or the new one, never half of one."""
     path = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    fd, tmp = temp_beside(path.parent, f".{path.name}.", ".tmp")
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(data)

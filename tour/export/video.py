@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..atomic import temp_beside
 from ..errors import TourError
 
 
@@ -67,7 +68,7 @@ class Mp4(_Sink):
             import imageio_ffmpeg
         except ImportError:
             raise TourError("MP4 output needs imageio-ffmpeg: pip install 'tour[movie]'") from None
-        fd, tmp = tempfile.mkstemp(suffix=".mp4", prefix=f".{path.stem}.", dir=path.parent)
+        fd, tmp = temp_beside(path.parent, f".{path.stem}.", ".mp4")
         os.close(fd)
         self._tmp = Path(tmp)
         self._gen = imageio_ffmpeg.write_frames(
@@ -109,7 +110,7 @@ class Gif(_Sink):
             raise TourError(f"{self.path}: no frames to write")
         ends = [round(100 * (k + 1) / self.fps) for k in range(len(self._frames))]
         delays = [10 * (e - s) for s, e in zip([0] + ends[:-1], ends)]
-        fd, tmp = tempfile.mkstemp(suffix=".gif", prefix=f".{self.path.stem}.", dir=self.path.parent)
+        fd, tmp = temp_beside(self.path.parent, f".{self.path.stem}.", ".gif")
         os.close(fd)
         try:
             self._frames[0].save(tmp, save_all=True, append_images=self._frames[1:],

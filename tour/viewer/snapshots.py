@@ -4,11 +4,11 @@ written to a temporary file and renamed, so a failed write leaves nothing."""
 from __future__ import annotations
 
 import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
+from ..atomic import temp_beside
 from ..errors import TourError
 
 
@@ -25,7 +25,7 @@ def save_png(image: np.ndarray, path) -> Path:
     path = Path(path)
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=".png", dir=path.parent)
+        fd, tmp = temp_beside(path.parent, f".{path.stem}.", ".png")
     except OSError as e:
         raise TourError(f"{path.parent}: cannot write a snapshot here ({e.strerror}); "
                         "choose a writable folder") from None
