@@ -119,3 +119,24 @@ def test_a_failed_six_file_write_leaves_nothing(tmp_path, monkeypatch):
 def test_a_layout_for_a_folder_is_refused(tmp_path):
     with pytest.raises(TourError, match="one image"):
         save_cube(random_cube(), tmp_path / "out", layout="cross")
+
+
+def test_six_files_named_as_faces_are_read_by_name_in_any_order(tmp_path):
+    """`tour convert hall/*.png` lists nx ny nz px py pz: each file is the face
+    its name says, not the face of its place in the list."""
+    cube = random_cube()
+    save_cube(cube, tmp_path / "faces")
+    listed = sorted((tmp_path / "faces").iterdir())
+    assert [p.stem for p in listed] != list(g.FACES)
+    assert same(load_cube(listed), cube)
+    shuffled = [tmp_path / "faces" / f"{f}.png" for f in ("nz", "px", "nx", "py", "ny", "pz")]
+    assert same(load_cube(shuffled), cube)
+
+
+def test_six_files_without_face_names_go_by_their_order(tmp_path):
+    cube = random_cube()
+    paths = []
+    for i, f in enumerate(g.FACES):
+        paths.append(tmp_path / f"shot{i + 10}.png")
+        images.write_image(paths[-1], cube.faces[f])
+    assert same(load_cube(paths), cube)

@@ -35,6 +35,11 @@ def load_cube(source, naming: str | None = None, layout: str | None = None,
         if len(source) != 6:
             raise TourError(f"six face files are needed (px nx py ny pz nz), "
                             f"not {len(source)}: {' '.join(map(str, source))}")
+        named = namings.by_name([Path(p) for p in source], naming)
+        if named is not None:
+            n, paths = named
+            faces = {k: images.read_image(p) for k, p in paths.items()}
+            return _cube(faces, convention or n.convention, list(paths.values()))
         faces = dict(zip(g.FACES, (images.read_image(p) for p in source)))
         return _cube(faces, convention, [Path(p) for p in source])
     text = os.fspath(source)

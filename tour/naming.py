@@ -132,3 +132,16 @@ def detect(folder, naming: str | None = None) -> tuple[Naming, dict[str, Path]]:
                             f"({', '.join(p.name for p in paths)}); keep one, or point "
                             "faces: at a pattern with {face}")
     return n, {k: v[0] for k, v in found.items()}
+
+
+def by_name(paths: list[Path], naming: str | None = None) -> tuple[Naming, dict[str, Path]] | None:
+    """The face of each of six listed files when their names say it (one file
+    per face in one naming, as in a folder), else None: then the list's order
+    px nx py ny pz nz decides. So ``tour convert hall/*.png`` (alphabetical:
+    nx ny nz px py pz) reads each file as the face its name says."""
+    candidates = [get(naming)] if naming else list(NAMINGS.values())
+    for n in candidates:
+        found = match(paths, n)
+        if all(len(v) == 1 for v in found.values()) and len({v[0] for v in found.values()}) == 6:
+            return n, {k: v[0] for k, v in found.items()}
+    return None
