@@ -1,6 +1,9 @@
 """The README's reference stays true to the code it describes."""
 
+import re
 from pathlib import Path
+
+import pytest
 
 from tour import conventions, layouts, naming
 from tour.schema import schema
@@ -44,3 +47,20 @@ def test_every_key_is_documented():
                if not all(f"`{part}`" in README for part in label.split())]
     missing += [what for what, _ in MOUSE_HELP if f"| {what} |" not in README]
     assert not missing, f"README lacks keys: {missing}"
+
+
+@pytest.mark.slow
+def test_the_python_examples_run_as_written(tmp_path, monkeypatch):
+    root = Path(__file__).resolve().parent.parent
+    # The examples read tours/house.yaml from the repository's root and write
+    # beside it: run them in a scratch folder that sees the same tour.
+    for name in ("tours", "assets"):
+        (tmp_path / name).symlink_to(root / name)
+    monkeypatch.chdir(tmp_path)
+    blocks = re.findall(r"```python\n(.*?)```", README, flags=re.S)
+    assert len(blocks) >= 3
+    scope: dict = {}
+    for block in blocks:
+        exec(compile(block, "README.md", "exec"), scope)
+    assert (tmp_path / "out" / "hall.cross.png").exists()
+    assert (tmp_path / "pan.mp4").stat().st_size > 0 and (tmp_path / "walk.gif").exists()
