@@ -57,3 +57,21 @@ def test_unknown_node_is_one_line_and_writes_nothing(tmp_path):
     assert len(r.stderr.strip().splitlines()) == 1 and "nope" in r.stderr
     assert "Traceback" not in r.stderr
     assert sorted(p.name for p in tmp_path.rglob("*")) == before
+
+
+def test_all_rectilinear_shares_one_scene_and_equals_single_snapshots(tmp_path):
+    import tour
+
+    path = make_tour(tmp_path, count=3)
+    r = run("snapshot", path, "--all", "--size", "96x64", "--yaw", "20", "-o", tmp_path / "views")
+    assert r.returncode == 0, r.stderr
+    for node in ("n0", "n1", "n2"):
+        alone = tour.snapshot(str(path), node=node, yaw=20, size=(96, 64))
+        assert np.array_equal(read_image(tmp_path / "views" / f"{node}.png"), alone), node
+
+
+def test_a_bad_output_suffix_is_refused_before_rendering(tmp_path):
+    path = make_tour(tmp_path, count=1)
+    r = run("snapshot", path, "-o", tmp_path / "view.bmp")
+    assert r.returncode == 2 and ".bmp" in r.stderr and "Traceback" not in r.stderr
+    assert not (tmp_path / "view.bmp").exists()

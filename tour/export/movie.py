@@ -14,7 +14,7 @@ from typing import Iterator
 import numpy as np
 
 from ..errors import TourError
-from .snapshot import _tour, initial_view, offscreen_viewer
+from .snapshot import _look, _tour, initial_view, offscreen_viewer
 from .video import open_writer
 
 FADE_SECONDS = 0.25
@@ -70,21 +70,12 @@ def movie_frames(tour, node=None, path=None, turns=1.0, seconds=12.0, fps=30.0,
     with offscreen_viewer(t, size, steps[0][0]) as viewer:
         for node_id, v, fade in steps:
             if fade is None:
-                yield _frame(viewer, node_id, v)
+                yield _look(viewer, node_id, v)
                 continue
             before, weight = fade
-            a = _frame(viewer, before, v).astype(np.float32)
-            b = _frame(viewer, node_id, v).astype(np.float32)
+            a = _look(viewer, before, v).astype(np.float32)
+            b = _look(viewer, node_id, v).astype(np.float32)
             yield np.rint(a + (b - a) * weight).astype(np.uint8)
-
-
-def _frame(viewer, node_id: str, view: dict) -> np.ndarray:
-    if viewer.state.node != node_id:
-        if not viewer.goto(node_id):
-            raise TourError(f"node {node_id}: {viewer.message}")
-        viewer.settle()
-    viewer.look(**view)
-    return viewer.screenshot()
 
 
 def movie(tour, output, node=None, path=None, turns=1.0, seconds=12.0, fps=30.0,

@@ -7,7 +7,7 @@ projections show the whole node and are computed from the faces on the CPU.
 
 from __future__ import annotations
 
-from contextlib import contextmanager
+from contextlib import ExitStack, contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -52,20 +52,29 @@ def snapshot(tour, node: str | None = None, yaw: float | None = None,
     >>> image = tour.snapshot("tours/house.yaml", yaw=90, size=(640, 360))  # doctest: +SKIP
     """
     t = _tour(tour)
-    node_id = node or t.start
+    asked = {"yaw": yaw, "pitch": pitch, "roll": roll, "fov": fov}
+    return _render(t, node or t.start, asked, size, projection, overlays, exposure)
+
+
+def _render(t: Tour, node_id: str, asked: dict, size, projection: str, overlays: bool,
+            exposure: float, viewer=None) -> np.ndarray:
+    """One node's image; rectilinear views reuse ``viewer`` when given."""
     t.node(node_id)
-    view = initial_view(t, node_id, {"yaw": yaw, "pitch": pitch, "roll": roll, "fov": fov})
+    view = initial_view(t, node_id, asked)
     if projection not in PROJECTIONS:
         raise TourError(f"unknown projection {projection!r}: use one of {', '.join(PROJECTIONS)}")
     if projection == "rectilinear":
-        return _rectilinear(t, node_id, view, size, overlays, exposure)
+        if viewer is None:
+            with offscreen_viewer(t, size, node_id, overlays, exposure) as v:
+                return _look(v, node_id, view)
+        return _look(viewer, node_id, view)
     cube = t.node(node_id).load_cube()
     offset = t.node(node_id).yaw_offset
     if projection == "fisheye":
         # Looking up unless a view direction was asked for.
-        asked = pitch is not None or yaw is not None
-        image = projections.fisheye(cube, min(size), yaw=view["yaw"] if asked else 0.0,
-                                    pitch=view["pitch"] if asked else 90.0,
+        looking = asked.get("pitch") is not None or asked.get("yaw") is not None
+        image = projections.fisheye(cube, min(size), yaw=view["yaw"] if looking else 0.0,
+                                    pitch=view["pitch"] if looking else 90.0,
                                     roll=view["roll"], fov=180.0, yaw_offset=offset)
     elif projection == "equirect":
         image = projections.equirect(cube, _even(size[0]), yaw_offset=offset)
@@ -75,6 +84,16 @@ def snapshot(tour, node: str | None = None, yaw: float | None = None,
         world = projections.world_cube(cube, offset)
         image = join(world.resized(max(1, size[0] // 4)), "cross")
     return _to_8bit(image, exposure)
+
+
+def _look(viewer, node_id: str, view: dict) -> np.ndarray:
+    """The viewer at a node (full-resolution faces) and a view: its screenshot."""
+    if viewer.state.node != node_id:
+        if not viewer.goto(node_id):
+            raise TourError(f"node {node_id}: {viewer.message}")
+        viewer.settle()
+    viewer.look(**view)
+    return viewer.screenshot()
 
 
 def _even(w: int) -> int:
@@ -91,12 +110,6 @@ def _to_8bit(image: np.ndarray, exposure: float) -> np.ndarray:
 
         return srgb_encode(srgb_decode(image) * 2.0 ** exposure)
     return image
-
-
-def _rectilinear(t: Tour, node_id: str, view: dict, size, overlays: bool, exposure: float):
-    with offscreen_viewer(t, size, node_id, overlays, exposure) as viewer:
-        viewer.look(**view)
-        return viewer.screenshot()
 
 
 @contextmanager
@@ -143,12 +156,22 @@ def snapshot_command(tour_path, output, node=None, every=False, view=None,
             raise TourError(f"{out} is a folder; give a file name such as {out / 'view.png'}, "
                             "or pass --all for one file per node")
         targets = [(node or t.start, out)]
-    written = []
-    for node_id, path in _progress(targets, "snapshot"):
-        image = snapshot(t, node=node_id, size=size, projection=projection,
-                         overlays=overlays, exposure=exposure, **view)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        written.append(write_image(path, image))
+    from ..images import WRITE_SUFFIXES
+
+    for _, path in targets:  # refuse a bad name before any rendering
+        if path.suffix.lower() not in WRITE_SUFFIXES:
+            raise TourError(f"{path}: cannot write {path.suffix or 'files without a suffix'}; "
+                            f"use one of {' '.join(WRITE_SUFFIXES)}")
+    with ExitStack() as stack:
+        viewer = None
+        if projection == "rectilinear" and len(targets) > 1:  # one scene for every node
+            viewer = stack.enter_context(
+                offscreen_viewer(t, size, targets[0][0], overlays, exposure))
+        written = []
+        for node_id, path in _progress(targets, "snapshot"):
+            image = _render(t, node_id, view, size, projection, overlays, exposure, viewer)
+            path.parent.mkdir(parents=True, exist_ok=True)
+            written.append(write_image(path, image))
     return written
 
 
