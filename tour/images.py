@@ -68,8 +68,10 @@ def _check_readable(path: Path) -> None:
         raise TourError(f"{path}: is a folder, but an image file is needed here; "
                         "name the image file (or a pattern with {face})")
     if not path.exists():
-        raise TourError(f"{path}: no such image file; check the path "
-                        "(relative paths start at the tour file's folder)")
+        # Tour files give absolute paths (made from the tour file's folder);
+        # a relative one came from the command line, so say where it looked.
+        where = "" if path.is_absolute() else f" in {Path.cwd()}"
+        raise TourError(f"{path}: no such image file{where}; check the path")
     if not os.access(path, os.R_OK):
         raise TourError(f"{path}: cannot be read (permission denied); fix its permissions")
 
