@@ -107,8 +107,9 @@ def parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("movie", help="a 360° pan at a node, or a walk along nodes")
     p.add_argument("tour")
-    p.add_argument("--node")
-    p.add_argument("--path", help="comma-separated node ids to walk through")
+    which = p.add_mutually_exclusive_group()
+    which.add_argument("--node", help="pan at this node (default: the tour's start)")
+    which.add_argument("--path", help="comma-separated node ids to walk through")
     p.add_argument("--turns", type=float, default=1.0)
     p.add_argument("--seconds", type=float, default=12.0)
     p.add_argument("--fps", type=float, default=30.0)

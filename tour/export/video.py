@@ -63,7 +63,8 @@ class Mp4(_Sink):
         super().__init__(path, size, fps)
         w, h = self.size
         if w % 2 or h % 2:
-            raise TourError(f"{path}: H.264 needs an even width and height, not {w}×{h}")
+            raise TourError(f"{path}: H.264 needs an even width and height, not {w}×{h}; "
+                            f"use --size {w + w % 2}x{h + h % 2}")
         try:
             import imageio_ffmpeg
         except ImportError:
