@@ -1,15 +1,15 @@
 """Snapshot files: the name carries node, yaw, pitch and fov, and the PNG is
-written to a temporary file and renamed, so a failed write leaves nothing."""
+written by `tour.images.write_image` (a temporary file, then a rename), so a
+failed write leaves nothing."""
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import numpy as np
 
-from ..atomic import temp_beside
 from ..errors import TourError
+from ..images import write_image
 
 
 def snapshot_name(state) -> str:
@@ -19,21 +19,12 @@ def snapshot_name(state) -> str:
 
 
 def save_png(image: np.ndarray, path) -> Path:
-    """Write an RGB uint8 image as PNG atomically; TourError if the folder is unusable."""
-    from PIL import Image
-
+    """Write an RGB uint8 image as PNG, making its folder; TourError if the
+    folder is unusable."""
     path = Path(path)
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = temp_beside(path.parent, f".{path.stem}.", ".png")
-    except OSError as e:
+        return write_image(path, image)
+    except OSError as e:  # write_image's own write errors are TourErrors already
         raise TourError(f"{path.parent}: cannot write a snapshot here ({e.strerror}); "
                         "choose a writable folder") from None
-    os.close(fd)
-    try:
-        Image.fromarray(image).save(tmp, format="PNG")
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-    return path
