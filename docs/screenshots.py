@@ -14,10 +14,10 @@ from pathlib import Path
 import numpy as np
 import vtk
 from PIL import Image
-from vtk.util import numpy_support
 
 from tour import geometry as g
 from tour.model import Floor, Link, Node, Tour, View
+from tour.render_window import render_window, window_pixels
 from tour.viewer import Viewer
 from tour.viewer.actions import look_toward
 
@@ -65,9 +65,7 @@ def room(renderer):
 
 
 def render_faces(eye, n=512):
-    win = vtk.vtkRenderWindow()
-    win.SetOffScreenRendering(1)
-    win.SetMultiSamples(0)
+    win = render_window()
     win.SetSize(n, n)
     ren = vtk.vtkRenderer()
     ren.SetBackground(0.6, 0.7, 0.9)
@@ -83,7 +81,7 @@ def render_faces(eye, n=512):
         cam.SetViewUp(*up)
         cam.SetClippingRange(0.05, 50)
         win.Render()
-        faces[f] = grab(win, n, n)
+        faces[f] = window_pixels(win)
     win.Finalize()
     return faces
 
@@ -91,8 +89,7 @@ def render_faces(eye, n=512):
 def render_plan(width=500):
     x0, y0, x1, y1 = ROOM
     h = int(width * (y1 - y0 + 1) / (x1 - x0 + 1))
-    win = vtk.vtkRenderWindow()
-    win.SetOffScreenRendering(1)
+    win = render_window()
     win.SetSize(width, h)
     ren = vtk.vtkRenderer()
     ren.SetBackground(1, 1, 1)
@@ -106,18 +103,9 @@ def render_plan(width=500):
     cam.SetParallelScale((y1 - y0 + 1) / 2)
     cam.SetClippingRange(0.01, 10)
     win.Render()
-    img = grab(win, width, h)
+    img = window_pixels(win)
     win.Finalize()
     return img, (x0 - 0.5, y0 - 0.5, x1 + 0.5, y1 + 0.5)
-
-
-def grab(win, w, h):
-    f = vtk.vtkWindowToImageFilter()
-    f.SetInput(win)
-    f.ReadFrontBufferOff()
-    f.Update()
-    a = numpy_support.vtk_to_numpy(f.GetOutput().GetPointData().GetScalars())
-    return np.ascontiguousarray(a.reshape(h, w, -1)[::-1, :, :3])
 
 
 def main() -> int:

@@ -11,6 +11,8 @@ from __future__ import annotations
 import os
 import sys
 
+import numpy as np
+
 
 def render_window(offscreen: bool = True):
     """A vtkRenderWindow without multisampling (it cripples Mesa llvmpipe)."""
@@ -29,3 +31,21 @@ def render_window(offscreen: bool = True):
     window.SetOffScreenRendering(1 if offscreen else 0)
     window.SetMultiSamples(0)
     return window
+
+
+def window_pixels(window) -> np.ndarray:
+    """The window's last rendered frame (back buffer, no re-render) as
+    H×W×3 uint8 RGB, row 0 at the top."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.SetInputBufferTypeToRGB()
+    grab.ReadFrontBufferOff()
+    grab.ShouldRerenderOff()
+    grab.Update()
+    image = grab.GetOutput()
+    w, h, _ = image.GetDimensions()
+    pixels = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, 3)
+    return np.ascontiguousarray(pixels[::-1])

@@ -20,14 +20,12 @@ import math
 
 import cv2
 import numpy as np
-from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkRenderingCore import (vtkLight, vtkMapper, vtkRenderer,
-                                         vtkWindowToImageFilter)
+from vtkmodules.vtkRenderingCore import vtkLight, vtkMapper, vtkRenderer
 from vtkmodules.vtkRenderingOpenGL2 import (vtkCameraPass, vtkRenderPassCollection,
                                             vtkSequencePass, vtkShadowMapBakerPass,
                                             vtkShadowMapPass)
 
-from ..render_window import render_window
+from ..render_window import render_window, window_pixels
 from .base import Renderer, parse_options
 from .vtk_scene import load_actors
 
@@ -131,17 +129,10 @@ class VTKRenderer(Renderer):
             self.window.Render()
         finally:
             vtkMapper.SetResolveCoincidentTopology(mode)
-        grab = vtkWindowToImageFilter()
-        grab.SetInput(self.window)
-        grab.SetInputBufferTypeToRGB()
-        grab.ReadFrontBufferOff()
-        grab.ShouldRerenderOff()
-        grab.Update()
-        out = grab.GetOutput()
-        nx, ny, _ = out.GetDimensions()
-        image = vtk_to_numpy(out.GetPointData().GetScalars()).reshape(ny, nx, 3)[::-1]
+        image = window_pixels(self.window)
         if k > 1:
-            image = cv2.resize(image, (nx // k, ny // k), interpolation=cv2.INTER_AREA)
+            image = cv2.resize(image, (image.shape[1] // k, image.shape[0] // k),
+                               interpolation=cv2.INTER_AREA)
         if guard:
             image = image[guard:guard + h, guard:guard + w]
         return np.ascontiguousarray(image)

@@ -10,10 +10,9 @@ from __future__ import annotations
 
 import numpy as np
 import vtk
-from vtk.util import numpy_support
 
 from .. import geometry as g
-from ..render_window import render_window
+from ..render_window import render_window, window_pixels
 from .camera import Look, apply
 from .construction import cube_edges
 from .hotspots import Hotspots
@@ -162,15 +161,7 @@ class Scene:
 
     def screenshot(self) -> np.ndarray:
         """The last frame rendered, H×W×3 uint8, row 0 at the top."""
-        f = vtk.vtkWindowToImageFilter()
-        f.SetInput(self.window)
-        f.ReadFrontBufferOff()
-        f.ShouldRerenderOff()
-        f.Update()
-        img = f.GetOutput()
-        w, h, _ = img.GetDimensions()
-        a = numpy_support.vtk_to_numpy(img.GetPointData().GetScalars()).reshape(h, w, -1)
-        return np.ascontiguousarray(a[::-1, :, :3])
+        return window_pixels(self.window)
 
     def capture(self, chrome: bool = False) -> np.ndarray:
         """Render now and return the frame; without the HUD unless ``chrome``."""
