@@ -69,35 +69,25 @@ def which_node(image: np.ndarray) -> str:
 def write_tour(folder, n: int = 64, two_floors: bool = False, plan: bool = True,
                suffix: str = ".jpg"):
     """The four-node tour on disk: faces saved with CubeMap.save as
-    ``<id>/{face}.jpg``, a plan image for the ground floor, and tour.yaml."""
+    ``<id>/{face}.jpg``, a plan image for the ground floor, and tour.yaml
+    written with tourfile.save."""
     from pathlib import Path
 
     from PIL import Image
+
+    from tour.tourfile import save
 
     folder = Path(folder)
     tour = four_node_tour(two_floors)
     for node_id, cube in cubes(n).items():
         (folder / node_id).mkdir(parents=True, exist_ok=True)
         cube.save(str(folder / node_id / ("{face}" + suffix)))
-    lines = ["name: Test house", "start: a", "eye_height: 1.6", "floors:"]
-    for f in tour.floors.values():
-        lines += [f"  {f.id}:", f"    name: {f.name}", f"    z: {f.z}"]
-        if plan and f.id == "ground":
-            img = np.full((120, 140, 3), 235, np.uint8)
-            img[::20] = 150
-            img[:, ::20] = 150
-            Image.fromarray(img).save(folder / "ground.png")
-            lines += ["    plan: ground.png", "    extent: [-1.0, -1.0, 6.0, 5.0]"]
-    lines.append("nodes:")
-    for node in tour.nodes.values():
-        links = ", ".join(f"{{to: {l.target}, one_way: true}}" if l.one_way else l.target
-                          for l in node.links)
-        lines += [f"  - id: {node.id}", f"    position: [{node.x}, {node.y}]",
-                  f"    floor: {node.floor}", f"    title: {node.title}",
-                  f"    faces: {node.id}/{{face}}{suffix}", f"    yaw_offset: {node.yaw_offset}",
-                  f"    links: [{links}]"]
-        if node.view is not None:
-            lines.append(f"    view: {{yaw: {node.view.yaw}}}")
-    path = folder / "tour.yaml"
-    path.write_text("\n".join(lines) + "\n")
-    return path
+        tour.nodes[node_id].faces = f"{node_id}/{{face}}{suffix}"
+    if plan:
+        img = np.full((120, 140, 3), 235, np.uint8)
+        img[::20] = 150
+        img[:, ::20] = 150
+        Image.fromarray(img).save(folder / "ground.png")
+        tour.floors["ground"].plan = "ground.png"
+        tour.floors["ground"].extent = (-1.0, -1.0, 6.0, 5.0)
+    return save(tour, folder / "tour.yaml")
