@@ -20,29 +20,31 @@ def run(*args):
                           env=env, capture_output=True, text=True, timeout=60)
 
 
+def refused(r) -> str:
+    """The stderr of a run refused as a user should see it: exit 2, one line,
+    no traceback."""
+    assert r.returncode == 2 and "Traceback" not in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1
+    return r.stderr
+
+
 @pytest.fixture(scope="module")
 def house(tmp_path_factory):
     return write_tour(tmp_path_factory.mktemp("house"), n=32)
 
 
 def test_a_missing_tour_file(tmp_path):
-    r = run(tmp_path / "nope.yaml")
-    assert r.returncode == 2 and "Traceback" not in r.stderr
-    assert len(r.stderr.strip().splitlines()) == 1 and "nope.yaml" in r.stderr
+    assert "nope.yaml" in refused(run(tmp_path / "nope.yaml"))
 
 
 def test_an_unknown_start_node(house):
-    r = run(house, "--node", "attic")
-    assert r.returncode == 2 and "Traceback" not in r.stderr
-    assert "attic" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+    assert "attic" in refused(run(house, "--node", "attic"))
 
 
 def test_unreadable_start_faces(tmp_path):
     path = write_tour(tmp_path, n=32)
     (tmp_path / "a" / "py.jpg").write_bytes(b"garbage")
-    r = run(path)
-    assert r.returncode == 2 and "Traceback" not in r.stderr
-    assert "py.jpg" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+    assert "py.jpg" in refused(run(path))
 
 
 def test_a_bad_step(house):
@@ -51,9 +53,7 @@ def test_a_bad_step(house):
 
 
 def test_no_display_is_a_clear_error(house):
-    r = run(house)
-    assert r.returncode == 2 and "Traceback" not in r.stderr
-    assert "needs a display" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+    assert "needs a display" in refused(run(house))
 
 
 def test_a_view_out_of_range(house):
