@@ -17,8 +17,8 @@ from .. import geometry as g
 from ..errors import TourError
 from ..images import write_image
 from ..model import Floor, Link, Node, Tour, View
-from ..renderers.base import file_digest, renderer_class, renderer_name
-from .manifest import Manifest, remove_stale_temporaries, settings_key
+from ..renderers.base import renderer_class, renderer_name
+from .manifest import Manifest, file_digest, remove_stale_temporaries, settings_key
 from .work import NodeJob
 
 __all__ = ["bake"]

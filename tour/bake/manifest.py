@@ -20,13 +20,19 @@ from ..errors import TourError
 NAME = "manifest.json"
 
 
-def digest(data: bytes) -> str:
-    return hashlib.sha256(data).hexdigest()
+def file_digest(path) -> str:
+    """SHA-256 of a file's bytes: a face's identity in the manifest, a
+    scene's in the settings."""
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
 
 
 def settings_key(settings: dict) -> str:
     """A short stable hash of a settings dict (what the manifest compares)."""
-    return digest(json.dumps(settings, sort_keys=True).encode())[:16]
+    return hashlib.sha256(json.dumps(settings, sort_keys=True).encode()).hexdigest()[:16]
 
 
 def write_atomic(path: Path, data: bytes) -> None:
@@ -83,7 +89,7 @@ class Manifest:
         recorded = entry.get("files", {})
         for f in files:
             rel = self._relative(f)
-            if rel not in recorded or not f.exists() or digest(f.read_bytes()) != recorded[rel]:
+            if rel not in recorded or not f.exists() or file_digest(f) != recorded[rel]:
                 return False
         return True
 
@@ -91,7 +97,7 @@ class Manifest:
         """Note a face as done (after its files are renamed into place)."""
         self.faces[f"{node}/{face}"] = {
             "settings": settings,
-            "files": {self._relative(f): digest(Path(f).read_bytes()) for f in files}}
+            "files": {self._relative(f): file_digest(f) for f in files}}
         self.save()
 
     def forget_nodes(self, keep: set[str], nodes_folder: Path) -> None:

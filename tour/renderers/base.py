@@ -8,7 +8,6 @@ used, so a missing optional tool fails with a message, not at import time.
 
 from __future__ import annotations
 
-import hashlib
 from importlib import import_module
 from pathlib import Path
 
@@ -68,15 +67,6 @@ class Renderer:
 
     def close(self) -> None:
         """Free what the back-end holds (windows, temp files)."""
-
-
-def file_digest(path) -> str:
-    """SHA-256 of a file's bytes (what a scene's identity is for re-runs)."""
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
 
 
 def renderer_name(scene, name: str | None = None) -> str:
