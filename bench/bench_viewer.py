@@ -29,6 +29,7 @@ from PIL import Image
 from tour import CubeMap
 from tour import geometry as g
 from tour.model import Link, Node, Tour
+from tour.render_window import render_window
 from tour.viewer import Viewer
 from tour.viewer.actions import look_toward
 
@@ -110,9 +111,7 @@ def _cube_texture(cube) -> vtk.vtkTexture:
 
 
 def bare_skybox(cube):
-    win = vtk.vtkRenderWindow()
-    win.SetOffScreenRendering(1)
-    win.SetMultiSamples(0)
+    win = render_window()
     win.SetSize(*WINDOW)
     ren = vtk.vtkRenderer()
     win.AddRenderer(ren)
