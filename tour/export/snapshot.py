@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import TourError
-from ..model import Tour
+from ..model import Tour, View
 from . import projections
 
 PROJECTIONS = ("rectilinear", "fisheye", "equirect", "cross")
@@ -29,10 +29,8 @@ def _tour(tour) -> Tour:
 
 def initial_view(tour: Tour, node_id: str, view: dict) -> dict:
     """The node's initial view, overridden by any of yaw/pitch/roll/fov given."""
-    v = tour.node(node_id).view
-    out = {"yaw": 0.0, "pitch": 0.0, "roll": 0.0, "fov": 90.0}
-    if v is not None:
-        out.update(yaw=v.yaw, pitch=v.pitch, roll=v.roll, fov=v.fov)
+    v = tour.node(node_id).view or View()
+    out = {"yaw": v.yaw, "pitch": v.pitch, "roll": v.roll, "fov": v.fov}
     out.update({k: float(x) for k, x in view.items() if x is not None})
     return out
 
