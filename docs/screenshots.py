@@ -64,14 +64,19 @@ def room(renderer):
     renderer.AddLight(light)
 
 
-def render_faces(eye, n=512):
+def room_window(size, background):
+    """An offscreen window showing the room; returns it and its camera."""
     win = render_window()
-    win.SetSize(n, n)
+    win.SetSize(*size)
     ren = vtk.vtkRenderer()
-    ren.SetBackground(0.6, 0.7, 0.9)
+    ren.SetBackground(*background)
     win.AddRenderer(ren)
     room(ren)
-    cam = ren.GetActiveCamera()
+    return win, ren.GetActiveCamera()
+
+
+def render_faces(eye, n=512):
+    win, cam = room_window((n, n), (0.6, 0.7, 0.9))
     cam.SetViewAngle(90)
     faces = {}
     for f in g.FACES:
@@ -89,13 +94,7 @@ def render_faces(eye, n=512):
 def render_plan(width=500):
     x0, y0, x1, y1 = ROOM
     h = int(width * (y1 - y0 + 1) / (x1 - x0 + 1))
-    win = render_window()
-    win.SetSize(width, h)
-    ren = vtk.vtkRenderer()
-    ren.SetBackground(1, 1, 1)
-    win.AddRenderer(ren)
-    room(ren)
-    cam = ren.GetActiveCamera()
+    win, cam = room_window((width, h), (1, 1, 1))
     cam.ParallelProjectionOn()
     cam.SetPosition((x0 + x1) / 2, (y0 + y1) / 2, 2.9)
     cam.SetFocalPoint((x0 + x1) / 2, (y0 + y1) / 2, 0)
