@@ -176,10 +176,10 @@ def dispatch(a) -> int:
                          exposure=a.exposure)
         return 0
     if a.command == "movie":
-        from .export import movie_command
+        from .export import movie
 
-        movie_command(a.tour, a.output, node=a.node, path=a.path, turns=a.turns,
-                      seconds=a.seconds, fps=a.fps, size=a.size, view=_view_args(a))
+        movie(a.tour, a.output, node=a.node, path=a.path, turns=a.turns,
+              seconds=a.seconds, fps=a.fps, size=a.size, view=_view_args(a))
         return 0
     raise AssertionError(a.command)
 

@@ -1,6 +1,6 @@
 """Exports made headless: still views (`snapshot`) and pans or walks (`movie`)."""
 
-from .movie import movie, movie_command, movie_frames
+from .movie import movie, movie_frames
 from .snapshot import snapshot, snapshot_command
 
-__all__ = ["snapshot", "snapshot_command", "movie", "movie_command", "movie_frames"]
+__all__ = ["snapshot", "snapshot_command", "movie", "movie_frames"]

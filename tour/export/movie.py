@@ -66,7 +66,10 @@ def movie_frames(tour, node=None, path=None, turns=1.0, seconds=12.0, fps=30.0,
                  size=(1280, 720), view=None) -> Iterator[np.ndarray]:
     """Yield the movie's frames (H×W×3 uint8), rendered by the viewer's scene."""
     t = _tour(tour)
-    steps = plan_frames(t, node, path, turns, seconds, fps, view)
+    return _render(t, plan_frames(t, node, path, turns, seconds, fps, view), size)
+
+
+def _render(t, steps, size) -> Iterator[np.ndarray]:
     with offscreen_viewer(t, size, steps[0][0]) as viewer:
         for node_id, v, fade in steps:
             if fade is None:
@@ -84,15 +87,9 @@ def movie(tour, output, node=None, path=None, turns=1.0, seconds=12.0, fps=30.0,
     from tqdm import tqdm
 
     t = _tour(tour)
-    count = len(plan_frames(t, node, path, turns, seconds, fps, view))
+    steps = plan_frames(t, node, path, turns, seconds, fps, view)
     with open_writer(output, size, fps) as writer:
-        for frame in tqdm(movie_frames(t, node, path, turns, seconds, fps, size, view),
-                          total=count, desc="movie", unit="frame", leave=False, disable=None):
+        for frame in tqdm(_render(t, steps, size), total=len(steps), desc="movie",
+                          unit="frame", leave=False, disable=None):
             writer.write(frame)
     return writer.path
-
-
-def movie_command(tour_path, output, node=None, path=None, turns=1.0, seconds=12.0,
-                  fps=30.0, size=(1280, 720), view=None) -> Path:
-    return movie(tour_path, output, node=node, path=path, turns=turns, seconds=seconds,
-                 fps=fps, size=size, view=view)
