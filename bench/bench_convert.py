@@ -24,8 +24,9 @@ import py360convert
 
 from machine import describe  # bench/ is on the path: the script's own folder
 
+import tour.atlas
 import tour.cubemap
-import tour.sampling
+import tour.facewise
 from tour import CubeMap
 
 # py360convert's dict keys for our faces (see tour.conventions).
@@ -97,7 +98,7 @@ def main():
     print(f"machine: {describe()}")
     print(f"opencv {cv2.__version__} ({cv2.getNumThreads()} threads), "
           f"py360convert {getattr(py360convert, '__version__', '?')}, numpy {np.__version__}")
-    ours_m = (tour.cubemap, tour.sampling)
+    ours_m = (tour.cubemap, tour.atlas, tour.facewise)
     theirs_m = [m for name, m in sys.modules.items() if name.startswith("py360convert")]
     print(f"{'conversion':18} {'tour ms':>9} {'py360 ms':>9} {'ratio':>6}   (median warm, "
           "alternating; fastest; CPU time of all threads; cold first call, caches cleared)")

@@ -6,7 +6,8 @@ import pytest
 from directions import direction_cube, direction_equirect, error_px, unit
 from tour import CubeMap, TourError
 from tour import geometry as g
-from tour import sampling
+from tour.atlas import cube_map_coords
+from tour.remap import remap
 
 N = 64
 
@@ -111,8 +112,8 @@ def test_to_equirect_matches_sampling_through_the_atlas(interpolation):
     # padded atlas), seams and corners included.
     cube = direction_cube(40)
     d = g.equirect_directions(200)
-    mx, my = sampling.cube_map_coords(d, 40)
-    reference = sampling.remap(cube.atlas(), mx, my, interpolation)
+    mx, my = cube_map_coords(d, 40)
+    reference = remap(cube.atlas(), mx, my, interpolation)
     assert np.abs(cube.to_equirect(200, interpolation) - reference).max() < 2e-3
 
 

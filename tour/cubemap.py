@@ -9,8 +9,12 @@ import cv2
 import numpy as np
 
 from . import geometry as g
-from . import sampling
+from .atlas import PAD, cube_map_coords
+from .atlas import atlas as padded_atlas
 from .errors import TourError
+from .facewise import face_plan, sample_faces
+from .panorama import continued_equirect, equirect_coords
+from .remap import BAND, fixed_point, interpolation_mode, remap, remap_all, remap_banded, rows_of
 
 
 class CubeMap:
@@ -81,17 +85,17 @@ class CubeMap:
         return self._stack
 
     def atlas(self) -> np.ndarray:
-        """The padded atlas that sampling reads (see tour.sampling)."""
+        """The padded atlas that sampling reads (see tour.atlas)."""
         if self._atlas is None:
-            self._atlas = sampling.atlas(self.stack())
+            self._atlas = padded_atlas(self.stack())
         return self._atlas
 
     # --- sampling ---------------------------------------------------------
 
     def sample(self, directions: np.ndarray, interpolation: str = "bilinear") -> np.ndarray:
         """The colour seen along each direction of an (h, w, 3) array."""
-        mx, my = sampling.cube_map_coords(directions, self.size)
-        return sampling.remap(self.atlas(), mx, my, interpolation)
+        mx, my = cube_map_coords(directions, self.size)
+        return remap(self.atlas(), mx, my, interpolation)
 
     def view(self, yaw: float = 0.0, pitch: float = 0.0, roll: float = 0.0,
              fov: float = 90.0, size: tuple[int, int] = (1280, 720),
@@ -110,9 +114,9 @@ class CubeMap:
             raise TourError(f"an equirectangular width must be even and positive, not {width}")
         if self.channels > 4:  # OpenCV remaps at most four channels at once
             mx, my = _to_equirect_maps(self.size, width, interpolation)
-            return sampling.remap(self.atlas(), mx, my, interpolation)
+            return remap(self.atlas(), mx, my, interpolation)
         faces = [self.faces[f] for f in g.FACES]
-        return sampling.sample_faces(faces, _to_equirect_plan(self.size, width, interpolation),
+        return sample_faces(faces, _to_equirect_plan(self.size, width, interpolation),
                                      interpolation)
 
     @classmethod
@@ -128,20 +132,20 @@ class CubeMap:
             raise TourError(f"a face size must be positive, not {size}")
         (mx, my), sides, fixes = _from_equirect_maps(w, h, size, interpolation)
         if image.ndim == 3 and image.shape[2] > 4:
-            tall = sampling.remap(image, mx, my, interpolation, cv2.BORDER_WRAP)
+            tall = remap(image, mx, my, interpolation, cv2.BORDER_WRAP)
         elif sides is None:
-            tall = sampling.remap_banded(image, mx, my, interpolation, cv2.BORDER_WRAP)
+            tall = remap_banded(image, mx, my, interpolation, cv2.BORDER_WRAP)
         else:
             tall = np.empty((6 * size, size) + image.shape[2:], image.dtype)
-            mode, band = sampling._interp(interpolation), 2 * sampling.BAND
-            sampling.remap_all(_side_calls(image, sides, interpolation, tall[:4 * size]) + [
+            mode, band = interpolation_mode(interpolation), 2 * BAND
+            remap_all(_side_calls(image, sides, interpolation, tall[:4 * size]) + [
                 (image, mx[r:r + band], my[r:r + band], mode, tall[r:r + band], cv2.BORDER_WRAP)
                 for r in range(4 * size, 6 * size, band)])
         # The few pixels whose filter reaches over a pole, from a thin band
         # continued across it (copying the whole panorama would cost more).
         for rows, where, fx, fy in fixes:
-            band = sampling.continued_equirect(image, slice(*rows))
-            tall.reshape((-1,) + tall.shape[2:])[where] = sampling.remap(
+            band = continued_equirect(image, slice(*rows))
+            tall.reshape((-1,) + tall.shape[2:])[where] = remap(
                 band, fx, fy, interpolation, cv2.BORDER_WRAP).reshape(
                 (-1,) + tall.shape[2:])[:where.size]
         return cls(tall.reshape((6, size, size) + tall.shape[2:]))
@@ -187,33 +191,33 @@ def _from_equirect_maps(w: int, h: int, n: int, interpolation: str):
     the pixels near the poles, maps into thin bands continued over each pole."""
     d = np.concatenate([g.face_directions(f, n) for f in g.FACES])
     col, row = g.equirect_pixel(d, w, h)
-    main = sampling.fixed_point(col.astype(np.float32), row.astype(np.float32), interpolation)
-    reach = sampling.PAD - 1  # how far a filter reaches beyond its sample
+    main = fixed_point(col.astype(np.float32), row.astype(np.float32), interpolation)
+    reach = PAD - 1  # how far a filter reaches beyond its sample
     fixes = []
-    for near, rows in ((row.ravel() < reach, (0, 2 * sampling.PAD)),
-                       (row.ravel() > h - 1 - reach, (h - 2 * sampling.PAD, h))):
+    for near, rows in ((row.ravel() < reach, (0, 2 * PAD)),
+                       (row.ravel() > h - 1 - reach, (h - 2 * PAD, h))):
         where = np.flatnonzero(near)
         if where.size:
-            fx, fy = sampling.equirect_coords(d.reshape(-1, 3)[where], w, h, slice(*rows))
-            fixes.append((rows, where, sampling.rows_of(fx), sampling.rows_of(fy)))
+            fx, fy = equirect_coords(d.reshape(-1, 3)[where], w, h, slice(*rows))
+            fixes.append((rows, where, rows_of(fx), rows_of(fy)))
     return main, _side_window(col[2 * n:3 * n], row[2 * n:3 * n], w, h, interpolation), fixes
 
 
 def _side_window(col: np.ndarray, row: np.ndarray, w: int, h: int, interpolation: str):
     """The window of the panorama that face py samples, (x0, y0, width,
     height), with py's map into it; None if it does not fit inside."""
-    margin = sampling.PAD + 1  # every filter tap stays inside the window
+    margin = PAD + 1  # every filter tap stays inside the window
     x0, y0 = int(np.floor(col.min())) - margin, int(np.floor(row.min())) - margin
     x1, y1 = int(np.ceil(col.max())) + margin, int(np.ceil(row.max())) + margin
     if w % 4 or y0 < 0 or y1 > h or x1 - x0 > w:
         return None
-    maps = sampling.fixed_point((col - x0).astype(np.float32), (row - y0).astype(np.float32),
+    maps = fixed_point((col - x0).astype(np.float32), (row - y0).astype(np.float32),
                                 interpolation)
     return (x0, y0, x1 - x0, y1 - y0), maps
 
 
 def _side_calls(image: np.ndarray, sides, interpolation: str, out: np.ndarray):
-    """The remap calls (see sampling.remap_all) that sample the four side
+    """The remap calls (see remap_all) that sample the four side
     faces px nx py ny into out (4n, n). Turning the view by
     90° yaw shifts the panorama by W/4 columns, so all four share py's map,
     each reading its own window. One map, read four times while it is in
@@ -229,8 +233,8 @@ def _side_calls(image: np.ndarray, sides, interpolation: str, out: np.ndarray):
             windows.append(image[rows, a:a + ww])
         else:  # this window straddles the yaw seam
             windows.append(np.concatenate([image[rows, a:], image[rows, :a + ww - w]], axis=1))
-    mode = sampling._interp(interpolation)
-    band = 2 * sampling.BAND
+    mode = interpolation_mode(interpolation)
+    band = 2 * BAND
     return [(window, m1[r:r + band], m2[r:r + band], mode,
              out[k * n + r:k * n + min(n, r + band)], cv2.BORDER_REPLICATE)
             for r in range(0, n, band) for k, window in enumerate(windows)]
@@ -238,13 +242,13 @@ def _side_calls(image: np.ndarray, sides, interpolation: str, out: np.ndarray):
 
 @lru_cache(maxsize=16)
 def _to_equirect_maps(n: int, width: int, interpolation: str):
-    mx, my = sampling.cube_map_coords(g.equirect_directions(width, width // 2), n)
-    return sampling.fixed_point(mx, my, interpolation)
+    mx, my = cube_map_coords(g.equirect_directions(width, width // 2), n)
+    return fixed_point(mx, my, interpolation)
 
 
 @lru_cache(maxsize=8)
 def _to_equirect_plan(n: int, width: int, interpolation: str):
-    return sampling.face_plan(g.equirect_directions(width, width // 2), n, interpolation)
+    return face_plan(g.equirect_directions(width, width // 2), n, interpolation)
 
 
 FACES = g.FACES

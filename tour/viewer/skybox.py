@@ -1,6 +1,6 @@
 """The node's surroundings: a cube of six textured quads around the eye.
 
-All six faces come from one padded 3×2 atlas (tour.sampling.atlas): each face
+All six faces come from one padded 3×2 atlas (tour.atlas.atlas): each face
 is grown by PAD pixels from its neighbours, and each quad's texture
 coordinates cover exactly its face's interior, so the GPU's linear filter runs
 across cube edges exactly as the CPU reference does (no seams, without
@@ -21,7 +21,7 @@ from vtk.util import numpy_support
 
 from .. import geometry as g
 from ..cubemap import CubeMap
-from ..sampling import PAD
+from ..atlas import PAD
 from .textures import texture, to_uint8
 
 #: Half-size of the drawn cube in metres: far beyond any hotspot.

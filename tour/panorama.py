@@ -1,0 +1,46 @@
+"""Panoramas continued across the poles, and where directions fall in them.
+
+A panorama wraps in yaw (remap with BORDER_WRAP); past its top or bottom row
+it is continued by PAD rows from the far side of the pole, so filters run
+over the poles as they run over the cube's edges.
+"""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+
+from . import geometry as g
+from .atlas import PAD
+from .remap import remap
+
+
+def continued_equirect(image: np.ndarray, rows: slice = slice(None)) -> np.ndarray:
+    """Rows of a panorama grown by PAD rows across each pole they touch.
+
+    Past the top row at column x lies the top row at column x + W/2 (over the
+    pole). Columns are not padded: remap with BORDER_WRAP wraps yaw.
+    """
+    h, w = image.shape[:2]
+    start, stop, _ = rows.indices(h)
+    parts = [image[start:stop]]
+    if start == 0:
+        parts.insert(0, np.roll(image[PAD - 1::-1], w // 2, axis=1))
+    if stop == h:
+        parts.append(np.roll(image[:h - PAD - 1:-1], w // 2, axis=1))
+    return np.concatenate(parts, axis=0)
+
+
+def equirect_coords(d: np.ndarray, width: int, height: int, rows: slice = slice(None)):
+    """Map coordinates of directions d into continued_equirect(image, rows)."""
+    col, row = g.equirect_pixel(d, width, height)
+    start = rows.indices(height)[0]
+    shift = PAD if start == 0 else -start
+    return col.astype(np.float32), (row + shift).astype(np.float32)
+
+
+def sample_equirect(image: np.ndarray, d: np.ndarray, interpolation: str = "bilinear") -> np.ndarray:
+    """Sample a W×H panorama along directions d of shape (h, w, 3)."""
+    h, w = image.shape[:2]
+    mx, my = equirect_coords(d, w, h)
+    return remap(continued_equirect(image), mx, my, interpolation, cv2.BORDER_WRAP)

@@ -1,0 +1,114 @@
+"""OpenCV's remap, made general and fast: any channel count, maps in their
+fastest form, and large outputs cut in bands of rows shared by both cores.
+
+Every sampler in tour (cube atlas, panorama, face by face) computes once per
+geometry where each output pixel falls in a source image and lets remap do
+the per-pixel work; this module holds that common part.
+"""
+
+from __future__ import annotations
+
+import os
+import threading
+from concurrent.futures import ThreadPoolExecutor
+
+import cv2
+import numpy as np
+
+#: Rows per remap call for large outputs. Thin bands take about 15% less CPU
+#: than one large call (measured at 4096×2048 and 6×1024²; OpenCV walks a
+#: large output in 128×128 blocks, reading maps and source in short pieces).
+#: Calls this small run on one thread each inside OpenCV: see remap_all.
+BAND = 16
+
+INTERPOLATIONS = {
+    "nearest": cv2.INTER_NEAREST,
+    "bilinear": cv2.INTER_LINEAR,
+    "bicubic": cv2.INTER_CUBIC,
+}
+
+
+def interpolation_mode(name: str) -> int:
+    """OpenCV's flag for an interpolation name; ValueError names the choices."""
+    try:
+        return INTERPOLATIONS[name]
+    except KeyError:
+        raise ValueError(
+            f"unknown interpolation {name!r}: use one of {', '.join(INTERPOLATIONS)}") from None
+
+
+def rows_of(v: np.ndarray, width: int = 1024) -> np.ndarray:
+    """A list of map values laid out as rows (OpenCV maps stay under 32767 a side)."""
+    out = np.zeros(-(-v.size // width) * width, dtype=v.dtype)
+    out[:v.size] = v
+    return out.reshape(-1, width)
+
+
+def remap(image: np.ndarray, mx: np.ndarray, my=None, interpolation: str = "bilinear",
+          border: int = cv2.BORDER_REPLICATE) -> np.ndarray:
+    """cv2.remap that accepts any channel count (OpenCV stops at four)."""
+    mode = interpolation_mode(interpolation)
+    if mode == cv2.INTER_NEAREST and mx.dtype == np.float32 and my is not None:
+        mx, my = np.rint(mx), np.rint(my)  # OpenCV truncates: round to the centre
+    if image.ndim == 3 and image.shape[2] > 4:
+        return np.stack([remap(image[..., c], mx, my, interpolation, border)
+                         for c in range(image.shape[2])], axis=-1)
+    out = cv2.remap(image, mx, my, mode, borderMode=border)
+    if image.ndim == 3 and out.ndim == 2:
+        out = out[..., None]
+    return out
+
+
+def fixed_point(mx: np.ndarray, my: np.ndarray, interpolation: str):
+    """OpenCV's fast fixed-point form of a float map (1/32 pixel steps);
+    for nearest, the float map rounded to pixel centres."""
+    if interpolation == "nearest":
+        return np.rint(mx), np.rint(my)
+    return cv2.convertMaps(mx, my, cv2.CV_16SC2)
+
+
+def remap_banded(image: np.ndarray, map1: np.ndarray, map2, interpolation: str,
+                 border: int, band: int = 2 * BAND, out: np.ndarray | None = None) -> np.ndarray:
+    """remap in bands of rows into one output (made, or given as ``out``),
+    on all cores: for a large output this takes about 15% less CPU than one
+    call (see BAND). At most four channels."""
+    h, w = map1.shape[:2]
+    if out is None:
+        out = np.empty((h, w) + image.shape[2:], dtype=image.dtype)
+    mode = interpolation_mode(interpolation)
+    remap_all([(image, map1[r:r + band], map2[r:r + band], mode, out[r:r + band], border)
+               for r in range(0, h, band)])
+    return out
+
+
+_pool: ThreadPoolExecutor | None = None
+_pool_size = 0
+
+
+def remap_all(calls) -> None:
+    """Run cv2.remap calls (source, map1, map2, mode, dst, border) on as many
+    threads as OpenCV uses. A call this small runs on one thread inside
+    OpenCV (it splits work in pieces of 64K pixels), so we share them out:
+    each thread takes the next call when it is free, which keeps both cores
+    busy even when calls differ in cost or another process takes a core for
+    a while. cv2 releases the GIL while it works."""
+    global _pool, _pool_size
+    workers = max(1, min(cv2.getNumThreads(), os.cpu_count() or 1, len(calls)))
+    order = iter(calls)
+    lock = threading.Lock()
+
+    def run():
+        while True:
+            with lock:
+                call = next(order, None)
+            if call is None:
+                return
+            src, m1, m2, mode, dst, border = call
+            cv2.remap(src, m1, m2, mode, dst=dst, borderMode=border)
+
+    if _pool_size < workers - 1:
+        _pool, _pool_size = ThreadPoolExecutor(workers - 1, thread_name_prefix="tour-remap"), workers - 1
+    futures = [_pool.submit(run) for _ in range(workers - 1)]
+    run()
+    for f in futures:
+        f.result()
