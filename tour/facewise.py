@@ -19,7 +19,7 @@ import numpy as np
 
 from . import geometry as g
 from .atlas import PAD, neighbour_samples
-from .remap import BAND, interpolation_mode, remap, remap_all, rows_of
+from .remap import BAND, fixed_point, interpolation_mode, remap, remap_all, rows_of
 
 #: Rows of a seam strip: PAD of border, then 2 PAD of the face itself.
 STRIP = 3 * PAD
@@ -126,11 +126,9 @@ def _bands(index: np.ndarray, k: int, band: int = BAND):
 def _convert(mx: np.ndarray, my: np.ndarray, interpolation: str):
     """A map in the form remap is fastest with, and the integer part of each
     sample as OpenCV will see it."""
-    if interpolation == "nearest":
-        mx, my = np.rint(mx), np.rint(my)
-        return (mx, my), mx.astype(np.int32), my.astype(np.int32)
-    m1, m2 = cv2.convertMaps(mx, my, cv2.CV_16SC2)
-    return (m1, m2), m1[..., 0].astype(np.int32), m1[..., 1].astype(np.int32)
+    maps = fixed_point(mx, my, interpolation)
+    ix, iy = maps if interpolation == "nearest" else (maps[0][..., 0], maps[0][..., 1])
+    return maps, ix.astype(np.int32), iy.astype(np.int32)
 
 
 def face_plan(d: np.ndarray, n: int, interpolation: str = "bilinear"):
@@ -163,7 +161,7 @@ def face_plan(d: np.ndarray, n: int, interpolation: str = "bilinear"):
         return calls, np.zeros(0, np.intp), (None, None)
     sx = rows_of(np.concatenate(seam_x).astype(np.float32))
     sy = rows_of(np.concatenate(seam_y).astype(np.float32))
-    maps = _convert(sx, sy, interpolation)[0]
+    maps = fixed_point(sx, sy, interpolation)
     return calls, np.concatenate(seams), maps
 
 
