@@ -14,7 +14,8 @@ from .atlas import atlas as padded_atlas
 from .errors import TourError
 from .facewise import face_plan, sample_faces
 from .panorama import continued_equirect, equirect_coords
-from .remap import BAND, fixed_point, interpolation_mode, remap, remap_all, remap_banded, rows_of
+from .remap import (BAND, banded_calls, fixed_point, interpolation_mode, remap, remap_all,
+                    remap_banded, rows_of)
 
 
 class CubeMap:
@@ -137,10 +138,9 @@ class CubeMap:
             tall = remap_banded(image, mx, my, interpolation, cv2.BORDER_WRAP)
         else:
             tall = np.empty((6 * size, size) + image.shape[2:], image.dtype)
-            mode, band = interpolation_mode(interpolation), 2 * BAND
-            remap_all(_side_calls(image, sides, interpolation, tall[:4 * size]) + [
-                (image, mx[r:r + band], my[r:r + band], mode, tall[r:r + band], cv2.BORDER_WRAP)
-                for r in range(4 * size, 6 * size, band)])
+            top = 4 * size  # faces pz and nz follow the four side faces
+            remap_all(_side_calls(image, sides, interpolation, tall[:top]) + banded_calls(
+                image, mx[top:], my[top:], interpolation, tall[top:], cv2.BORDER_WRAP))
         # The few pixels whose filter reaches over a pole, from a thin band
         # continued across it (copying the whole panorama would cost more).
         for rows, where, fx, fy in fixes:

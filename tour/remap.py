@@ -75,10 +75,16 @@ def remap_banded(image: np.ndarray, map1: np.ndarray, map2, interpolation: str,
     h, w = map1.shape[:2]
     if out is None:
         out = np.empty((h, w) + image.shape[2:], dtype=image.dtype)
-    mode = interpolation_mode(interpolation)
-    remap_all([(image, map1[r:r + band], map2[r:r + band], mode, out[r:r + band], border)
-               for r in range(0, h, band)])
+    remap_all(banded_calls(image, map1, map2, interpolation, out, border, band))
     return out
+
+
+def banded_calls(image: np.ndarray, map1: np.ndarray, map2, interpolation: str,
+                 out: np.ndarray, border: int, band: int = 2 * BAND) -> list:
+    """The remap_all calls that fill ``out`` from the maps, a band of rows each."""
+    mode = interpolation_mode(interpolation)
+    return [(image, map1[r:r + band], map2[r:r + band], mode, out[r:r + band], border)
+            for r in range(0, map1.shape[0], band)]
 
 
 _pool: ThreadPoolExecutor | None = None
