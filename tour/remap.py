@@ -68,14 +68,11 @@ def fixed_point(mx: np.ndarray, my: np.ndarray, interpolation: str):
 
 
 def remap_banded(image: np.ndarray, map1: np.ndarray, map2, interpolation: str,
-                 border: int, band: int = 2 * BAND, out: np.ndarray | None = None) -> np.ndarray:
-    """remap in bands of rows into one output (made, or given as ``out``),
-    on all cores: for a large output this takes about 15% less CPU than one
-    call (see BAND). At most four channels."""
-    h, w = map1.shape[:2]
-    if out is None:
-        out = np.empty((h, w) + image.shape[2:], dtype=image.dtype)
-    remap_all(banded_calls(image, map1, map2, interpolation, out, border, band))
+                 border: int) -> np.ndarray:
+    """remap in bands of rows on all cores: for a large output this takes
+    about 15% less CPU than one call (see BAND). At most four channels."""
+    out = np.empty(map1.shape[:2] + image.shape[2:], dtype=image.dtype)
+    remap_all(banded_calls(image, map1, map2, interpolation, out, border))
     return out
 
 
