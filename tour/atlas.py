@@ -107,9 +107,3 @@ def cube_map_coords(d: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
     px, py = g.face_pixel(a, b, n)
     ox, oy = _atlas_origin(index, n)
     return (px + PAD + ox).astype(np.float32), (py + PAD + oy).astype(np.float32)
-
-
-def sample_cube(faces: np.ndarray, d: np.ndarray, interpolation: str = "bilinear") -> np.ndarray:
-    """Sample a (6, n, n[, c]) face stack along directions d of shape (h, w, 3)."""
-    mx, my = cube_map_coords(d, faces.shape[1])
-    return remap(atlas(faces), mx, my, interpolation)

@@ -7,12 +7,10 @@ over the poles as they run over the cube's edges.
 
 from __future__ import annotations
 
-import cv2
 import numpy as np
 
 from . import geometry as g
 from .atlas import PAD
-from .remap import remap
 
 
 def continued_equirect(image: np.ndarray, rows: slice = slice(None)) -> np.ndarray:
@@ -37,10 +35,3 @@ def equirect_coords(d: np.ndarray, width: int, height: int, rows: slice = slice(
     start = rows.indices(height)[0]
     shift = PAD if start == 0 else -start
     return col.astype(np.float32), (row + shift).astype(np.float32)
-
-
-def sample_equirect(image: np.ndarray, d: np.ndarray, interpolation: str = "bilinear") -> np.ndarray:
-    """Sample a W×H panorama along directions d of shape (h, w, 3)."""
-    h, w = image.shape[:2]
-    mx, my = equirect_coords(d, w, h)
-    return remap(continued_equirect(image), mx, my, interpolation, cv2.BORDER_WRAP)
