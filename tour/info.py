@@ -28,7 +28,6 @@ def info(path) -> str:
     reading = tourfile.read(path)
     if reading.problems:
         raise TourError(reading.problems[0])
-    from .cubemap import CubeMap  # OpenCV: only once the file is known to be good
     tour = reading.tour
     q = shlex.quote
     lines = [f"name {q(tour.name)}", f"start {q(tour.start)}",
@@ -53,8 +52,7 @@ def info(path) -> str:
             size = "none"
         else:
             try:
-                size = str(CubeMap.load(node.faces, naming=node.naming, layout=node.layout,
-                                        convention=node.convention).size)
+                size = str(node.load_cube().size)
             except TourError as e:
                 raise TourError(f"{reading.where(node=nid)}{reading.relative(e)}") from None
         x, y, z = tour.eye(nid)

@@ -92,15 +92,13 @@ def _floors(tour: Tour, reading) -> list[str]:
 
 def _faces(tour: Tour, node, reading) -> list[str]:
     from . import seams
-    from .cubemap import CubeMap
 
     where = reading.where(node=node.id)
     if node.faces is None:
         return [f"{where}has no faces: add 'faces:' (a folder, a pattern such as "
                 f"{node.id}/{{face}}.jpg, six files or one layout image)"]
     try:
-        cube = CubeMap.load(node.faces, naming=node.naming, layout=node.layout,
-                            convention=node.convention)
+        cube = node.load_cube()
     except TourError as e:
         return [f"{where}{reading.relative(e)}"]
     found = seams.diagnose(cube)
