@@ -33,12 +33,9 @@ def convert(inputs, output, from_layout: str | None = None, to_layout: str | Non
     if from_layout is not None:
         if len(inputs) != 1:
             raise TourError("--from names the layout of one image; six files need none")
-        if from_layout not in layouts.LAYOUTS:
-            raise TourError(f"unknown layout {from_layout!r} for --from: use one of "
-                            f"{', '.join(layouts.LAYOUTS)}")
-    if to_layout is not None and to_layout not in layouts.LAYOUTS:
-        raise TourError(f"unknown layout {to_layout!r} for --to: use one of "
-                        f"{', '.join(layouts.LAYOUTS)}")
+        layouts.check_name(from_layout, "--from")
+    if to_layout is not None:
+        layouts.check_name(to_layout, "--to")
     if size is not None and size < 1:
         raise TourError(f"--size must be a positive face size, not {size}")
     if str(output) in map(str, inputs):

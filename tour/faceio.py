@@ -119,8 +119,7 @@ def save_cube(cube: CubeMap, path, layout: str | None = None, naming: str | None
     if single and naming is None:
         target = Path(text)
         chosen = layout or layout_of_name(target) or "equirect"
-        if chosen not in layouts.LAYOUTS:
-            raise TourError(f"unknown layout {chosen!r}: use one of {', '.join(layouts.LAYOUTS)}")
+        layouts.check_name(chosen)
         faces = cube.faces
         if convention not in (None, "ours") and chosen not in ("dice", "horizon", "equirect"):
             # A layout of another convention's faces keeps our layout's slots.

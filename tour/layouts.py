@@ -85,13 +85,20 @@ def detect(width: int, height: int, image: np.ndarray | None = None) -> str:
         "give six face files instead, or crop the image to one of these shapes")
 
 
+def check_name(layout: str, option: str | None = None) -> None:
+    """A TourError unless ``layout`` names a layout; ``option`` is the flag
+    it came from, if any (``--to``)."""
+    if layout not in LAYOUTS:
+        where = f" for {option}" if option else ""
+        raise TourError(f"unknown layout {layout!r}{where}: use one of {', '.join(LAYOUTS)}")
+
+
 def check_shape(layout: str, width: int, height: int) -> int:
     """The face size N of a layout image of this shape, or a TourError."""
+    check_name(layout)
     n = {"cross": width // 4, "dice": width // 4, "quarters": width // 4,
          "hstrip": height, "horizon": height, "vstrip": width,
-         "equirect": width // 4}.get(layout)
-    if n is None:
-        raise TourError(f"unknown layout {layout!r}: use one of {', '.join(LAYOUTS)}")
+         "equirect": width // 4}[layout]
     expected = {"cross": (4 * n, 3 * n), "dice": (4 * n, 3 * n),
                 "quarters": (4 * n, 2 * n), "hstrip": (6 * n, n),
                 "horizon": (6 * n, n), "vstrip": (n, 6 * n),
@@ -136,8 +143,7 @@ def split(image: np.ndarray, layout: str, size: int | None = None,
 def join(faces, layout: str, width: int | None = None,
          interpolation: str = "bilinear") -> np.ndarray:
     """A layout image of our six faces (``width`` only for equirect)."""
-    if layout not in LAYOUTS:
-        raise TourError(f"unknown layout {layout!r}: use one of {', '.join(LAYOUTS)}")
+    check_name(layout)
     faces = getattr(faces, "faces", faces)
     if layout == "equirect":
         from .cubemap import CubeMap
