@@ -38,21 +38,17 @@ def load_cube(source, naming: str | None = None, layout: str | None = None,
         named = namings.by_name([Path(p) for p in source], naming)
         if named is not None:
             n, paths = named
-            faces = {k: images.read_image(p) for k, p in paths.items()}
-            return _cube(faces, convention or n.convention, list(paths.values()))
-        faces = dict(zip(g.FACES, (images.read_image(p) for p in source)))
-        return _cube(faces, convention, [Path(p) for p in source])
+            return _read_faces(paths, convention or n.convention)
+        return _read_faces(dict(zip(g.FACES, map(Path, source))), convention)
     text = os.fspath(source)
     if "{face}" in text:
         n = namings.get(naming)
         paths = {key: Path(text.replace("{face}", name)) for key, name in zip(n.keys, n.names)}
-        faces = {k: images.read_image(p) for k, p in paths.items()}
-        return _cube(faces, convention or n.convention, list(paths.values()))
+        return _read_faces(paths, convention or n.convention)
     path = Path(source)
     if path.is_dir():
         n, paths = namings.detect(path, naming)
-        faces = {k: images.read_image(p) for k, p in paths.items()}
-        return _cube(faces, convention or n.convention, list(paths.values()))
+        return _read_faces(paths, convention or n.convention)
     image = images.read_image(path)
     h, w = image.shape[:2]
     try:
@@ -61,6 +57,12 @@ def load_cube(source, naming: str | None = None, layout: str | None = None,
     except TourError as e:
         raise TourError(f"{path}: {e}") from None
     return _cube(faces, convention, [path])
+
+
+def _read_faces(paths: dict[str, Path], convention: str | None) -> CubeMap:
+    """A CubeMap from six face files keyed by a convention's names (or ours)."""
+    return _cube({k: images.read_image(p) for k, p in paths.items()}, convention,
+                 list(paths.values()))
 
 
 def _cube(faces: dict, convention: str | None, paths: list[Path]) -> CubeMap:
