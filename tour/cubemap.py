@@ -118,7 +118,7 @@ class CubeMap:
             return remap(self.atlas(), mx, my, interpolation)
         faces = [self.faces[f] for f in g.FACES]
         return sample_faces(faces, _to_equirect_plan(self.size, width, interpolation),
-                                     interpolation)
+                            interpolation)
 
     @classmethod
     def from_equirect(cls, image: np.ndarray, size: int | None = None,
