@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import os
 import tempfile
+from contextlib import contextmanager
+from pathlib import Path
 
 
 def _umask() -> int:
@@ -27,3 +29,28 @@ def temp_beside(folder, prefix: str, suffix: str) -> tuple[int, str]:
     except OSError:
         pass  # a file system without modes (a FAT stick) keeps its own
     return fd, tmp
+
+
+@contextmanager
+def replacing(path, suffix: str = ".tmp"):
+    """Yield a temporary path beside ``path`` to write; on success it is renamed
+    onto ``path``, on any failure removed, so ``path`` is old or new, never half."""
+    path = Path(path)
+    folder = path.parent if str(path.parent) else Path(".")
+    fd, tmp = temp_beside(folder, f".{path.name}.", suffix)
+    os.close(fd)
+    try:
+        yield tmp
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def write_atomic(path, data: bytes) -> None:
+    """Write bytes to ``path`` whole (flushed to disk before the rename)."""
+    with replacing(path) as tmp:
+        with open(tmp, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())

@@ -19,7 +19,7 @@ import cv2
 import numpy as np
 from PIL import Image
 
-from .atomic import temp_beside
+from .atomic import replacing
 from .errors import TourError
 
 #: Largest image, in pixels, we agree to decode (16384 × 16384).
@@ -266,31 +266,31 @@ def write_image(path, image: np.ndarray, exposure: float = 0.0, quality: int = 9
         image = srgb_decode(image)
     elif not hdr_out and image.dtype != np.uint8:
         image = tone_map(image, exposure)
-    fd, tmp = temp_beside(path.parent, f".{path.stem}.", suffix)
-    os.close(fd)
     try:
-        if suffix in LDR_WRITE:
-            options = {"quality": quality} if LDR_WRITE[suffix] == "JPEG" else {}
-            Image.fromarray(image).save(tmp, LDR_WRITE[suffix], **options)
-        elif suffix in HDR_SUFFIXES:
-            bgr = np.ascontiguousarray(image[..., ::-1], dtype=np.float32)
-            ok, data = cv2.imencode(".hdr", bgr)
-            if not ok:
-                raise TourError(f"{path}: OpenCV could not encode the HDR image")
-            Path(tmp).write_bytes(data.tobytes())
-        else:
-            exr = _openexr()
-            header = {"compression": exr.ZIP_COMPRESSION, "type": exr.scanlineimage}
-            with exr.File(header, {"RGB": np.ascontiguousarray(image, np.float32)}) as f:
-                f.write(tmp)
-        os.replace(tmp, path)
+        with replacing(path, suffix) as tmp:
+            _encode(path, tmp, image, suffix, quality)
     except OSError as e:
         raise TourError(f"{path}: could not write ({e.strerror or e}); "
                         "check the folder exists, is writable and has space") from None
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
     return path
+
+
+def _encode(path: Path, tmp: str, image: np.ndarray, suffix: str, quality: int) -> None:
+    """Write ``image`` to the file ``tmp`` in the format of ``suffix``."""
+    if suffix in LDR_WRITE:
+        options = {"quality": quality} if LDR_WRITE[suffix] == "JPEG" else {}
+        Image.fromarray(image).save(tmp, LDR_WRITE[suffix], **options)
+    elif suffix in HDR_SUFFIXES:
+        bgr = np.ascontiguousarray(image[..., ::-1], dtype=np.float32)
+        ok, data = cv2.imencode(".hdr", bgr)
+        if not ok:
+            raise TourError(f"{path}: OpenCV could not encode the HDR image")
+        Path(tmp).write_bytes(data.tobytes())
+    else:
+        exr = _openexr()
+        header = {"compression": exr.ZIP_COMPRESSION, "type": exr.scanlineimage}
+        with exr.File(header, {"RGB": np.ascontiguousarray(image, np.float32)}) as f:
+            f.write(tmp)
 
 
 def _rgb(image: np.ndarray) -> np.ndarray:

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import yaml
 
-from .atomic import temp_beside
+from .atomic import write_atomic
 from .errors import TourError
 from .model import Floor, Link, Node, Tour, View
 from .schema import INVALID, TOUR, Id, Report, YamlList, YamlMap
@@ -426,13 +426,5 @@ def save(tour: Tour, path) -> Path:
     folder = path.parent if str(path.parent) else Path(".")
     if not folder.is_dir():
         raise TourError(f"{path}: the folder {folder} does not exist: create it first")
-    fd, tmp = temp_beside(folder, f".{path.name}.", ".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    write_atomic(path, text.encode("utf-8"))
     return path

@@ -14,7 +14,7 @@ import json
 import os
 from pathlib import Path
 
-from ..atomic import temp_beside
+from ..atomic import write_atomic
 from ..errors import TourError
 
 NAME = "manifest.json"
@@ -33,23 +33,6 @@ def file_digest(path) -> str:
 def settings_key(settings: dict) -> str:
     """A short stable hash of a settings dict (what the manifest compares)."""
     return hashlib.sha256(json.dumps(settings, sort_keys=True).encode()).hexdigest()[:16]
-
-
-def write_atomic(path: Path, data: bytes) -> None:
-    """Write bytes to ``path`` through a temporary file in the same folder and
-    a rename, so readers see the old file or the new one, never half of one."""
-    path = Path(path)
-    fd, tmp = temp_beside(path.parent, f".{path.name}.", ".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
 
 
 def remove_stale_temporaries(folder: Path) -> int:

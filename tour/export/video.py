@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..atomic import temp_beside
+from ..atomic import replacing, temp_beside
 from ..errors import TourError
 
 
@@ -111,15 +111,9 @@ class Gif(_Sink):
             raise TourError(f"{self.path}: no frames to write")
         ends = [round(100 * (k + 1) / self.fps) for k in range(len(self._frames))]
         delays = [10 * (e - s) for s, e in zip([0] + ends[:-1], ends)]
-        fd, tmp = temp_beside(self.path.parent, f".{self.path.stem}.", ".gif")
-        os.close(fd)
-        try:
+        with replacing(self.path, ".gif") as tmp:
             self._frames[0].save(tmp, save_all=True, append_images=self._frames[1:],
                                  duration=delays, loop=0, optimize=False)
-            os.replace(tmp, self.path)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
 
     def abandon(self):
         self._frames = []
