@@ -245,6 +245,16 @@ def srgb_decode(encoded: np.ndarray) -> np.ndarray:
 # --- writing ---------------------------------------------------------------
 
 
+def check_writable_suffix(path) -> str:
+    """The lower-case suffix of an image to write, or a TourError naming those we write."""
+    path = Path(path)
+    suffix = path.suffix.lower()
+    if suffix not in WRITE_SUFFIXES:
+        raise TourError(f"{path}: cannot write {suffix or 'files without a suffix'}; "
+                        f"use one of {' '.join(WRITE_SUFFIXES)}")
+    return suffix
+
+
 def write_image(path, image: np.ndarray, exposure: float = 0.0, quality: int = 95) -> Path:
     """Write an (H, W[, C]) image, format from the suffix, atomically.
 
@@ -252,10 +262,7 @@ def write_image(path, image: np.ndarray, exposure: float = 0.0, quality: int = 9
     8-bit images written to HDR formats are decoded from sRGB to linear.
     """
     path = Path(path)
-    suffix = path.suffix.lower()
-    if suffix not in WRITE_SUFFIXES:
-        raise TourError(f"{path}: cannot write {suffix or 'files without a suffix'}; "
-                        f"use one of {' '.join(WRITE_SUFFIXES)}")
+    suffix = check_writable_suffix(path)
     if path.is_dir():
         raise TourError(f"{path}: is a folder; name an image file to write")
     if not path.parent.is_dir():

@@ -154,12 +154,10 @@ def snapshot_command(tour_path, output, node=None, every=False, view=None,
             raise TourError(f"{out} is a folder; give a file name such as {out / 'view.png'}, "
                             "or pass --all for one file per node")
         targets = [(node or t.start, out)]
-    from ..images import WRITE_SUFFIXES
+    from ..images import check_writable_suffix
 
     for _, path in targets:  # refuse a bad name before any rendering
-        if path.suffix.lower() not in WRITE_SUFFIXES:
-            raise TourError(f"{path}: cannot write {path.suffix or 'files without a suffix'}; "
-                            f"use one of {' '.join(WRITE_SUFFIXES)}")
+        check_writable_suffix(path)
     with ExitStack() as stack:
         viewer = None
         if projection == "rectilinear" and len(targets) > 1:  # one scene for every node
