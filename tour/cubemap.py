@@ -189,7 +189,8 @@ def _from_equirect_maps(w: int, h: int, n: int, interpolation: str):
     """Maps from a panorama to the six faces stacked as (6n, n); the side
     faces' shared map (see _side_calls) when they can share one; and for
     the pixels near the poles, maps into thin bands continued over each pole."""
-    d = np.concatenate([g.face_directions(f, n) for f in g.FACES])
+    # float32 is ample here (a thousandth of a pixel) and twice as fast.
+    d = np.concatenate([g.face_directions(f, n, np.float32) for f in g.FACES])
     col, row = g.equirect_pixel(d, w, h)
     main = fixed_point(col.astype(np.float32), row.astype(np.float32), interpolation)
     reach = PAD - 1  # how far a filter reaches beyond its sample
@@ -248,7 +249,8 @@ def _to_equirect_maps(n: int, width: int, interpolation: str):
 
 @lru_cache(maxsize=8)
 def _to_equirect_plan(n: int, width: int, interpolation: str):
-    return face_plan(g.equirect_directions(width, width // 2), n, interpolation)
+    # float32 is ample here (a thousandth of a pixel) and twice as fast.
+    return face_plan(g.equirect_directions(width, width // 2, np.float32), n, interpolation)
 
 
 FACES = g.FACES

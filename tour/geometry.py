@@ -109,11 +109,16 @@ def face_coords(n: int) -> np.ndarray:
     return 2 * (np.arange(n) + 0.5) / n - 1
 
 
-def face_directions(face: str, n: int) -> np.ndarray:
+def face_directions(face: str, n: int, dtype=np.float64) -> np.ndarray:
     """Direction of every pixel centre of an n×n face, shape (n, n, 3)."""
-    f, r, u = frame(face)
-    a = face_coords(n)
-    return f + a[None, :, None] * r - a[:, None, None] * u
+    k = FACES.index(face)
+    a = face_coords(n).astype(dtype)
+    out = np.empty((n, n, 3), dtype)
+    # The frame's vectors are signed world axes: fill one component each.
+    out[..., k // 2] = -1.0 if k % 2 else 1.0
+    out[..., _RIGHT_AXIS[k]] = _RIGHT_SIGN[k] * a[None, :]
+    out[..., _UP_AXIS[k]] = -_UP_SIGN[k] * a[:, None]
+    return out
 
 
 def cube_directions(n: int) -> np.ndarray:
@@ -134,16 +139,25 @@ def face_of(d: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     Returns (index into FACES, a, b): a along the face's right and b along its
     up, both in [-1, 1]. Ties on an edge go to the first face in FACES order.
     """
-    d = np.asarray(d, dtype=np.float64)
-    axis = np.argmax(np.abs(d), axis=-1)  # 0 x, 1 y, 2 z
-    comp = np.take_along_axis(d, axis[..., None], axis=-1)[..., 0]
-    index = 2 * axis + (comp < 0)
+    d = np.asarray(d)
+    if not np.issubdtype(d.dtype, np.floating):
+        d = d.astype(np.float64)
+    x, y, z = d[..., 0], d[..., 1], d[..., 2]
+    ax, ay, az = np.abs(x), np.abs(y), np.abs(z)
+    on_x = (ax >= ay) & (ax >= az)  # ties to the earlier axis, as argmax would
+    on_z = ~on_x & (az > ay)
+    on_y = ~on_x & ~on_z
+    comp = np.where(on_x, x, np.where(on_y, y, z))
+    negative = comp < 0
+    index = np.where(on_x, 0, np.where(on_y, 2, 4)) + negative
     depth = np.abs(comp)
-    # The frames' right and up are signed world axes, so a and b are signed
-    # components of d: no 3×3 products per direction.
-    a = np.take_along_axis(d, _RIGHT_AXIS[index][..., None], axis=-1)[..., 0]
-    b = np.take_along_axis(d, _UP_AXIS[index][..., None], axis=-1)[..., 0]
-    return index, a * _RIGHT_SIGN[index] / depth, b * _UP_SIGN[index] / depth
+    # Each frame's right and up are signed world axes (see FRAMES), so a and b
+    # are signed components of d: px right −y, nx +y; py +x, ny −x; pz −x, nz +x;
+    # up +z on the sides, +y on top and bottom. Elementwise, no gathers.
+    sign = np.where(negative, -1, 1).astype(d.dtype)
+    a = np.where(on_x, -sign * y, np.where(on_y, sign * x, -sign * x))
+    b = np.where(on_z, y, z)
+    return index, a / depth, b / depth
 
 
 def face_pixel(a, b, n: int):
@@ -164,10 +178,10 @@ def equirect_angles(width: int, height: int) -> tuple[np.ndarray, np.ndarray]:
     return yaw, pitch
 
 
-def equirect_directions(width: int, height: int | None = None) -> np.ndarray:
+def equirect_directions(width: int, height: int | None = None, dtype=np.float64) -> np.ndarray:
     """Direction of every pixel centre of a W×H panorama, shape (h, w, 3)."""
     height = width // 2 if height is None else height
-    yaw, pitch = (np.radians(a) for a in equirect_angles(width, height))
+    yaw, pitch = (np.radians(a).astype(dtype) for a in equirect_angles(width, height))
     cy, sy = np.cos(yaw)[None, :], np.sin(yaw)[None, :]
     cp, sp = np.cos(pitch)[:, None], np.sin(pitch)[:, None]
     return np.stack(np.broadcast_arrays(sy * cp, cy * cp, sp + 0 * cy), axis=-1)
@@ -175,7 +189,9 @@ def equirect_directions(width: int, height: int | None = None) -> np.ndarray:
 
 def equirect_pixel(d: np.ndarray, width: int, height: int):
     """Continuous (column, row) in a W×H panorama of each direction."""
-    d = np.asarray(d, dtype=np.float64)
+    d = np.asarray(d)
+    if not np.issubdtype(d.dtype, np.floating):
+        d = d.astype(np.float64)
     yaw = np.degrees(np.arctan2(d[..., 0], d[..., 1]))
     pitch = np.degrees(np.arctan2(d[..., 2], np.hypot(d[..., 0], d[..., 1])))
     col = (yaw + 180.0) * width / 360.0 - 0.5
