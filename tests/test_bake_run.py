@@ -109,7 +109,8 @@ def test_a_killed_bake_finishes_on_rerun_with_nothing_rendered_twice(walls, tmp_
 
 @pytest.mark.slow
 def test_dask_local_cluster_makes_the_same_faces_as_the_local_pool(walls, tmp_path):
-    distributed = pytest.importorskip("distributed")
+    import distributed
+
     local, dask = tmp_path / "local", tmp_path / "dask"
     bake(walls, local, grid=1.5, size=32, workers=2)
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,

@@ -13,7 +13,7 @@ edges. Its c2e reads our faces with the same grid, so its panoramas are
 import numpy as np
 import pytest
 
-py360convert = pytest.importorskip("py360convert", minversion="1.0")
+import py360convert  # noqa: E402  (a test extra: pip install -e '.[test]')
 
 from directions import angle, direction_cube, direction_equirect, unit  # noqa: E402
 from tour import CubeMap, conventions, layouts  # noqa: E402

@@ -10,7 +10,8 @@ from scene_models import EYE, assert_faces_match_direct_views, fidelity_pov, mar
 from tour import geometry as g
 from tour.renderers.base import open_renderer
 
-pytestmark = pytest.mark.skipif(shutil.which("povray") is None, reason="needs POV-Ray")
+# POV-Ray is required (Debian: povray; .ci/run installs it): no skip that would hide it.
+assert shutil.which("povray"), "these tests need POV-Ray: apt-get install povray"
 
 
 def test_markers_land_where_the_conventions_say(tmp_path):

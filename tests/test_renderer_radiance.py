@@ -3,14 +3,11 @@ land in our frame (markers), HDR faces reproject to what an rpict view sees
 directly (fidelity, compared tone-mapped as people see them)."""
 
 import numpy as np
-import pytest
 
 from scene_models import EYE, assert_faces_match_direct_views, fidelity_rad, marker_errors, marker_rad
 from tour import geometry as g
 from tour.images import tone_map
 from tour.renderers.base import open_renderer
-
-pytest.importorskip("pyradiance")
 
 
 def test_markers_land_where_the_conventions_say(tmp_path):

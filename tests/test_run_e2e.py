@@ -24,7 +24,7 @@ SIZE = (640, 360)
 @pytest.fixture
 def display():
     if not (shutil.which("Xvfb") and shutil.which("xdotool")):
-        pytest.skip("needs Xvfb and xdotool (Debian: xvfb xdotool)")
+        pytest.fail("needs Xvfb and xdotool: apt-get install xvfb xdotool")
     r, w = os.pipe()
     xvfb = subprocess.Popen(["Xvfb", "-displayfd", str(w), "-screen", "0", "1600x1000x24",
                              "-nolisten", "tcp"], pass_fds=(w,), stderr=subprocess.DEVNULL)
