@@ -41,11 +41,10 @@ Image.MAX_IMAGE_PIXELS = MAX_PIXELS
 def read_image(path) -> np.ndarray:
     """Read one image as (H, W, 3) uint8 RGB or float32 linear RGB."""
     path = Path(path)
-    _check_readable(path)
-    suffix = path.suffix.lower()
-    if suffix in HDR_SUFFIXES or _is_radiance(path):
+    kind = _kind(path)
+    if kind == "hdr":
         return _read_hdr(path)
-    if suffix in EXR_SUFFIXES:
+    if kind == "exr":
         return _read_exr(path)
     return _read_pillow(path)
 
@@ -53,14 +52,23 @@ def read_image(path) -> np.ndarray:
 def image_size(path) -> tuple[int, int]:
     """(width, height) of an image from its header alone, without decoding."""
     path = Path(path)
-    _check_readable(path)
-    suffix = path.suffix.lower()
-    if suffix in HDR_SUFFIXES or _is_radiance(path):
+    kind = _kind(path)
+    if kind == "hdr":
         return _hdr_size(path)
-    if suffix in EXR_SUFFIXES:
+    if kind == "exr":
         return _exr_size(path)
     with _open_pillow(path) as im:
         return im.size
+
+
+def _kind(path: Path) -> str:
+    """Which reader a readable image file needs: "hdr" (Radiance, by suffix or
+    by its header), "exr", or "pillow" for everything else."""
+    _check_readable(path)
+    suffix = path.suffix.lower()
+    if suffix in HDR_SUFFIXES or _is_radiance(path):
+        return "hdr"
+    return "exr" if suffix in EXR_SUFFIXES else "pillow"
 
 
 def _check_readable(path: Path) -> None:
