@@ -8,7 +8,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from .errors import TourError
+from .errors import TourError, printable
 
 
 def _size(text: str) -> tuple[int, int]:
@@ -132,12 +132,12 @@ def dispatch(a) -> int:
 
         problems = validate(a.tour)
         for line in problems:
-            print(line, file=sys.stderr)
+            print(printable(line), file=sys.stderr)
         return 2 if problems else 0
     if a.command == "info":
         from .info import info
 
-        print(info(a.tour))
+        print("\n".join(printable(line) for line in info(a.tour).split("\n")))
         return 0
     if a.command == "schema":
         import json
@@ -189,15 +189,26 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return dispatch(a)
     except TourError as e:
-        print(f"tour {a.command}: {e}", file=sys.stderr)
+        print(f"tour {a.command}: {printable(e)}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
-        print(f"tour {a.command}: interrupted", file=sys.stderr)
-        return 130
     except BrokenPipeError:
         # The reader went away (`tour schema | head`): not an error of ours.
         sys.stderr.close()
         return 0
+    except OSError as e:
+        # A fault of the machine, not of the input (a full disk, a vanished
+        # folder) that no check before the work could foresee: one line all the same.
+        where = f"{printable(e.filename)}: " if e.filename else ""
+        print(f"tour {a.command}: {where}{e.strerror or e}; free space or choose "
+              "another output, then run the command again", file=sys.stderr)
+        return 2
+    except MemoryError:
+        print(f"tour {a.command}: out of memory; use smaller images or a smaller --size",
+              file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"tour {a.command}: interrupted", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":
