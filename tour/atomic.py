@@ -9,6 +9,7 @@ mode a plain ``open()`` would have given it (0666 less the umask).
 from __future__ import annotations
 
 import os
+import re
 import tempfile
 from contextlib import contextmanager
 from pathlib import Path
@@ -20,10 +21,21 @@ def _umask() -> int:
     return mask
 
 
+#: Every temporary file carries this before its suffix, so that a later run can
+#: tell the leftovers of a killed one from the user's own hidden files.
+MARK = ".tour-tmp"
+_TEMPORARY = re.compile(r"\..*\.[a-z0-9_]{8}" + re.escape(MARK) + r"(\.[A-Za-z0-9]+)?")
+
+
+def is_temporary(name: str) -> bool:
+    """Whether a file name is one ``temp_beside`` makes (``.px.jpg.k3x9q2ab.tour-tmp.jpg``)."""
+    return _TEMPORARY.fullmatch(name) is not None
+
+
 def temp_beside(folder, prefix: str, suffix: str) -> tuple[int, str]:
     """``(fd, path)`` of a new empty file in ``folder`` with the usual file mode,
     to be written and then renamed (`os.replace`) onto its target."""
-    fd, tmp = tempfile.mkstemp(prefix=prefix, suffix=suffix, dir=folder)
+    fd, tmp = tempfile.mkstemp(prefix=prefix, suffix=MARK + suffix, dir=folder)
     try:
         os.fchmod(fd, 0o666 & ~_umask())
     except OSError:

@@ -133,8 +133,38 @@ class FilePath(Text):
         return value
 
 
+#: Ids name files and folders (a node's faces, a floor's plan, snapshots), so
+#: they keep to characters that are safe in a file name on every system.
+ID_MAX = 64
+ID_PATTERN = f"^(?!.*\\.\\.)[A-Za-z0-9][A-Za-z0-9_.-]{{0,{ID_MAX - 1}}}$"
+ID_RULE = (f"letters, digits, _ - and . (not first, no '..'), at most {ID_MAX} characters, "
+           "like g1 or floor0-05")
+
+
+def id_problem(text: str) -> str | None:
+    """What makes ``text`` unusable as a node or floor id, or None."""
+    if len(text) > ID_MAX:
+        return f"is {len(text)} characters long"
+    if ".." in text:
+        return "contains '..'"
+    for i, ch in enumerate(text):
+        if not (ch.isascii() and (ch.isalnum() or (i and ch in "_.-"))):
+            return f"starts with {ch!r}" if i == 0 else f"contains {ch!r}"
+    return None
+
+
+def shown_id(value) -> str:
+    """An id as messages name it: as it is when valid, else quoted with escapes
+    and cut short (an id may hold anything before it is checked)."""
+    text = str(value)
+    if not id_problem(text) and text:
+        return text
+    return repr(text if len(text) <= 40 else text[:37] + "...")
+
+
 class Id(Kind):
-    """A node or floor id: text, or an integer (read as its text)."""
+    """A node or floor id: text, or an integer (read as its text), from the
+    safe set of ``ID_RULE``."""
 
     what = "an id (text)"
 
@@ -142,14 +172,25 @@ class Id(Kind):
         return isinstance(value, str) or (isinstance(value, int) and not isinstance(value, bool))
 
     def json(self, defs):
-        return {"type": ["string", "integer"], "pattern": "\\S", "description": self.doc}
+        return {"anyOf": [{"type": "string", "pattern": ID_PATTERN, "maxLength": ID_MAX},
+                          {"type": "integer", "minimum": 0, "maximum": 10 ** ID_MAX - 1}],
+                "description": f"{self.doc} Allowed: {ID_RULE}."}
 
     def check(self, value, name, line, report):
         if not self.accepts(value):
             return self._wrong(value, name, line, report)
+        if isinstance(value, int) and (value < 0 or value >= 10 ** ID_MAX):
+            report.add(line, f"{name} is {describe(value)}: an id that is a number is "
+                             f"0 or more, at most {ID_MAX} digits; or write it as text")
+            return INVALID
         value = str(value)
         if not value.strip():
             report.add(line, f"{name} is empty: give it a name, like g1")
+            return INVALID
+        problem = id_problem(value)
+        if problem:
+            report.add(line, f"{name} {shown_id(value)} {problem}: ids name files and "
+                             f"folders, so use {ID_RULE}")
             return INVALID
         return value
 
@@ -337,7 +378,7 @@ class Record(Kind):
         saved = report.node
         if self.label is not None:
             label = value.get(self.label)
-            report.node = str(label) if Id("").accepts(label) else name
+            report.node = shown_id(label) if Id("").accepts(label) else name
         out = YamlMap()
         out.line = line
         for key, item in value.items():

@@ -19,7 +19,7 @@ import yaml
 from .atomic import write_atomic
 from .errors import TourError
 from .model import Floor, Link, Node, Tour, View
-from .schema import INVALID, TOUR, Id, Report, YamlList, YamlMap
+from .schema import INVALID, TOUR, Id, Report, YamlList, YamlMap, shown_id
 
 #: Tour files larger than this are refused unread (a tour of 10 000 nodes is ~2 MB).
 MAX_BYTES = 16 * 2**20
@@ -275,8 +275,9 @@ def _build(top: YamlMap, doc, path: Path, report: Report, reading: Reading) -> T
             nid = str(raw["id"])
             line = getattr(raw, "line", None)
             if nid in declared:
-                report.add(line, f"the id {nid} is used twice (also line {declared[nid]}): "
-                                 "give every node its own id", node=nid)
+                report.add(line, f"the id {shown_id(nid)} is used twice (also line "
+                                 f"{declared[nid]}): give every node its own id",
+                           node=shown_id(nid))
             else:
                 declared[nid] = line
 

@@ -10,14 +10,16 @@ and faces already done with the same settings are skipped.
 from __future__ import annotations
 
 import sys
-import time
+from dataclasses import dataclass
 from pathlib import Path
 
 from .. import geometry as g
 from ..errors import TourError
 from ..images import write_image
 from ..model import Floor, Link, Node, Tour, View
+from ..outputs import inside, make_writable, need_space
 from ..renderers.base import renderer_class, renderer_name
+from .log import BakeLog
 from .manifest import Manifest, file_digest, remove_stale_temporaries, settings_key
 from .work import NodeJob
 
@@ -54,16 +56,26 @@ def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024
     if tour is None and grid <= 0:
         raise TourError(f"--grid needs a positive spacing in metres, not {grid}")
     tour_path = Path(tour_file) if tour_file else out / "tour.yaml"
+
+    def writable():
+        """Before any work: the output and the tour file's folder take files."""
+        make_writable(out)
+        if tour_path.is_dir():
+            raise TourError(f"{tour_path}: is a folder; give --tour-file a file name "
+                            "such as tour.yaml")
+        make_writable(tour_path.parent, "the tour file")
+
     if tour is not None:
-        baked = _nodes_from_tour(tour)
-        out.mkdir(parents=True, exist_ok=True)
+        baked, draw_plans = _nodes_from_tour(tour), None
+        writable()
     else:
-        baked = _nodes_from_grid(scene, name, up, grid, eye, out)
+        baked, draw_plans = _nodes_from_grid(scene, name, up, grid, eye, out, writable)
     for node in baked.nodes.values():
-        node.faces = (out / "nodes" / node.id / "{face}.jpg").resolve()
-    _render(baked, scene, name, up, size, options, out, workers, scheduler, force,
-            quality, progress)
-    tour_path.parent.mkdir(parents=True, exist_ok=True)
+        node.faces = inside(out, out / "nodes" / node.id) / "{face}.jpg"
+    work = _faces_to_render(baked, scene, name, up, size, options, out, force, quality)
+    if draw_plans:
+        draw_plans()
+    _render(work, out, workers, scheduler, quality, progress)
     from ..tourfile import save
 
     return save(baked, tour_path)
@@ -88,7 +100,9 @@ def _nodes_from_tour(path) -> Tour:
 
 
 def _nodes_from_grid(scene: Path, name: str, up: str, spacing: float, eye: float,
-                     out: Path) -> Tour:
+                     out: Path, writable):
+    """The tour of grid nodes, and a function that draws its plans (called
+    once the bake knows the disk has room)."""
     from ..renderers.vtk_scene import SUPPORTED, load_mesh
     from .placement import VIEW_PITCH, Obstacles, grid_nodes, reachable_from, start_node
     from .plan import draw_plan
@@ -101,7 +115,7 @@ def _nodes_from_grid(scene: Path, name: str, up: str, spacing: float, eye: float
     if not grid:
         raise TourError(f"{scene}: no grid point at {eye} m above a floor has free space "
                         f"around it; try a smaller --grid than {spacing} or check --up")
-    out.mkdir(parents=True, exist_ok=True)
+    writable()
     start = start_node(grid, floors[0].id).id
     walkable = reachable_from(grid, start)
     if len(walkable) < len(grid):
@@ -109,66 +123,105 @@ def _nodes_from_grid(scene: Path, name: str, up: str, spacing: float, eye: float
         print(f"bake: {len(left)} nodes left out, no link reaches them from the start "
               f"{start} (rooms behind closed doors?): {' '.join(left)}", file=sys.stderr)
     grid = walkable
-    (out / "plans").mkdir(exist_ok=True)
-    obstacles = Obstacles(mesh)
-    tour_floors = {}
-    for level in floors:
-        plan = (out / "plans" / f"{level.id}.png").resolve()
-        extent = draw_plan(mesh, level.z, plan, obstacles)
-        tour_floors[level.id] = Floor(level.id, level.name, plan,
-                                      tuple(round(v, 3) for v in extent), level.z)
+    tour_floors = {level.id: Floor(level.id, level.name,
+                                   inside(out, out / "plans" / f"{level.id}.png"), None, level.z)
+                   for level in floors}
+
+    def draw_plans():
+        (out / "plans").mkdir(exist_ok=True)
+        obstacles = Obstacles(mesh)
+        for floor in tour_floors.values():
+            extent = draw_plan(mesh, floor.z, floor.plan, obstacles)
+            floor.extent = tuple(round(v, 3) for v in extent)
+
     nodes = {}
     for n in grid:
         nodes[n.id] = Node(n.id, n.eye[0], n.eye[1], n.eye[2], floor=n.floor,
                            view=View(yaw=n.yaw, pitch=VIEW_PITCH, fov=90.0),
                            links=[Link(t) for t in n.links])
     return Tour(name=scene.stem, nodes=nodes, start=start,
-                eye_height=eye, floors=tour_floors)
+                eye_height=eye, floors=tour_floors), draw_plans
 
 
-def _render(t: Tour, scene, name, up, size, options, out, workers, scheduler, force,
-            quality, progress) -> None:
+@dataclass
+class Work:
+    """What a bake has left to render, and where its records go."""
+
+    jobs: list
+    keys: dict
+    suffixes: tuple
+    manifest: Manifest
+    log: BakeLog
+
+
+def _faces_to_render(t: Tour, scene, name, up, size, options, out, force, quality) -> Work:
+    """The faces not done yet (by the manifest, or by the log of a killed
+    bake), after removing what an earlier bake left that this one does not
+    make; TourError when the disk has clearly no room for them."""
     base = scene_settings(scene, name, up, options, size)
-    manifest = Manifest(out)
-    manifest.forget_nodes(set(t.nodes), out / "nodes")
+    manifest = Manifest(out, ignore_damaged=force)
+    manifest.forget_nodes(set(t.nodes))
     suffixes = (".jpg", ".hdr") if renderer_class(name).hdr else (".jpg",)
     remove_stale_temporaries(out)
+    log = BakeLog(inside(out, out / LOG))
+    logged = {} if force else log.written()
     keys, jobs = {}, []
     for node in t.nodes.values():
         eye = (node.x, node.y, node.z)
-        folder = out / "nodes" / node.id
+        folder = inside(out, out / "nodes" / node.id)
         todo = []
         for face in g.FACES:
             key = settings_key({**base, "eye": list(eye), "face": face, "quality": quality})
             keys[node.id, face] = key
             files = [folder / f"{face}{s}" for s in suffixes]
-            if force or not manifest.done(node.id, face, key, files):
+            if force or not (manifest.done(node.id, face, key, files) or manifest.adopt(
+                    node.id, face, key, files, logged.get((node.id, face)))):
                 todo.append(face)
         if todo:
-            folder.mkdir(parents=True, exist_ok=True)
             jobs.append(NodeJob(node.id, eye, todo, size, str(scene), name, up, options))
-    if not jobs:
+    total = sum(len(j.faces) for j in jobs)
+    if total:
+        need_space(out, total * face_bytes(size, suffixes), f"rendering {total} faces of {size}²")
+    return Work(jobs, keys, suffixes, manifest, log)
+
+
+def _render(work: Work, out: Path, workers, scheduler, quality, progress) -> None:
+    if not work.jobs:
         return
+    for job in work.jobs:
+        (out / "nodes" / job.node).mkdir(parents=True, exist_ok=True)
     from tqdm import tqdm
 
     from .schedule import run
 
-    total = sum(len(j.faces) for j in jobs)
+    manifest, keys = work.manifest, work.keys
+    total = sum(len(j.faces) for j in work.jobs)
     bar = tqdm(total=total, unit="face", file=sys.stderr, desc="bake", disable=_quiet(progress))
-    with open(out / LOG, "a") as log:
-        for result in run(jobs, workers, scheduler):
+    try:
+        for result in run(work.jobs, workers, scheduler):
             node = result["node"]
             per_face = result["seconds"] / max(len(result["faces"]), 1)
             for face, image in result["faces"].items():
                 folder = out / "nodes" / node
                 files = [write_image(folder / f"{face}{s}", image, quality=quality)
-                         for s in suffixes]
-                manifest.record(node, face, keys[node, face], files)
-                log.write(f"{time.strftime('%Y-%m-%dT%H:%M:%S')} {node} {face} "
-                          f"{per_face:.3f}s {keys[node, face]}\n")
-                log.flush()
+                         for s in work.suffixes]
+                digests = {manifest.relative(f): file_digest(f) for f in files}
+                # The log first: a bake killed between the two adopts the face
+                # from the log on its next run instead of rendering it again.
+                work.log.wrote(node, face, per_face, keys[node, face], digests)
+                manifest.record(node, face, keys[node, face], files, digests)
                 bar.update(1)
-    bar.close()
+    finally:
+        bar.close()
+
+
+def face_bytes(size: int, suffixes) -> int:
+    """A low estimate of the bytes one face takes on disk (what the space
+    check before a bake asks for): a JPEG of a rendering seldom packs tighter
+    than 1/300 of its pixels' bytes (the demo house's 1024² faces: 1/180 at
+    best), plus its headers; a run-length HDR than 1/8."""
+    pixels = size * size
+    return sum(600 + pixels * 3 // 300 if s == ".jpg" else 100 + pixels // 8 for s in suffixes)
 
 
 def _quiet(progress) -> bool | None:

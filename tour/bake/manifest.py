@@ -4,7 +4,10 @@ changed or damaged.
 
 The manifest is JSON in the output folder, rewritten atomically after every
 face. A face counts as done when its entry's settings equal the current ones
-and the file on disk still has the recorded SHA-256.
+and the file on disk still has the recorded SHA-256. The manifest is also
+the list of what a bake may delete: only files it recorded writing, inside
+the output, and only while they still hold what was written; an entry that
+names anything else is refused, never followed.
 """
 
 from __future__ import annotations
@@ -12,12 +15,19 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import re
+import stat
 from pathlib import Path
 
-from ..atomic import write_atomic
+from .. import geometry as g
+from ..atomic import is_temporary, write_atomic
 from ..errors import TourError
+from ..outputs import inside
+from ..schema import id_problem
 
 NAME = "manifest.json"
+_FILE = re.compile(r"nodes/([^/]+)/([a-z]{2})\.[a-z]{3}")
+_DIGEST = re.compile(r"[0-9a-f]{64}")
 
 
 def file_digest(path) -> str:
@@ -36,32 +46,83 @@ def settings_key(settings: dict) -> str:
 
 
 def remove_stale_temporaries(folder: Path) -> int:
-    """Delete the temporary files a killed bake left behind (hidden files:
-    image writers and the manifest write ``.name.XXXX`` beside the target);
-    returns how many."""
+    """Delete the temporary files a killed bake left behind in the output
+    (recognised by name, see ``tour.atomic.is_temporary``; the user's own
+    hidden files such as ``.gitkeep`` stay); returns how many."""
     folder = Path(folder)
-    stale = list(folder.glob(f".{NAME}.*.tmp"))
+    stale = [folder / name for name in _listing(folder)]
     for sub in ("nodes", "plans"):
-        stale += [p for p in (folder / sub).rglob(".*") if p.is_file()]
+        top = folder / sub
+        if top.is_dir() and not top.is_symlink():
+            for where, dirs, names in os.walk(top):  # does not follow links
+                stale += [Path(where, n) for n in names]
+    stale = [p for p in stale if is_temporary(p.name) and _regular(p)]
     for p in stale:
+        inside(folder, p)
         p.unlink(missing_ok=True)
     return len(stale)
 
 
+def _listing(folder: Path) -> list[str]:
+    try:
+        return os.listdir(folder)
+    except OSError:
+        return []
+
+
+def _regular(p: Path) -> bool:
+    try:
+        return stat.S_ISREG(os.lstat(p).st_mode)
+    except OSError:
+        return False
+
+
 class Manifest:
     """Face records of one output folder: ``"node/face" -> {"settings": key,
-    "files": {relative path: sha256}}`` (a JPEG, and an HDR for HDR back-ends)."""
+    "files": {relative path: sha256}}`` (a JPEG, and an HDR for HDR back-ends).
+    ``ignore_damaged`` (``--force``) starts afresh from a manifest that cannot
+    be used instead of refusing it."""
 
-    def __init__(self, folder):
+    def __init__(self, folder, ignore_damaged: bool = False):
         self.folder = Path(folder)
         self.path = self.folder / NAME
         self.faces: dict[str, dict] = {}
         if self.path.exists():
             try:
-                self.faces = json.loads(self.path.read_text())["faces"]
-            except (ValueError, KeyError, TypeError):
-                raise TourError(f"{self.path}: the bake manifest is damaged; delete it "
-                                "(or use --force) to render everything again") from None
+                self.faces = self._checked(self.path.read_bytes())
+            except TourError:
+                if not ignore_damaged:
+                    raise
+
+    def _checked(self, data: bytes) -> dict:
+        """The face records of a manifest's bytes, each proved to be of our
+        shape and to name only face files inside the output."""
+        try:
+            faces = json.loads(data)["faces"]
+        except (ValueError, KeyError, TypeError, RecursionError):
+            raise self._damaged("it is not the JSON tour bake writes") from None
+        if not isinstance(faces, dict):
+            raise self._damaged("'faces' is not a mapping")
+        for key, entry in faces.items():
+            node, _, face = key.partition("/")
+            if id_problem(node) or face not in g.FACES:
+                raise self._damaged(f"the entry {_short(key)} is not a node/face")
+            if (not isinstance(entry, dict) or not isinstance(entry.get("settings"), str)
+                    or not isinstance(entry.get("files"), dict)):
+                raise self._damaged(f"the entry {_short(key)} is not of settings and files")
+            for rel, digest in entry["files"].items():
+                m = _FILE.fullmatch(rel) if isinstance(rel, str) else None
+                if m is None or m.groups() != (node, face):
+                    raise self._damaged(f"the entry {_short(key)} names {_short(rel)}, not a "
+                                        f"face of that node inside {self.folder}")
+                if not isinstance(digest, str) or not _DIGEST.fullmatch(digest):
+                    raise self._damaged(f"the entry {_short(key)} has no file hash")
+        return faces
+
+    def _damaged(self, why: str) -> TourError:
+        return TourError(f"{self.path}: the bake manifest is damaged or was not written by "
+                         f"tour bake ({why}); nothing it names is followed: delete it, or "
+                         "use --force to render everything again")
 
     def done(self, node: str, face: str, settings: str, files: list[Path]) -> bool:
         """True when this face was written with these settings and every one
@@ -69,37 +130,68 @@ class Manifest:
         entry = self.faces.get(f"{node}/{face}")
         if not entry or entry.get("settings") != settings:
             return False
-        recorded = entry.get("files", {})
-        for f in files:
-            rel = self._relative(f)
-            if rel not in recorded or not f.exists() or file_digest(f) != recorded[rel]:
-                return False
+        return _intact(files, entry.get("files", {}), self.relative)
+
+    def adopt(self, node: str, face: str, settings: str, files: list[Path],
+              logged: tuple[str, dict] | None) -> bool:
+        """Record a face the bake log says was written with these settings
+        (a bake killed after renaming it into place and logging it, before
+        the manifest noted it), when its files still have the logged hashes."""
+        if logged is None or logged[0] != settings:
+            return False
+        if not _intact(files, logged[1], self.relative):
+            return False
+        self.record(node, face, settings, files, logged[1])
         return True
 
-    def record(self, node: str, face: str, settings: str, files: list[Path]) -> None:
-        """Note a face as done (after its files are renamed into place)."""
+    def record(self, node: str, face: str, settings: str, files: list[Path],
+               digests: dict | None = None) -> None:
+        """Note a face as done (after its files are renamed into place);
+        ``digests`` by relative path, when the caller has them already."""
+        digests = digests or {}
         self.faces[f"{node}/{face}"] = {
             "settings": settings,
-            "files": {self._relative(f): file_digest(f) for f in files}}
+            "files": {(rel := self.relative(f)): digests.get(rel) or file_digest(f)
+                      for f in files}}
         self.save()
 
-    def forget_nodes(self, keep: set[str], nodes_folder: Path) -> None:
+    def forget_nodes(self, keep: set[str]) -> None:
         """Delete the faces of nodes an earlier bake made that are not in
-        ``keep`` (the grid moved), so the folder holds only this tour."""
+        ``keep`` (the grid moved), so the folder holds only this tour. Only
+        files still holding what was recorded go; a file changed since is
+        the user's and stays."""
         gone = [k for k in self.faces if k.split("/")[0] not in keep]
         for key in gone:
-            for rel in self.faces.pop(key).get("files", {}):
-                (self.folder / rel).unlink(missing_ok=True)
-        for folder in {k.split("/")[0] for k in gone}:
-            d = Path(nodes_folder) / folder
-            if d.is_dir() and not any(d.iterdir()):
+            for rel, digest in self.faces.pop(key).get("files", {}).items():
+                path = self.folder / rel
+                inside(self.folder, path)
+                if _regular(path) and file_digest(path) == digest:
+                    path.unlink()
+        for node in {k.split("/")[0] for k in gone}:
+            d = self.folder / "nodes" / node
+            if d.is_dir() and not d.is_symlink() and not any(d.iterdir()):
+                inside(self.folder, d)
                 d.rmdir()
         if gone:
             self.save()
 
-    def _relative(self, file) -> str:
+    def relative(self, file) -> str:
+        """A file's path as the manifest names it: relative to the output, with /."""
         return Path(os.path.relpath(Path(file).resolve(), self.folder.resolve())).as_posix()
 
     def save(self) -> None:
         text = json.dumps({"faces": self.faces}, indent=1, sort_keys=True)
         write_atomic(self.path, text.encode())
+
+
+def _intact(files: list[Path], recorded: dict, relative) -> bool:
+    for f in files:
+        rel = relative(f)
+        if rel not in recorded or not f.exists() or file_digest(f) != recorded[rel]:
+            return False
+    return True
+
+
+def _short(value) -> str:
+    text = str(value)
+    return repr(text if len(text) <= 40 else text[:37] + "...")
