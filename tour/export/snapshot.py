@@ -7,6 +7,8 @@ projections show the whole node and are computed from the faces on the CPU.
 
 from __future__ import annotations
 
+import os
+import re
 from contextlib import ExitStack, contextmanager
 from pathlib import Path
 
@@ -147,8 +149,7 @@ def snapshot_command(tour_path, output, node=None, every=False, view=None,
     view = view or {}
     out = Path(output)
     if every:
-        pattern = str(out) if "{node}" in str(out) else str(out / "{node}.png")
-        targets = [(n, Path(pattern.format(node=n))) for n in t.nodes]
+        targets = [(n, path) for n, path in zip(t.nodes, node_paths(output, list(t.nodes)))]
     else:
         if out.is_dir():
             raise TourError(f"{out} is a folder; give a file name such as {out / 'view.png'}, "
@@ -169,6 +170,28 @@ def snapshot_command(tour_path, output, node=None, every=False, view=None,
             path.parent.mkdir(parents=True, exist_ok=True)
             written.append(write_image(path, image))
     return written
+
+
+def node_paths(output, ids: list[str]) -> list[Path]:
+    """Where ``--all`` writes each node: ``output`` is a folder (``ID.png``
+    inside) or a pattern in which ``{node}`` is replaced by each id, as text
+    (no other field, no format spec). Every path lies inside the folder named
+    before the first ``{node}``; TourError otherwise."""
+    from ..outputs import inside
+
+    text = str(output)
+    others = sorted(set(re.findall(r"\{[^{}]*\}", text)) - {"{node}"})
+    if others:
+        raise TourError(f"{text}: only {{node}} is replaced in an --all pattern (by each "
+                        f"node's id), not {others[0]}; write {{node}} or a folder")
+    if "{node}" not in text:
+        text = str(Path(text) / "{node}.png")
+    head = text[:text.index("{node}")]
+    folder = Path(head).parent if not head.endswith(("/", os.sep)) else Path(head)
+    paths = [Path(text.replace("{node}", n)) for n in ids]
+    for path in paths:
+        inside(folder, path, "the folder")
+    return paths
 
 
 def _progress(items, what):

@@ -1,6 +1,6 @@
 """Snapshot files: the name carries node, yaw, pitch and fov, and the PNG is
 written by `tour.images.write_image` (a temporary file, then a rename), so a
-failed write leaves nothing."""
+failed write leaves nothing; it lands in the snapshots folder or nowhere."""
 
 from __future__ import annotations
 
@@ -18,10 +18,15 @@ def snapshot_name(state) -> str:
             f"_fov{state.fov:05.1f}.png")
 
 
-def save_png(image: np.ndarray, path) -> Path:
+def save_png(image: np.ndarray, path, folder=None) -> Path:
     """Write an RGB uint8 image as PNG, making its folder; TourError if the
-    folder is unusable."""
+    folder is unusable or ``path`` lies outside ``folder`` (the snapshots
+    folder: a node id names the file, and nothing is written elsewhere)."""
     path = Path(path)
+    if folder is not None:
+        from ..outputs import inside
+
+        inside(folder, path, "the snapshots folder")
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         return write_image(path, image)

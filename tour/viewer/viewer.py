@@ -289,7 +289,8 @@ class Viewer:
         into the snapshots folder; returns its path."""
         from .snapshots import save_png, snapshot_name
 
-        path = save_png(self.screenshot(), self.snapshots / snapshot_name(self.state))
+        path = save_png(self.screenshot(), self.snapshots / snapshot_name(self.state),
+                        self.snapshots)
         self.scene.hud.say(f"saved {path}")
         return path
 
