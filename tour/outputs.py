@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import errno
 import os
-import shutil
 from pathlib import Path
 
 from .errors import TourError
@@ -51,11 +50,15 @@ def make_writable(folder, what: str = "the output folder") -> Path:
     return folder
 
 
-def need_space(folder, needed: int, what: str) -> None:
-    """TourError when the disk holding ``folder`` has less than ``needed`` bytes free."""
-    free = shutil.disk_usage(folder).free
+def need_space(folder, sizes, what: str) -> None:
+    """TourError when the disk holding ``folder`` has clearly no room for new
+    files of about ``sizes`` bytes (each file takes whole blocks)."""
+    st = os.statvfs(folder)
+    block = st.f_frsize or 4096
+    needed = sum(-(-each // block) * block for each in sizes)
+    free = st.f_bavail * block
     if free < needed:
-        raise TourError(f"{folder}: {_mb(free)} free on its disk, {what} needs about "
+        raise TourError(f"{folder}: {_mb(free)} free on its disk, {what} needs at least "
                         f"{_mb(needed)}: free space or choose another output folder")
 
 

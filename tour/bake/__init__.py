@@ -181,7 +181,8 @@ def _faces_to_render(t: Tour, scene, name, up, size, options, out, force, qualit
             jobs.append(NodeJob(node.id, eye, todo, size, str(scene), name, up, options))
     total = sum(len(j.faces) for j in jobs)
     if total:
-        need_space(out, total * face_bytes(size, suffixes), f"rendering {total} faces of {size}²")
+        need_space(out, [face_bytes(size, s) for s in suffixes] * total,
+                   f"rendering {total} faces of {size}²")
     return Work(jobs, keys, suffixes, manifest, log)
 
 
@@ -215,13 +216,13 @@ def _render(work: Work, out: Path, workers, scheduler, quality, progress) -> Non
         bar.close()
 
 
-def face_bytes(size: int, suffixes) -> int:
-    """A low estimate of the bytes one face takes on disk (what the space
-    check before a bake asks for): a JPEG of a rendering seldom packs tighter
-    than 1/300 of its pixels' bytes (the demo house's 1024² faces: 1/180 at
-    best), plus its headers; a run-length HDR than 1/8."""
+def face_bytes(size: int, suffix: str) -> int:
+    """A low estimate of the bytes one face file takes (what the space check
+    before a bake asks for): a JPEG of a rendering seldom packs tighter than
+    1/300 of its pixels' bytes (the demo house's 1024² faces: 1/180 at best),
+    plus its headers; a run-length HDR than 1/8."""
     pixels = size * size
-    return sum(600 + pixels * 3 // 300 if s == ".jpg" else 100 + pixels // 8 for s in suffixes)
+    return 600 + pixels * 3 // 300 if suffix == ".jpg" else 100 + pixels // 8
 
 
 def _quiet(progress) -> bool | None:
