@@ -101,7 +101,7 @@ def test_a_disk_that_fills_mid_bake_gives_one_line_and_no_partial_file(walls, cl
         ballast.write_bytes(b"\0" * (free - faces * 4096 - 16 * 1024))
         out = disk / "out"
         line = one_line(bake_cli(walls, out))
-        assert "No space left" in line or "disk is full" in line or "space" in line, line
+        assert "could not write (No space left on device)" in line and "run the bake again" in line
         assert_no_partial_files(out)
         done = len(list(out.rglob("*.jpg")))
         assert 0 < done, "the disk filled before any face: the test proves nothing"

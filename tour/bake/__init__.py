@@ -212,6 +212,10 @@ def _render(work: Work, out: Path, workers, scheduler, quality, progress) -> Non
                 work.log.wrote(node, face, per_face, keys[node, face], digests)
                 manifest.record(node, face, keys[node, face], files, digests)
                 bar.update(1)
+    except OSError as e:  # a full disk mid-bake: every face so far is whole and kept
+        raise TourError(f"{e.filename or out}: could not write ({e.strerror or e}); free "
+                        "space or choose another output, then run the bake again: it goes "
+                        "on from the faces done") from None
     finally:
         bar.close()
 

@@ -6,6 +6,7 @@ was written with those settings even if the manifest never heard of it."""
 
 from __future__ import annotations
 
+import errno
 import os
 import time
 from pathlib import Path
@@ -46,9 +47,9 @@ class BakeLog:
                 line = b"\n" + line  # a line an older run left unfinished
             try:
                 if os.write(fd, line) != len(line):
-                    raise OSError(28, os.strerror(28), str(self.path))
-            except OSError:
+                    raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+            except OSError as e:
                 os.ftruncate(fd, end)
-                raise
+                raise OSError(e.errno, e.strerror, str(self.path)) from None
         finally:
             os.close(fd)

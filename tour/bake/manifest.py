@@ -181,7 +181,10 @@ class Manifest:
 
     def save(self) -> None:
         text = json.dumps({"faces": self.faces}, indent=1, sort_keys=True)
-        write_atomic(self.path, text.encode())
+        try:
+            write_atomic(self.path, text.encode())
+        except OSError as e:  # a write error names no file; this one is worth naming
+            raise OSError(e.errno, e.strerror, e.filename or str(self.path)) from None
 
 
 def _intact(files: list[Path], recorded: dict, relative) -> bool:
