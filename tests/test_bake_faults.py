@@ -10,17 +10,15 @@ The file systems are real tmpfs mounts (the tests run as root, as CI does)."""
 import json
 import os
 import subprocess
-import sys
 from contextlib import contextmanager
 from pathlib import Path
 
 import pytest
 
+from cli_runs import one_line, tour_cli
 from scene_models import walls_model
 from tour.atomic import is_temporary
-from tour.bake import bake
 
-ROOT = Path(__file__).resolve().parents[1]
 GRID, SIZE = "1.0", "16"
 
 
@@ -53,16 +51,8 @@ def remount(folder: Path, options: str) -> None:
 
 
 def bake_cli(walls, out, *more):
-    return subprocess.run([sys.executable, "-m", "tour", "bake", str(walls), "-o", str(out),
-                           "--grid", GRID, "--size", SIZE, "--workers", "1", *map(str, more)],
-                          capture_output=True, text=True, timeout=300,
-                          env={**os.environ, "PYTHONPATH": str(ROOT)})
-
-
-def one_line(result) -> str:
-    assert result.returncode == 2, result.stderr
-    assert result.stderr.count("\n") == 1 and "Traceback" not in result.stderr, result.stderr
-    return result.stderr
+    return tour_cli("bake", walls, "-o", out, "--grid", GRID, "--size", SIZE,
+                    "--workers", "1", *more)
 
 
 def files(out: Path, skip=("bake.log",)) -> dict:

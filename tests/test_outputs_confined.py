@@ -4,17 +4,14 @@ node ids are refused (by the schema and the loader), `tour bake --tour`,
 crafted manifest is refused rather than followed, and a bake keeps the
 user's own hidden files."""
 
-import hashlib
 import json
-import os
 import re
-import subprocess
-import sys
 from pathlib import Path
 
 import jsonschema
 import pytest
 
+from cli_runs import one_line, tour_cli, tree, without
 from scene_models import walls_model
 from tour.bake import bake
 from tour.errors import TourError
@@ -25,40 +22,9 @@ from tour.tourfile import load, read
 from tours import make_tour
 from viewer_tours import loader, smooth_cube
 
-ROOT = Path(__file__).resolve().parents[1]
 BAD_IDS = ["../../x", "a/b", "/tmp/tour-escape", ".hidden", "a..b", "x" * 65, "a\\b",
            "a\u202eb", "a b", "-x", "é"]
 GOOD_IDS = ["g1", "floor0-05", "a.b_c-D", "7", "x" * 64]
-
-
-def tree(root: Path) -> dict:
-    """Every file under ``root`` with a hash of its bytes (symlinks as their target)."""
-    out = {}
-    for where, dirs, names in os.walk(root):
-        for name in names + [d for d in dirs if Path(where, d).is_symlink()]:
-            p = Path(where, name)
-            out[p.relative_to(root).as_posix()] = (
-                f"-> {os.readlink(p)}" if p.is_symlink() else
-                hashlib.sha256(p.read_bytes()).hexdigest())
-    return out
-
-
-def outside(root: Path, out: Path) -> dict:
-    """``tree(root)`` without what lies in ``out``."""
-    prefix = out.relative_to(root).as_posix() + "/"
-    return {k: v for k, v in tree(root).items() if not k.startswith(prefix)}
-
-
-def tour_cli(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "tour", *map(str, args)], cwd=cwd,
-                          capture_output=True, text=True, timeout=300,
-                          env={**os.environ, "PYTHONPATH": str(ROOT)})
-
-
-def one_line(result) -> str:
-    assert result.returncode == 2, result.stderr
-    assert result.stderr.count("\n") == 1 and "Traceback" not in result.stderr, result.stderr
-    return result.stderr
 
 
 def tour_with_id(path: Path, node_id: str) -> Path:
@@ -173,7 +139,7 @@ def test_snapshot_all_of_a_tour_built_in_python_stays_in_its_folder(tmp_path):
     t.start = str(tmp_path / "abs")
     written = snapshot_command(t, shots, every=True, projection="cross", size=(64, 64))
     assert len(written) == 1 and shots in written[0].parents  # "shots/" + "/tmp/…/abs.png"
-    assert outside(tmp_path, shots) == outside_before(before, tmp_path, shots)
+    assert without(tree(tmp_path), tmp_path, shots) == without(before, tmp_path, shots)
 
 
 @pytest.mark.parametrize("node_id", ["../../escaped", "ABSOLUTE"])
@@ -223,13 +189,8 @@ def test_a_crafted_manifest_is_refused_not_followed(walls, tmp_path, victim):
     r = tour_cli("bake", walls, "--tour", tmp_path / "a.yaml", "-o", out, "--size", "8",
                  "--workers", "1", "--force")
     assert r.returncode == 0, r.stderr
-    assert outside(tmp_path, out) == outside_before(before, tmp_path, out)
+    assert without(tree(tmp_path), tmp_path, out) == without(before, tmp_path, out)
     assert target.read_text() == "the user's"
-
-
-def outside_before(before: dict, root: Path, out: Path) -> dict:
-    prefix = out.relative_to(root).as_posix() + "/"
-    return {k: v for k, v in before.items() if not k.startswith(prefix)}
 
 
 def test_a_manifest_entry_through_a_symlink_out_of_the_output_is_refused(walls, tmp_path):
