@@ -20,7 +20,8 @@ def inside(folder, path, what: str = "the output") -> Path:
     target = Path(os.path.realpath(Path(folder, path)))
     if target != root and root not in target.parents:
         raise TourError(f"{path}: lies outside {what} {folder} (at {target}); nothing "
-                        f"is written or deleted outside {what}: choose a name inside it")
+                        f"is written or deleted outside {what}: name a path inside it, "
+                        "with no link leading out")
     return target
 
 

@@ -3,8 +3,11 @@ with a back-end (vtk, povray, radiance) on a local pool or a Dask cluster,
 and write a tour file that `tour run` opens.
 
 Re-runs are cheap and safe: every face is written to a temporary file and
-renamed into place, the manifest records what each face was rendered with,
-and faces already done with the same settings are skipped.
+renamed into place, the log and then the manifest record what each face was
+rendered with, and faces already done with the same settings are skipped.
+Everything it writes or deletes lies inside the output folder (see
+``tour.outputs``), and an output it cannot write, or a disk with clearly no
+room for the faces, is refused before any work.
 """
 
 from __future__ import annotations
