@@ -228,10 +228,12 @@ def test_hidden_files_stay_across_a_bake_and_a_smaller_rebake(walls, tmp_path):
     changed.write_bytes(b"edited by hand")
     leftover = out / "nodes" / "a" / ".py.jpg.k3x9q2ab.tour-tmp.jpg"  # a killed bake's
     leftover.write_bytes(b"half")
+    unmarked = out / "plans" / ".floor0.png.k3x9q2ab.png"  # of a bake before the mark
+    unmarked.write_bytes(b"half")
     bake(walls, out, tour=one_node_tour(tmp_path / "a.yaml"), size=8, workers=1)
     for rel, data in mine.items():
         assert (out / rel).read_bytes() == data, rel
-    assert not leftover.exists()
+    assert not leftover.exists() and not unmarked.exists()
     assert changed.read_bytes() == b"edited by hand"  # not what the bake wrote: kept
     assert sorted(p.name for p in (out / "nodes" / "b").iterdir()) == [".mine", "nz.jpg"]
     assert "nodes/b/px" not in (out / "manifest.json").read_text()

@@ -55,6 +55,8 @@ def need_space(folder, sizes, what: str) -> None:
     """TourError when the disk holding ``folder`` has clearly no room for new
     files of about ``sizes`` bytes (each file takes whole blocks)."""
     st = os.statvfs(folder)
+    if not st.f_blocks:
+        return  # a file system that does not say its size (some FUSE mounts)
     block = st.f_frsize or 4096
     needed = sum(-(-each // block) * block for each in sizes)
     free = st.f_bavail * block

@@ -28,6 +28,11 @@ from ..schema import id_problem
 NAME = "manifest.json"
 _FILE = re.compile(r"nodes/([^/]+)/([a-z]{2})\.[a-z]{3}")
 _DIGEST = re.compile(r"[0-9a-f]{64}")
+#: Temporaries of bakes before the mark (``tour.atomic.MARK``): named after
+#: the faces, plans and manifest they were to become.
+_UNMARKED = re.compile(r"\.((px|nx|py|ny|pz|nz)\.(jpg|hdr)\.[a-z0-9_]{8}\.\3"
+                       r"|[A-Za-z0-9][A-Za-z0-9_.-]*\.png\.[a-z0-9_]{8}\.png"
+                       r"|manifest\.json\.[a-z0-9_]{8}\.tmp)")
 
 
 def file_digest(path) -> str:
@@ -56,7 +61,8 @@ def remove_stale_temporaries(folder: Path) -> int:
         if top.is_dir() and not top.is_symlink():
             for where, dirs, names in os.walk(top):  # does not follow links
                 stale += [Path(where, n) for n in names]
-    stale = [p for p in stale if is_temporary(p.name) and _regular(p)]
+    stale = [p for p in stale if (is_temporary(p.name) or _UNMARKED.fullmatch(p.name))
+             and _regular(p)]
     for p in stale:
         inside(folder, p)
         p.unlink(missing_ok=True)
