@@ -237,3 +237,15 @@ def test_hidden_files_stay_across_a_bake_and_a_smaller_rebake(walls, tmp_path):
     assert changed.read_bytes() == b"edited by hand"  # not what the bake wrote: kept
     assert sorted(p.name for p in (out / "nodes" / "b").iterdir()) == [".mine", "nz.jpg"]
     assert "nodes/b/px" not in (out / "manifest.json").read_text()
+
+
+def test_relative_outputs_are_relative_to_the_current_folder(walls, tmp_path):
+    r = tour_cli("bake", walls, "--tour", one_node_tour(tmp_path / "a.yaml"), "-o", "out",
+                 "--size", "8", "--workers", "1", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    t = load(tmp_path / "out" / "tour.yaml")
+    assert t.nodes["a"].load_cube().size == 8
+    r = tour_cli("snapshot", "out/tour.yaml", "--all", "--projection", "cross",
+                 "--size", "32x32", "-o", "shots/{node}.png", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert [p.name for p in (tmp_path / "shots").iterdir()] == ["a.png"]

@@ -14,10 +14,10 @@ from .errors import TourError
 
 def inside(folder, path, what: str = "the output") -> Path:
     """``path`` resolved (symbolic links followed), when it lies inside
-    ``folder`` resolved; TourError otherwise. A relative ``path`` is taken
-    relative to ``folder``."""
+    ``folder`` resolved; TourError otherwise. Both are as given: a relative
+    one is relative to the current folder."""
     root = Path(os.path.realpath(folder))
-    target = Path(os.path.realpath(Path(folder, path)))
+    target = Path(os.path.realpath(path))
     if target != root and root not in target.parents:
         raise TourError(f"{path}: lies outside {what} {folder} (at {target}); nothing "
                         f"is written or deleted outside {what}: name a path inside it, "
