@@ -72,7 +72,7 @@ def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024
         baked, draw_plans = _nodes_from_tour(tour), None
         writable()
     else:
-        baked, draw_plans = _nodes_from_grid(scene, name, up, grid, eye, out, writable)
+        baked, draw_plans = _grid_tour(scene, name, up, grid, eye, out, writable)
     for node in baked.nodes.values():
         node.faces = inside(out, out / "nodes" / node.id) / "{face}.jpg"
     work = _faces_to_render(baked, scene, name, up, size, options, out, force, quality)
@@ -103,9 +103,19 @@ def _nodes_from_tour(path) -> Tour:
 
 
 def _nodes_from_grid(scene: Path, name: str, up: str, spacing: float, eye: float,
-                     out: Path, writable):
+                     out: Path) -> Tour:
+    """The tour of grid nodes with its plans drawn in ``out``."""
+    tour, draw_plans = _grid_tour(scene, name, up, spacing, eye, out,
+                                  lambda: make_writable(out))
+    draw_plans()
+    return tour
+
+
+def _grid_tour(scene: Path, name: str, up: str, spacing: float, eye: float,
+               out: Path, writable):
     """The tour of grid nodes, and a function that draws its plans (called
-    once the bake knows the disk has room)."""
+    once the bake knows the disk has room); ``writable`` is called once the
+    model has given nodes, before anything is written."""
     from ..renderers.vtk_scene import SUPPORTED, load_mesh
     from .placement import VIEW_PITCH, Obstacles, grid_nodes, reachable_from, start_node
     from .plan import draw_plan
