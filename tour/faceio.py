@@ -12,10 +12,12 @@ names its layout by a second suffix, ``hall.cross.png`` or ``hall.quarters.exr``
 from __future__ import annotations
 
 import os
+import stat
 from pathlib import Path
+
 import numpy as np
 
-from . import conventions, images, layouts, naming as namings
+from . import conventions, images, layouts, naming as namings, readable
 from .cubemap import CubeMap
 from .errors import TourError
 from . import geometry as g
@@ -46,7 +48,8 @@ def load_cube(source, naming: str | None = None, layout: str | None = None,
         paths = {key: Path(text.replace("{face}", name)) for key, name in zip(n.keys, n.names)}
         return _read_faces(paths, convention or n.convention)
     path = Path(source)
-    if path.is_dir():
+    st = readable.status(path)
+    if st is not None and stat.S_ISDIR(st.st_mode):
         n, paths = namings.detect(path, naming)
         return _read_faces(paths, convention or n.convention)
     image = images.read_image(path)

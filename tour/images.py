@@ -12,13 +12,17 @@ into place, so a failed write leaves nothing behind.
 from __future__ import annotations
 
 import os
+import sys
+import threading
 import warnings
+from contextlib import contextmanager
 from pathlib import Path
 
 import cv2
 import numpy as np
-from PIL import Image
+from PIL import Image, PngImagePlugin
 
+from . import readable
 from .atomic import replacing
 from .errors import TourError
 
@@ -33,6 +37,18 @@ WRITE_SUFFIXES = tuple(LDR_WRITE) + HDR_SUFFIXES + EXR_SUFFIXES
 # Pillow's own bomb check warns above MAX_IMAGE_PIXELS (we make that an
 # error) and fails above twice that: both at our limit or beyond it.
 Image.MAX_IMAGE_PIXELS = MAX_PIXELS
+# PNG text and ICC chunks (zTXt, iTXt, iCCP) are inflated while the header is
+# read: at most 1 MB each and 4 MB in all, or Pillow raises ValueError.
+PngImagePlugin.MAX_TEXT_CHUNK = 2**20
+PngImagePlugin.MAX_TEXT_MEMORY = 4 * 2**20
+
+#: Fewest bytes per pixel a compressed file can hold for the pixels its header
+#: claims. Deflate inflates at most 1032-fold, so a PNG of W×H pixels of at
+#: least one bit holds H·(⌈W/8⌉+1)/1032 bytes; a baseline or progressive JPEG
+#: codes every 8×8 block in at least one bit (1/512 byte per pixel; a quarter
+#: of that leaves room for arithmetic coding). A smaller file is truncated or
+#: forged, and decoding it would cost the whole claimed size for nothing.
+MIN_BYTES_PER_PIXEL = {"JPEG": 1 / 2048, "MPO": 1 / 2048}
 
 
 # --- reading ---------------------------------------------------------------
@@ -47,6 +63,22 @@ def read_image(path) -> np.ndarray:
     if kind == "exr":
         return _read_exr(path)
     return _read_pillow(path)
+
+
+def read_plan(path) -> np.ndarray:
+    """Read a floor plan as (H, W, 3) uint8 RGB, checked as faces are (size,
+    bombs, decodable); the plan inset draws 8-bit images, so HDR and EXR
+    plans are refused."""
+    path = Path(path)
+    kind = _kind(path)
+    if kind != "pillow":
+        raise TourError(f"{path}: a {'Radiance HDR' if kind == 'hdr' else 'OpenEXR'} plan "
+                        "cannot be drawn in the plan inset; save the plan as PNG or JPEG")
+    image = _read_pillow(path)
+    if image.dtype != np.uint8:
+        raise TourError(f"{path}: a plan of floating-point pixels cannot be drawn in the "
+                        "plan inset; save the plan as an 8-bit PNG or JPEG")
+    return image
 
 
 def image_size(path) -> tuple[int, int]:
@@ -72,16 +104,12 @@ def _kind(path: Path) -> str:
 
 
 def _check_readable(path: Path) -> None:
-    if path.is_dir():
-        raise TourError(f"{path}: is a folder, but an image file is needed here; "
-                        "name the image file (or a pattern with {face})")
-    if not path.exists():
-        # Tour files give absolute paths (made from the tour file's folder);
-        # a relative one came from the command line, so say where it looked.
-        where = "" if path.is_absolute() else f" in {Path.cwd()}"
-        raise TourError(f"{path}: no such image file{where}; check the path")
-    if not os.access(path, os.R_OK):
-        raise TourError(f"{path}: cannot be read (permission denied); fix its permissions")
+    # Tour files give absolute paths (made from the tour file's folder); a
+    # relative one came from the command line, so say where it looked.
+    where = "" if path.is_absolute() else f" in {Path.cwd()}"
+    readable.regular_file(path, f"no such image file{where}; check the path",
+                          "is a folder, but an image file is needed here; "
+                          "name the image file (or a pattern with {face})")
 
 
 def _check_pixels(path: Path, width: int, height: int) -> None:
@@ -99,25 +127,64 @@ def _corrupt(path: Path, why: object) -> TourError:
                      "the file is corrupt or not an image, export it again")
 
 
+def _bomb(path: Path) -> TourError:
+    return TourError(f"{path}: the header claims more than {MAX_PIXELS} pixels "
+                     "(a decompression bomb?); scale the image down, or raise "
+                     "TOUR_MAX_PIXELS if you trust it")
+
+
+def _pillow_error(path: Path, e: Exception) -> TourError:
+    """Our one line for what Pillow raises on a file it cannot read."""
+    if isinstance(e, (Image.DecompressionBombError, Image.DecompressionBombWarning)):
+        return _bomb(path)
+    if isinstance(e, ValueError) and "MAX_TEXT" in str(e):
+        return TourError(f"{path}: its text or colour-profile chunks inflate to more than "
+                         f"{PngImagePlugin.MAX_TEXT_CHUNK // 2**20} MB each or "
+                         f"{PngImagePlugin.MAX_TEXT_MEMORY // 2**20} MB in all (a "
+                         "decompression bomb?); save the image again without metadata")
+    return _corrupt(path, e)
+
+
 def _open_pillow(path: Path):
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("error", Image.DecompressionBombWarning)
             im = Image.open(path)
-    except (Image.DecompressionBombError, Image.DecompressionBombWarning):
-        raise TourError(f"{path}: the header claims more than {MAX_PIXELS} pixels "
-                        "(a decompression bomb?); scale the image down, or raise "
-                        "TOUR_MAX_PIXELS if you trust it") from None
-    except OSError as e:
-        raise _corrupt(path, e) from None
-    _check_pixels(path, *im.size)
+    except (OSError, ValueError, SyntaxError, EOFError, Image.DecompressionBombError,
+            Image.DecompressionBombWarning) as e:
+        raise _pillow_error(path, e) from None
+    try:
+        _check_pixels(path, *im.size)
+        _check_bytes(path, im)
+    except TourError:
+        im.close()
+        raise
     return im
+
+
+def _check_bytes(path: Path, im) -> None:
+    """Refuse a file too small to hold the pixels its header claims."""
+    w, h = im.size
+    if im.format == "PNG":
+        bits = 1 if im.mode in ("1", "P", "L") else 8 * len(im.getbands())
+        least = h * ((w * bits + 7) // 8 + 1) / 1032
+    elif im.format in MIN_BYTES_PER_PIXEL:
+        least = w * h * MIN_BYTES_PER_PIXEL[im.format]
+    else:
+        return
+    size = os.stat(path).st_size
+    if size < least:
+        raise TourError(f"{path}: the header claims {w}×{h} pixels but the file holds only "
+                        f"{size} bytes, too few for them (truncated or forged); "
+                        "export the image again")
 
 
 def _read_pillow(path: Path) -> np.ndarray:
     with _open_pillow(path) as im:
         try:
-            im.load()
+            with warnings.catch_warnings():
+                warnings.simplefilter("error", Image.DecompressionBombWarning)
+                im.load()
             if im.mode in ("I;16", "I;16B", "I;16L", "I"):
                 # 16-bit greyscale: keep the top 8 bits, as a viewer would.
                 a = (np.asarray(im, dtype=np.uint32) >> 8).astype(np.uint8)
@@ -128,8 +195,9 @@ def _read_pillow(path: Path) -> np.ndarray:
             if im.mode != "RGB":
                 im = im.convert("RGB")
             return np.asarray(im).copy()
-        except (OSError, ValueError, SyntaxError) as e:
-            raise _corrupt(path, e) from None
+        except (OSError, ValueError, SyntaxError, EOFError, Image.DecompressionBombError,
+                Image.DecompressionBombWarning) as e:
+            raise _pillow_error(path, e) from None
 
 
 def _is_radiance(path: Path) -> bool:
@@ -167,11 +235,46 @@ def _hdr_size(path: Path) -> tuple[int, int]:
     return width, height
 
 
+_quiet_lock = threading.Lock()
+_quiet: dict = {"depth": 0, "saved": ()}
+
+
+@contextmanager
+def _c_output_silenced():
+    """Send what C and C++ code writes to file descriptors 1 and 2 to
+    /dev/null meanwhile: OpenEXR and OpenCV print their own lines on corrupt
+    files (OpenEXR to stdout), and our one line says it instead. Counted, so
+    threads may overlap."""
+    with _quiet_lock:
+        if _quiet["depth"] == 0:
+            for stream in (sys.stdout, sys.stderr):
+                try:
+                    stream.flush()
+                except (AttributeError, OSError, ValueError):
+                    pass
+            null = os.open(os.devnull, os.O_WRONLY)
+            _quiet["saved"] = (os.dup(1), os.dup(2))
+            os.dup2(null, 1)
+            os.dup2(null, 2)
+            os.close(null)
+        _quiet["depth"] += 1
+    try:
+        yield
+    finally:
+        with _quiet_lock:
+            _quiet["depth"] -= 1
+            if _quiet["depth"] == 0:
+                for fd, saved in zip((1, 2), _quiet["saved"]):
+                    os.dup2(saved, fd)
+                    os.close(saved)
+
+
 def _read_hdr(path: Path) -> np.ndarray:
     _hdr_size(path)
     with open(path, "rb") as f:
         data = np.frombuffer(f.read(), np.uint8)
-    a = cv2.imdecode(data, cv2.IMREAD_UNCHANGED)
+    with _c_output_silenced():
+        a = cv2.imdecode(data, cv2.IMREAD_UNCHANGED)
     if a is None or a.ndim != 3 or a.dtype != np.float32:
         raise _corrupt(path, "OpenCV could not decode the RGBE data")
     return np.ascontiguousarray(a[..., ::-1])  # OpenCV gives BGR
@@ -189,9 +292,9 @@ def _openexr():
 def _exr_size(path: Path) -> tuple[int, int]:
     exr = _openexr()
     try:
-        with exr.File(str(path), header_only=True) as f:
+        with _c_output_silenced(), exr.File(str(path), header_only=True) as f:
             lo, hi = f.header()["dataWindow"]
-    except (RuntimeError, KeyError, ValueError) as e:
+    except (RuntimeError, KeyError, ValueError, TypeError) as e:
         raise _corrupt(path, e) from None
     width, height = int(hi[0] - lo[0] + 1), int(hi[1] - lo[1] + 1)
     _check_pixels(path, width, height)
@@ -202,9 +305,9 @@ def _read_exr(path: Path) -> np.ndarray:
     _exr_size(path)
     exr = _openexr()
     try:
-        with exr.File(str(path)) as f:
+        with _c_output_silenced(), exr.File(str(path)) as f:
             channels = {k: c.pixels for k, c in f.channels().items()}
-    except (RuntimeError, ValueError) as e:
+    except (RuntimeError, ValueError, TypeError) as e:
         raise _corrupt(path, e) from None
     for name in ("RGB", "RGBA"):
         if name in channels:
@@ -231,8 +334,11 @@ def tone_map(image: np.ndarray, exposure: float = 0.0) -> np.ndarray:
     The curve maps 0 to 0, rises monotonically and rolls highlights off
     smoothly toward 1 instead of clipping them.
     """
-    x = np.maximum(np.nan_to_num(image.astype(np.float32), nan=0.0, posinf=1e30), 0)
-    x *= np.float32(2.0 ** exposure)
+    # The curve is 1 (after clipping) from x = 1e4 on; clamping there keeps its
+    # squares finite in float32, so infinite or huge pixels warn nothing.
+    with np.errstate(over="ignore", invalid="ignore"):
+        x = image.astype(np.float32) * np.float32(min(2.0 ** min(exposure, 1000), 1e30))
+    x = np.clip(np.nan_to_num(x, nan=0.0, posinf=1e4, neginf=0.0), 0, 1e4)
     x = np.clip(x * (2.51 * x + 0.03) / (x * (2.43 * x + 0.59) + 0.14), 0, 1)
     return np.rint(srgb_encode(x) * 255).astype(np.uint8)
 

@@ -39,7 +39,7 @@ def info(path) -> str:
             from . import images
 
             try:
-                w, h = images.image_size(floor.plan)
+                h, w = images.read_plan(floor.plan).shape[:2]  # as the viewer will
             except TourError as e:
                 raise TourError(f"{reading.where(floor=fid)}plan: {reading.relative(e)}") from None
             parts += [f"plan={q(_rel(floor.plan, tour))}", f"plan_size={w}x{h}"]

@@ -83,9 +83,15 @@ def match(files: list[Path], naming: Naming) -> dict[str, list[Path]]:
 
 
 def image_files(folder: Path) -> list[Path]:
-    """Image files directly in a folder, sorted by name."""
-    return sorted(p for p in folder.iterdir()
-                  if p.is_file() and p.suffix.lower() in IMAGE_SUFFIXES)
+    """Image files directly in a folder, sorted by name. Anything but a folder
+    counts, so that reading a named pipe or a device with an image's name is
+    refused with its own message rather than reported missing."""
+    try:
+        return sorted(p for p in folder.iterdir()
+                      if p.suffix.lower() in IMAGE_SUFFIXES and not p.is_dir())
+    except OSError as e:
+        raise TourError(f"{folder}: cannot list the folder ({e.strerror or e}); "
+                        "check its permissions") from None
 
 
 def detect(folder, naming: str | None = None) -> tuple[Naming, dict[str, Path]]:

@@ -11,11 +11,13 @@ from __future__ import annotations
 
 import math
 import os
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import yaml
 
+from . import readable
 from .atomic import write_atomic
 from .errors import TourError
 from .model import Floor, Link, Node, Tour, View
@@ -27,6 +29,12 @@ MAX_BYTES = 16 * 2**20
 MAX_VALUES = 1_000_000
 #: Limit on nesting (a tour file needs six levels).
 MAX_DEPTH = 50
+#: Limit on the text of all values after expanding aliases, in bytes: the
+#: node count alone lets one long string aliased many times cost gigabytes.
+MAX_TEXT_BYTES = 16 * 2**20
+#: Longest number, in digits, that a tour file may hold (Python refuses to
+#: read integers of over 4,300 digits; no coordinate needs a tenth of this).
+MAX_DIGITS = 400
 
 
 @dataclass
@@ -140,7 +148,7 @@ def parse(path):
     str, int, float, bool, None); TourError for a file that is not one."""
     shown = str(path)
     text = _read_text(Path(path), shown)
-    loader = _Loader(text)
+    loader = _Loader(text)  # the text is checked: YAML's reader accepts every character
     loader.shown = shown
     try:
         root = loader.get_single_node()
@@ -161,16 +169,13 @@ def parse(path):
 
 
 def _read_text(path: Path, shown: str) -> str:
-    if not path.exists():
-        raise TourError(f"{shown}: no such file: check the path of the tour file")
-    if path.is_dir():
-        raise TourError(f"{shown}: is a folder, not a tour file: give the .yaml file inside it")
+    st = readable.regular_file(path, "no such file: check the path of the tour file",
+                               "is a folder, not a tour file: give the .yaml file inside it")
+    if st.st_size > MAX_BYTES:
+        raise TourError(f"{shown}: is {st.st_size / 2**20:.0f} MB, too big for a tour file "
+                        f"(the limit is {MAX_BYTES // 2**20} MB): is this the right file?")
     try:
-        size = path.stat().st_size
-        if size > MAX_BYTES:
-            raise TourError(f"{shown}: is {size / 2**20:.0f} MB, too big for a tour file "
-                            f"(the limit is {MAX_BYTES // 2**20} MB): is this the right file?")
-        with open(path, "rb") as f:
+        with readable.open_regular(path, "no such file", "is a folder") as f:
             data = f.read(MAX_BYTES + 1)
     except OSError as e:
         raise TourError(f"{shown}: cannot be read ({e.strerror}): check its permissions") from None
@@ -182,19 +187,32 @@ def _read_text(path: Path, shown: str) -> str:
         line = data.count(b"\n", 0, e.start) + 1
         raise TourError(f"{shown}:{line}: not UTF-8 text (byte 0x{data[e.start]:02x}): "
                         "save the tour file as UTF-8") from None
-    if "\x00" in text:
-        line = text.count("\n", 0, text.index("\x00")) + 1
-        raise TourError(f"{shown}:{line}: contains a NUL byte, so it is not a text file: "
-                        "give the tour's .yaml file")
+    bad = _NOT_YAML.search(text)
+    if bad is not None:
+        line = text.count("\n", 0, bad.start()) + 1
+        column = bad.start() - (text.rfind("\n", 0, bad.start()) + 1) + 1
+        if bad.group() == "\x00":
+            raise TourError(f"{shown}:{line}: contains a NUL byte, so it is not a text file: "
+                            "give the tour's .yaml file")
+        raise TourError(f"{shown}:{line}: column {column} holds the control character "
+                        f"U+{ord(bad.group()):04X}, which YAML does not allow: delete it "
+                        "(write it as an escape such as \\x07 inside double quotes)")
     return text
 
 
+#: Characters YAML 1.1 does not allow in a file (its "printable" set inverted).
+_NOT_YAML = re.compile("[^\x09\x0a\x0d\x20-\x7e\x85\xa0-\ud7ff\ue000-\ufffd"
+                       "\U00010000-\U0010ffff]")
+
+
 def _check_size(root, shown: str) -> None:
-    """Refuse documents that aliases blow up, cycles, and absurd nesting."""
-    sizes: dict[int, int] = {}
+    """Refuse documents that aliases blow up (in values or in bytes of text),
+    cycles, absurd nesting, numbers no float holds and text that is no
+    Unicode, before anything is built from them."""
+    sizes: dict[int, tuple[int, int]] = {}
     busy: set[int] = set()
 
-    def size(node, depth) -> int:
+    def size(node, depth) -> tuple[int, int]:
         key = id(node)
         if key in sizes:
             return sizes[key]
@@ -205,19 +223,47 @@ def _check_size(root, shown: str) -> None:
             raise TourError(f"{shown}:{line}: nested too deeply to be a tour file: "
                             "see 'tour schema' for the format")
         busy.add(key)
-        total = 1
-        if isinstance(node, yaml.SequenceNode):
-            total += sum(size(n, depth + 1) for n in node.value)
-        elif isinstance(node, yaml.MappingNode):
-            total += sum(size(k, depth + 1) + size(v, depth + 1) for k, v in node.value)
+        values, text = 1, 0
+        if isinstance(node, yaml.ScalarNode):
+            text = len(node.value.encode("utf-8", "surrogatepass"))
+            _check_scalar(node, shown, line)
+        else:
+            children = node.value if isinstance(node, yaml.SequenceNode) else \
+                [n for pair in node.value for n in pair]
+            for child in children:
+                v, t = size(child, depth + 1)
+                values, text = values + v, text + t
         busy.discard(key)
-        if total > MAX_VALUES:
+        if values > MAX_VALUES:
             raise TourError(f"{shown}:{line}: aliases expand to over {MAX_VALUES:,} values "
                             "(an alias bomb?): write the values out or use fewer aliases")
-        sizes[key] = total
-        return total
+        if text > MAX_TEXT_BYTES:
+            raise TourError(f"{shown}:{line}: aliases expand to over {MAX_TEXT_BYTES // 2**20} MB "
+                            "of text (an alias bomb?): write the values out or use fewer aliases")
+        sizes[key] = (values, text)
+        return values, text
 
     size(root, 0)
+
+
+_SURROGATE = re.compile("[\ud800-\udfff]")
+
+
+def _check_scalar(node: yaml.ScalarNode, shown: str, line: int) -> None:
+    """A lone surrogate (from an escape such as "\\udc80") is no character: it
+    cannot be printed, saved as UTF-8 or name a file. A number longer than
+    MAX_DIGITS is refused before Python turns it into an integer."""
+    bad = _SURROGATE.search(node.value)
+    if bad is not None:
+        raise TourError(f"{shown}:{line}: the text holds \\u{ord(bad.group()):04x}, half of "
+                        "a UTF-16 surrogate pair and no character: write the character "
+                        "itself (the file is UTF-8) or remove the escape")
+    if node.style is None and len(node.value) > MAX_DIGITS \
+            and node.tag == "tag:yaml.org,2002:int" or (
+            node.tag == "tag:yaml.org,2002:float" and len(node.value) > 4 * MAX_DIGITS):
+        digits = sum(c.isalnum() for c in node.value)
+        raise TourError(f"{shown}:{line}: a number of {digits:,} digits, not a finite number "
+                        "a tour can use: write an ordinary number")
 
 
 def _yaml_message(shown: str, e: yaml.MarkedYAMLError, text: str) -> str:

@@ -65,7 +65,8 @@ def _floors(tour: Tour, reading) -> list[str]:
     for fid, floor in tour.floors.items():
         if floor.plan is not None:
             try:
-                w, h = images.image_size(floor.plan)
+                # Decoded, not only its header read: the plan inset draws it.
+                h, w = images.read_plan(floor.plan).shape[:2]
             except TourError as e:
                 problems.append(f"{reading.where(floor=fid)}plan: {reading.relative(e)}")
             else:

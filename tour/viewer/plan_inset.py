@@ -14,6 +14,8 @@ from pathlib import Path
 import numpy as np
 import vtk
 
+from .. import images
+from ..errors import TourError
 from . import shapes
 
 
@@ -105,11 +107,8 @@ class PlanInset:
         if not path.is_absolute() and self.tour.path is not None:
             path = Path(self.tour.path).parent / path
         try:
-            from PIL import Image
-
-            with Image.open(path) as im:
-                return np.asarray(im.convert("RGB"))
-        except OSError:
+            return images.read_plan(path)  # the checks faces get: size, bombs, format
+        except TourError:
             self._plan_failed.add(floor)  # fall back to the grid; validate reports it
             return None
 

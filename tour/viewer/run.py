@@ -34,6 +34,7 @@ def run(tour_path, node=None, view=None, size=(1280, 720), fullscreen=False,
     t = tour_pkg.load(tour_path)
     if node is not None:
         t.node(node)
+    check_plans(t, tour_path)
     cache = tour_cache(t, cache_mb)
     try:
         cache.load_now(node or t.start)   # bad faces: an error before any window
@@ -55,3 +56,16 @@ def run(tour_path, node=None, view=None, size=(1280, 720), fullscreen=False,
         ui.start_loop()
     finally:
         viewer.close()
+
+
+def check_plans(t, tour_path) -> None:
+    """Every floor's plan decodes as the plan inset will draw it, or TourError
+    (before any window: the inset would only fall back to a grid)."""
+    from .. import images
+
+    for fid, floor in t.floors.items():
+        if floor.plan is not None:
+            try:
+                images.read_plan(floor.plan)
+            except TourError as e:
+                raise TourError(f"{tour_path}: floor {fid}: plan: {e}") from None
