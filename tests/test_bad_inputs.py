@@ -1,10 +1,13 @@
 """Every bad input in tests/bad/ (see make_bad_corpus.py) through the real
 command line: exit 2, one clear line per problem naming the file, never a
-traceback, nothing written next to it."""
+traceback, nothing written next to it. ``tour run`` must refuse each before
+any window (it runs without a display, so getting as far as the window is a
+different message), and cases with images go through ``tour convert`` too."""
 
 import os
 import subprocess
 import sys
+import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
@@ -14,6 +17,12 @@ ROOT = Path(__file__).resolve().parent.parent
 BAD = Path(__file__).resolve().parent / "bad"
 CASES = sorted(p.name for p in BAD.iterdir() if p.is_dir() and not p.name.startswith("_"))
 COMMANDS = ("validate", "info")
+RUN = [c for c in CASES if (BAD / c / "run").exists()]
+CONVERT = [c for c in CASES if (BAD / c / "convert").exists()]
+#: The 20 s a fuzzed input may take; most cases take under 1 s. `tour run`
+#: imports VTK before it reads the tour: 2 s alone, 15 s on a loaded machine.
+SECONDS = 20
+RUN_SECONDS = 45
 
 
 def target(case: str) -> Path:
@@ -27,21 +36,41 @@ def listing(folder: Path) -> dict:
             for p in sorted(folder.rglob("*"))}
 
 
-def run(command: str, path: Path) -> subprocess.CompletedProcess:
+def run(command: str, path: Path, *extra: str) -> subprocess.CompletedProcess:
     env = dict(os.environ, PYTHONPATH=str(ROOT))
-    return subprocess.run([sys.executable, "-m", "tour", command, str(path)], cwd=ROOT,
-                          env=env, capture_output=True, text=True, timeout=60)
+    for name in ("DISPLAY", "WAYLAND_DISPLAY"):
+        env.pop(name, None)
+    start = time.monotonic()
+    r = subprocess.run([sys.executable, "-m", "tour", command, str(path), *extra], cwd=ROOT,
+                       env=env, capture_output=True, text=True, timeout=60)
+    r.seconds = time.monotonic() - start
+    return r
+
+
+def convert_source(case: str) -> Path:
+    return BAD / case / (BAD / case / "convert").read_text().strip()
 
 
 @pytest.fixture(scope="module")
-def results():
+def results(tmp_path_factory):
     """Run every case and command once, a few at a time, recording the
-    folder listing before and after."""
+    folder listing before and after (and the convert outputs' folder)."""
+    out = tmp_path_factory.mktemp("convert")
     before = listing(BAD)
-    jobs = [(c, cmd) for c in CASES for cmd in COMMANDS]
+    jobs = ([(c, cmd) for c in CASES for cmd in COMMANDS] + [(c, "run") for c in RUN]
+            + [(c, "convert") for c in CONVERT])
+
+    def one(job):
+        case, command = job
+        if command == "convert":
+            return run("convert", convert_source(case), "-o", str(out / f"{case}.cross.png"))
+        return run(command, target(case))
+
     with ThreadPoolExecutor(max_workers=3) as pool:
-        done = dict(zip(jobs, pool.map(lambda j: run(j[1], target(j[0])), jobs)))
-    return done, before, listing(BAD)
+        done = dict(zip(jobs, pool.map(one, jobs)))
+    slowest = sorted(done.items(), key=lambda kv: -kv[1].seconds)[:8]
+    print("\nslowest:", ", ".join(f"{c} {cmd} {r.seconds:.2f} s" for (c, cmd), r in slowest))
+    return done, before, listing(BAD), out
 
 
 def test_corpus_is_big_enough():
@@ -51,13 +80,12 @@ def test_corpus_is_big_enough():
 @pytest.mark.parametrize("command", COMMANDS)
 @pytest.mark.parametrize("case", CASES)
 def test_bad_input(results, case, command):
-    done, _, _ = results
-    r = done[(case, command)]
+    r = results[0][(case, command)]
     assert r.returncode == 2, r.stderr
     assert "Traceback" not in r.stderr
     assert r.stdout == ""
     lines = r.stderr.splitlines()
-    if command == "info":
+    if command != "validate":
         assert len(lines) == 1, r.stderr
     assert lines
     shown = str(target(case))
@@ -65,12 +93,39 @@ def test_bad_input(results, case, command):
         assert shown in line, line
     expect = (BAD / case / "expect").read_text().strip()
     assert expect.lower() in r.stderr.lower(), r.stderr
+    assert r.seconds < SECONDS
+
+
+@pytest.mark.parametrize("case", RUN)
+def test_bad_input_run(results, case):
+    """Refused while loading, before any window (so before the display check)."""
+    r = results[0][(case, "run")]
+    assert r.returncode == 2, r.stderr
+    assert r.stdout == "" and "Traceback" not in r.stderr
+    assert len(r.stderr.splitlines()) == 1, r.stderr
+    assert str(BAD / case) in r.stderr or str(target(case)) in r.stderr, r.stderr
+    expect = (BAD / case / "expect").read_text().strip()
+    assert expect.lower() in r.stderr.lower(), r.stderr
+    assert r.seconds < RUN_SECONDS
+
+
+@pytest.mark.parametrize("case", CONVERT)
+def test_bad_input_convert(results, case):
+    r = results[0][(case, "convert")]
+    assert r.returncode == 2, r.stderr
+    assert r.stdout == "" and "Traceback" not in r.stderr
+    assert len(r.stderr.splitlines()) == 1, r.stderr
+    assert str(convert_source(case)) in r.stderr, r.stderr
+    expect = (BAD / case / "expect").read_text().strip()
+    assert expect.lower() in r.stderr.lower(), r.stderr
+    assert r.seconds < SECONDS
 
 
 def test_nothing_written(results):
-    _, before, after = results
+    _, before, after, out = results
     assert after == before
     assert not (ROOT / "owned").exists()  # the !!python tag was not run
+    assert list(out.iterdir()) == []
 
 
 def test_huge_tour_file_is_refused_unread(tmp_path):

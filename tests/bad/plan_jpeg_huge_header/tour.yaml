@@ -1,0 +1,9 @@
+name: bad
+floors:
+  g:
+    plan: plan.jpg
+    extent: [-1, -1, 1, 1]
+nodes:
+  - id: a
+    position: [0, 0]
+    faces: ../_assets/good/{face}.png

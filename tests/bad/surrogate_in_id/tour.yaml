@@ -1,0 +1,5 @@
+name: bad
+nodes:
+  - id: "a\udc80"
+    position: [0, 0]
+    faces: ../_assets/good/{face}.png
