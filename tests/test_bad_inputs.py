@@ -47,6 +47,12 @@ def run(command: str, path: Path, *extra: str) -> subprocess.CompletedProcess:
     return r
 
 
+def expected(case: str) -> str:
+    """The phrase a case's error must hold (looked for outside the paths,
+    which hold the case's name)."""
+    return (BAD / case / "expect").read_text().strip().lower()
+
+
 def convert_source(case: str) -> Path:
     return BAD / case / (BAD / case / "convert").read_text().strip()
 
@@ -91,8 +97,7 @@ def test_bad_input(results, case, command):
     shown = str(target(case))
     for line in lines:
         assert shown in line, line
-    expect = (BAD / case / "expect").read_text().strip()
-    assert expect.lower() in r.stderr.lower(), r.stderr
+    assert expected(case) in r.stderr.replace(str(BAD / case), "").lower(), r.stderr
     assert r.seconds < SECONDS
 
 
@@ -104,8 +109,7 @@ def test_bad_input_run(results, case):
     assert r.stdout == "" and "Traceback" not in r.stderr
     assert len(r.stderr.splitlines()) == 1, r.stderr
     assert str(BAD / case) in r.stderr or str(target(case)) in r.stderr, r.stderr
-    expect = (BAD / case / "expect").read_text().strip()
-    assert expect.lower() in r.stderr.lower(), r.stderr
+    assert expected(case) in r.stderr.replace(str(BAD / case), "").lower(), r.stderr
     assert r.seconds < RUN_SECONDS
 
 
@@ -116,8 +120,7 @@ def test_bad_input_convert(results, case):
     assert r.stdout == "" and "Traceback" not in r.stderr
     assert len(r.stderr.splitlines()) == 1, r.stderr
     assert str(convert_source(case)) in r.stderr, r.stderr
-    expect = (BAD / case / "expect").read_text().strip()
-    assert expect.lower() in r.stderr.lower(), r.stderr
+    assert expected(case) in r.stderr.replace(str(BAD / case), "").lower(), r.stderr
     assert r.seconds < SECONDS
 
 

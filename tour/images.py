@@ -270,9 +270,13 @@ def _c_output_silenced():
 
 
 def _read_hdr(path: Path) -> np.ndarray:
-    _hdr_size(path)
+    width, height = _hdr_size(path)
+    # Four bytes a pixel, run-length coding adds at most 1/128 and four bytes
+    # a scanline: what lies beyond that (a huge file behind a small header)
+    # is not read.
+    most = 65536 + height * (4 + (width * 4 * 129 + 127) // 128)
     with open(path, "rb") as f:
-        data = np.frombuffer(f.read(), np.uint8)
+        data = np.frombuffer(f.read(most), np.uint8)
     with _c_output_silenced():
         a = cv2.imdecode(data, cv2.IMREAD_UNCHANGED)
     if a is None or a.ndim != 3 or a.dtype != np.float32:
