@@ -203,3 +203,26 @@ def test_tone_map_of_infinite_pixels_warns_nothing():
             out = images.tone_map(a, exposure)
             assert out.dtype == np.uint8 and out[0, 0, 0] == 255 and out[0, 0, 2] == 0
         assert images.tone_map(a, -2000.0).max() == 0
+
+
+# --- the plan inset reads plans through the same checks ----------------------------------------
+
+
+def test_the_plan_inset_draws_a_good_plan_and_falls_back_on_a_bomb(tmp_path):
+    from viewer_tours import write_tour as write_viewer_tour
+
+    path = write_viewer_tour(tmp_path, n=16)
+    drawn = np.asarray(Image.open(tmp_path / "ground.png").convert("RGB"))
+    v = tour.Viewer(tour.load(path), size=(320, 240), offscreen=True)
+    try:
+        assert np.array_equal(v.scene.plan._plan_image("ground"), drawn)
+    finally:
+        v.close()
+    from make_bad_corpus import bomb_png
+
+    (tmp_path / "ground.png").write_bytes(bomb_png())
+    v = tour.Viewer(tour.load(path), size=(320, 240), offscreen=True)
+    try:
+        assert v.scene.plan._plan_image("ground") is None  # the grid instead
+    finally:
+        v.close()
