@@ -101,27 +101,17 @@ def test_bad_input(results, case, command):
     assert r.seconds < SECONDS
 
 
-@pytest.mark.parametrize("case", RUN)
-def test_bad_input_run(results, case):
-    """Refused while loading, before any window (so before the display check)."""
-    r = results[0][(case, "run")]
+@pytest.mark.parametrize("case, command", [(c, "run") for c in RUN] + [(c, "convert") for c in CONVERT])
+def test_bad_input_run_and_convert(results, case, command):
+    """One line naming a file of the case; `tour run` refuses while loading,
+    before any window (so before it finds no display)."""
+    r = results[0][(case, command)]
     assert r.returncode == 2, r.stderr
     assert r.stdout == "" and "Traceback" not in r.stderr
     assert len(r.stderr.splitlines()) == 1, r.stderr
-    assert str(BAD / case) in r.stderr or str(target(case)) in r.stderr, r.stderr
+    assert str(BAD / case) in r.stderr, r.stderr
     assert expected(case) in r.stderr.replace(str(BAD / case), "").lower(), r.stderr
-    assert r.seconds < RUN_SECONDS
-
-
-@pytest.mark.parametrize("case", CONVERT)
-def test_bad_input_convert(results, case):
-    r = results[0][(case, "convert")]
-    assert r.returncode == 2, r.stderr
-    assert r.stdout == "" and "Traceback" not in r.stderr
-    assert len(r.stderr.splitlines()) == 1, r.stderr
-    assert str(convert_source(case)) in r.stderr, r.stderr
-    assert expected(case) in r.stderr.replace(str(BAD / case), "").lower(), r.stderr
-    assert r.seconds < SECONDS
+    assert r.seconds < (RUN_SECONDS if command == "run" else SECONDS)
 
 
 def test_nothing_written(results):

@@ -121,6 +121,16 @@ def test_device_as_a_face_and_as_the_plan(tmp_path):
     assert not (tmp_path / "out.png").exists()
 
 
+def test_symbolic_link_loops(tmp_path):
+    (tmp_path / "tour.yaml").symlink_to(tmp_path / "loop.yaml")
+    (tmp_path / "loop.yaml").symlink_to(tmp_path / "tour.yaml")
+    refused(cli("validate", tmp_path / "tour.yaml"), "form a loop")
+    faces = face_folder(tmp_path / "faces")
+    (faces / "pz.png").unlink()
+    (faces / "pz.png").symlink_to(faces / "pz.png")
+    refused(cli("info", write_tour(tmp_path / "faces", "./{face}.png")), "form a loop", "pz.png")
+
+
 # --- bounded in time and memory -------------------------------------------------------
 
 
