@@ -1,4 +1,5 @@
-"""`tour snapshot` (rectilinear) and `tour movie`: what the viewer shows, headless."""
+"""`tour snapshot` (rectilinear) and `tour movie`: what the viewer shows,
+headless, on direction-coloured rooms (every frame decodes to where it looks)."""
 
 import subprocess
 import sys
@@ -10,7 +11,9 @@ from PIL import Image
 
 import tour
 from scene_models import psnr
-from tours import make_tour
+from directions import angle
+from tours import decode, make_tour, node_of
+from tour import geometry as g
 from tour.export.movie import plan_frames
 
 
@@ -86,6 +89,37 @@ def test_png_frames_start_exactly_at_the_snapshot(tour_path, tmp_path):
     first = np.asarray(Image.open(path / names[0]).convert("RGB"))
     start = tour.snapshot(str(tour_path), node="n1", yaw=45, size=(160, 90))
     assert np.array_equal(first, start)
+
+
+def looks_along(frame, yaw, pitch=0.0, fov=90.0) -> float:
+    """Median angle in degrees between a frame's decoded directions and the view's."""
+    h, w = frame.shape[:2]
+    d, _ = decode(frame)
+    return float(np.degrees(np.median(angle(d, g.view_directions(w, h, yaw, pitch, 0, fov)))))
+
+
+def test_a_pan_turns_once_clockwise_through_the_frames(tour_path, tmp_path):
+    path = tour.movie(str(tour_path), str(tmp_path / "f") + "/", node="n1", seconds=1, fps=4,
+                      size=(96, 72), view={"yaw": 10, "pitch": 0, "fov": 70})
+    frames = [np.asarray(Image.open(p).convert("RGB")) for p in sorted(path.iterdir())]
+    for k, frame in enumerate(frames):  # yaw 10, 100, 190, 280
+        assert looks_along(frame, 10 + 90 * k, fov=70) < 0.5, k
+        assert node_of(frame) == 1
+
+
+def test_movie_path_from_the_command_line_walks_along_the_nodes(tour_path, tmp_path):
+    out = tmp_path / "walk"
+    r = subprocess.run([sys.executable, "-m", "tour", "movie", str(tour_path), "--path",
+                        "n0,n1,n2", "--seconds", "2", "--fps", "6", "--size", "64x48",
+                        "--yaw", "0", "-o", str(out) + "/"], capture_output=True, text=True,
+                       timeout=300)
+    assert r.returncode == 0, r.stderr
+    frames = [np.asarray(Image.open(p).convert("RGB")) for p in sorted(out.iterdir())]
+    nodes = [node_of(f) for f in frames]
+    assert nodes[0] == 0 and nodes[-1] == 2 and 1 in nodes, nodes
+    assert nodes == sorted(nodes)           # forward along the path, never back
+    assert looks_along(frames[0], 0) < 1.0  # starts at the view asked for (half a pixel)
+    assert looks_along(frames[-1], 90) < 1.0  # and ends facing along the walk (east)
 
 
 def test_gif_keeps_the_duration(tour_path, tmp_path):

@@ -1,4 +1,4 @@
-"""Small tours on disk for tests: photograph-like faces, tinted rooms, tour files."""
+"""Small tours on disk for tests: photograph-like faces, direction-coloured rooms, tour files."""
 
 from pathlib import Path
 
@@ -69,26 +69,37 @@ def write_house(folder: Path, n: int = 32, text: str = HOUSE) -> Path:
     return path
 
 
-#: A colour per node, so a screenshot tells which node it shows.
-TINTS = [(230, 80, 60), (60, 170, 90), (70, 110, 230), (220, 190, 40), (170, 70, 200),
-         (40, 190, 200)]
+#: Per node, the amplitude of its direction colours about mid-grey, so that
+#: a picture tells which node it shows as well as where each pixel looks.
+AMPLITUDES = (120, 90, 60)
+GREY = 127.5
 
 
-def room_cube(n: int, tint=(200, 200, 200)) -> CubeMap:
-    """A smooth, structured uint8 cube: sky, floor, a horizon band and
-    stripes by yaw, tinted so that nodes differ."""
-    faces = {}
-    for face in g.FACES:
-        d = g.face_directions(face, n)
-        d = d / np.linalg.norm(d, axis=-1, keepdims=True)
-        yaw = np.arctan2(d[..., 0], d[..., 1])
-        up = d[..., 2]
-        base = 0.55 + 0.35 * up[..., None]
-        stripes = 0.5 + 0.5 * np.cos(8 * yaw)[..., None] * (1 - np.abs(up))[..., None]
-        rgb = np.array(tint, np.float32) / 255 * base * (0.6 + 0.4 * stripes)
-        rgb[..., 2] += 0.25 * np.clip(up, 0, 1)  # a bluish sky
-        faces[face] = np.clip(rgb * 255, 0, 255).astype(np.uint8)
-    return CubeMap(faces)
+def direction_colours(d, amplitude: float = AMPLITUDES[0]) -> np.ndarray:
+    """8-bit colours of unit directions ``d``: mid-grey plus ``amplitude`` times
+    the direction, so every pixel of every face differs (no symmetry at all)."""
+    d = np.asarray(d, np.float64)
+    d = d / np.linalg.norm(d, axis=-1, keepdims=True)
+    return np.clip(np.rint(GREY + amplitude * d), 0, 255).astype(np.uint8)
+
+
+def direction_room(n: int, amplitude: float = AMPLITUDES[0]) -> CubeMap:
+    """A uint8 cube whose every pixel's colour encodes its own direction: any
+    face turned, mirrored or swapped, any view turned or shifted, shows."""
+    return CubeMap({f: direction_colours(g.face_directions(f, n), amplitude) for f in g.FACES})
+
+
+def decode(image) -> tuple[np.ndarray, np.ndarray]:
+    """(unit directions, amplitudes) of a picture of direction_room faces."""
+    v = np.asarray(image, np.float64)[..., :3] - GREY
+    a = np.linalg.norm(v, axis=-1)
+    return v / np.maximum(a, 1e-9)[..., None], a
+
+
+def node_of(image) -> int:
+    """Index k of the node (AMPLITUDES[k]) a picture of direction rooms shows."""
+    _, a = decode(image)
+    return int(np.argmin([abs(np.median(a) - x) for x in AMPLITUDES]))
 
 
 def make_tour(folder: Path, count: int = 3, n: int = 64, spacing: float = 2.0,
@@ -100,7 +111,7 @@ def make_tour(folder: Path, count: int = 3, n: int = 64, spacing: float = 2.0,
     for k in range(count):
         node_id = f"n{k}"
         (folder / node_id).mkdir(parents=True, exist_ok=True)
-        room_cube(n, TINTS[k % len(TINTS)]).save(folder / node_id / "{face}.png")
+        direction_room(n, AMPLITUDES[k % len(AMPLITUDES)]).save(folder / node_id / "{face}.png")
         links = [Link(f"n{k + 1}")] if k + 1 < count else []
         nodes[node_id] = Node(id=node_id, x=k * spacing, y=0.0, floor="ground",
                               faces=folder / node_id / "{face}.png", title=f"Room {k}",

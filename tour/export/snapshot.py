@@ -99,6 +99,9 @@ def _even(w: int) -> int:
 
 
 def _to_8bit(image: np.ndarray, exposure: float) -> np.ndarray:
+    """uint8 sRGB of a face or projection exposed by ``exposure`` EV: HDR is
+    scaled and tone-mapped; 8-bit sRGB is decoded to linear light, scaled by
+    2**EV, clipped at white and encoded again."""
     from ..images import tone_map
 
     if np.issubdtype(image.dtype, np.floating):
@@ -106,7 +109,8 @@ def _to_8bit(image: np.ndarray, exposure: float) -> np.ndarray:
     if exposure:
         from ..images import srgb_decode, srgb_encode
 
-        return srgb_encode(srgb_decode(image) * 2.0 ** exposure)
+        linear = np.clip(srgb_decode(image) * np.float32(2.0 ** exposure), 0, 1)
+        return np.rint(srgb_encode(linear) * 255).astype(np.uint8)
     return image
 
 
