@@ -18,13 +18,15 @@ from tour import geometry as g
 EYE = np.array([1.0, 2.0, 1.5])
 MARKER_DISTANCE = 4.0
 MARKER_RADIUS = 0.1
-#: direction from EYE -> colour; the axes, then off-axis ones near edges and
-#: corners of their faces.
+#: direction from EYE -> colour; the axes, then one off-axis marker on every
+#: face, near an edge or a corner and off both diagonals, so any turn or
+#: mirror of any face moves it (px, py, pz, nx, ny, nz in that order).
 MARKERS = [
     ((1, 0, 0), (255, 0, 0)), ((-1, 0, 0), (0, 255, 0)), ((0, 1, 0), (0, 0, 255)),
     ((0, -1, 0), (255, 255, 0)), ((0, 0, 1), (255, 0, 255)), ((0, 0, -1), (0, 255, 255)),
-    ((1, 0.75, 0.7), (255, 128, 0)), ((-0.6, 1, -0.8), (128, 0, 255)),
+    ((1, 0.75, 0.4), (255, 128, 0)), ((-0.6, 1, -0.8), (128, 0, 255)),
     ((0.3, -0.78, 1), (0, 128, 255)), ((-1, -0.8, 0.1), (255, 0, 128)),
+    ((0.55, -1, -0.25), (128, 255, 0)), ((0.7, -0.35, -1), (0, 255, 128)),
 ]
 
 

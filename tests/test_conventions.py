@@ -139,15 +139,27 @@ def test_irrlicht_faces_from_its_skybox_quads(key):
     assert angle(theirs, ours).max() < 0.05 * PX
 
 
-def test_povray_cameras_are_our_frames_in_its_left_handed_y_up_world():
-    for face in g.FACES:
-        d, r, u = conventions.povray_camera(face)
-        f0, r0, u0 = g.frame(face)
-        assert np.array_equal(d, [f0[0], f0[2], f0[1]])
-        # Left-handed: right = up × direction in POV-Ray's own coordinates.
-        assert np.array_equal(np.cross(u, d), r)
-    d, r, u = conventions.povray_camera("pz")
-    assert np.array_equal(d, [0, 1, 0])  # straight up is POV-Ray's +y
+#: POV-Ray cameras (direction, right, up) in POV-Ray's own coordinates
+#: (left-handed, y up: our (x, y, z) is its (x, z, y)), written out from the
+#: face table: e.g. nz looks down (−y there), right is east (+x), up is
+#: north (our +y, its +z).
+POVRAY_CAMERAS = {
+    "px": ((1, 0, 0), (0, 0, -1), (0, 1, 0)),
+    "nx": ((-1, 0, 0), (0, 0, 1), (0, 1, 0)),
+    "py": ((0, 0, 1), (1, 0, 0), (0, 1, 0)),
+    "ny": ((0, 0, -1), (-1, 0, 0), (0, 1, 0)),
+    "pz": ((0, 1, 0), (-1, 0, 0), (0, 0, 1)),
+    "nz": ((0, -1, 0), (1, 0, 0), (0, 0, 1)),
+}
+
+
+@pytest.mark.parametrize("face", g.FACES)
+def test_povray_cameras_are_our_frames_in_its_left_handed_y_up_world(face):
+    d, r, u = conventions.povray_camera(face)
+    want = POVRAY_CAMERAS[face]
+    assert [list(v) for v in (d, r, u)] == [list(v) for v in want]
+    # Left-handed: right = up × direction in POV-Ray's own coordinates.
+    assert np.array_equal(np.cross(u, d), r)
 
 
 def test_unknown_convention_names_the_choices():

@@ -48,7 +48,9 @@ def test_vtk_view_matches_the_cpu_reference(scene, yaw, pitch, roll, fov):
     ref = cube.view(yaw=yaw, pitch=pitch, roll=roll, fov=fov, size=(W, H)).astype(np.float64)
     err = ((got - ref) ** 2).mean(-1)
     psnr = 10 * np.log10(255 ** 2 / err.mean())
-    assert psnr >= 40, psnr
+    # The correct code reaches 63.6 dB or more on every view here; half a texel off
+    # scores 56–60 dB, two texels 51.
+    assert psnr >= 62, psnr
     # Pixels that look within one texel of a cube edge versus all the others.
     _, a, b = g.face_of(g.view_directions(W, H, yaw, pitch, roll, fov))
     edge = np.maximum(np.abs(a), np.abs(b)) > 1 - 2 / N

@@ -23,6 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..conventions import POVRAY_WORLD, povray_camera
 from ..errors import TourError
 from ..images import read_image
 from .base import Renderer
@@ -60,6 +61,19 @@ class PovRayRenderer(Renderer):
         u = u - f * np.dot(u, f)
         u = u / np.linalg.norm(u)
         r = np.cross(f, u)  # right-handed: image right
+        return self._render(eye, f, r, u, fov, size)
+
+    def face(self, eye, face: str, n: int) -> np.ndarray:
+        """Face ``face`` through the camera `conventions.povray_camera` names
+        for it (the one mapping of our faces onto POV-Ray's world)."""
+        back = POVRAY_WORLD.T  # POV-Ray's coordinates to ours
+        d, r, u = (back @ v for v in povray_camera(face))
+        return self._render(eye, d, r, u, 90.0, (n, n))
+
+    def _render(self, eye, f, r, u, fov: float, size: tuple[int, int]) -> np.ndarray:
+        """POV-Ray's picture from ``eye`` with unit forward, right and up ``f, r, u``
+        (our frame), vertical aperture ``fov``."""
+        w, h = size
         t = math.tan(math.radians(fov) / 2)
         camera = (f"camera {{ perspective location {pov(eye)} direction {pov(f)}\n"
                   f"  right {pov(2 * t * w / h * r)} up {pov(2 * t * u)} }}\n")

@@ -1,0 +1,217 @@
+"""Inject known faults into a copy of the code, one at a time, and check that a
+test fails for each (issue 16): a fault no test catches is a claim no test protects.
+
+    python tools/inject_faults.py            # every fault; exit 1 if any survives
+    python tools/inject_faults.py e f l-px   # only these (names or prefixes)
+    python tools/inject_faults.py --list
+
+Each fault is a small source patch (an exact text replaced, so a patch that no
+longer applies is an error, not a silent pass) applied to a temporary copy of
+tour/ and tests/; the named test files run there with PYTHONPATH at the copy
+(pytest -x: the first failing test kills the fault). Before the faults, the
+same test files run once on the unpatched copy and must pass, or the table
+would mean nothing. It lives in tools/ because it checks the tests, it
+measures nothing (bench/ holds benchmarks).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@dataclass
+class Fault:
+    name: str
+    what: str
+    patches: list[tuple[str, str, str]]  # (file, old text, new text)
+    tests: list[str]
+
+
+def _turned_face(face: str, how: str) -> Fault:
+    change = {"turned": "np.rot90(a)", "mirrored": "a[:, ::-1]"}[how]
+    return Fault(
+        f"l-{face}-{how}", f"face {face} of every loaded node {how} (the snapshot/movie scene)",
+        [("tour/model.py",
+          "        return CubeMap.load(self.faces, naming=self.naming, layout=self.layout,\n"
+          "                            convention=self.convention)\n",
+          "        cube = CubeMap.load(self.faces, naming=self.naming, layout=self.layout,\n"
+          "                            convention=self.convention)\n"
+          "        import numpy as np\n"
+          f"        return CubeMap({{f: ({change} if f == {face!r} else a)\n"
+          "                        for f, a in cube.faces.items()})\n")],
+        ["tests/test_export_snapshot.py", "tests/test_export_movie.py"])
+
+
+SKY = "tour/viewer/skybox.py"
+SNAP = "tour/export/snapshot.py"
+CLI = "tour/cli.py"
+ATOMIC = "tour/atomic.py"
+
+FAULTS = [
+    Fault("a", "viewer texture coordinates shifted by half a texel",
+          [(SKY, "np.stack([col / width,", "np.stack([(col + 0.5) / width,")],
+          ["tests/test_viewer_fidelity.py"]),
+    Fault("k", "viewer texture coordinates two texels off",
+          [(SKY, "np.stack([col / width,", "np.stack([(col + 2) / width,")],
+          ["tests/test_viewer_fidelity.py"]),
+    Fault("b", "POV-Ray's camera for the bottom face nz turned 180°",
+          [("tour/conventions.py",
+            "    return tuple(POVRAY_WORLD @ np.asarray(v) for v in g.FRAMES[face])\n",
+            "    f, r, u = (POVRAY_WORLD @ np.asarray(v) for v in g.FRAMES[face])\n"
+            "    return (f, -r, -u) if face == 'nz' else (f, r, u)\n")],
+          ["tests/test_conventions.py", "tests/test_renderer_povray.py"]),
+    Fault("b2", "POV-Ray's camera for the side face ny mirrored",
+          [("tour/conventions.py",
+            "    return tuple(POVRAY_WORLD @ np.asarray(v) for v in g.FRAMES[face])\n",
+            "    f, r, u = (POVRAY_WORLD @ np.asarray(v) for v in g.FRAMES[face])\n"
+            "    return (f, -r, u) if face == 'ny' else (f, r, u)\n")],
+          ["tests/test_renderer_povray.py"]),
+    Fault("c", "write_atomic writes in place: no temporary file, no rename",
+          [(ATOMIC,
+            "    with replacing(path) as tmp:\n"
+            "        with open(tmp, \"wb\") as f:\n",
+            "    if True:\n"
+            "        with open(path, \"wb\") as f:\n")],
+          ["tests/test_atomic.py", "tests/test_tourfile.py"]),
+    Fault("d", "the ACES tone map replaced by Reinhard",
+          [("tour/images.py",
+            "x = np.clip(x * (2.51 * x + 0.03) / (x * (2.43 * x + 0.59) + 0.14), 0, 1)",
+            "x = x / (1 + x)")],
+          ["tests/test_images.py"]),
+    Fault("e", "tour snapshot --projection equirect turned 90° in yaw",
+          [(SNAP, "image = projections.equirect(cube, _even(size[0]), yaw_offset=offset)",
+            "image = projections.equirect(cube, _even(size[0]), yaw_offset=offset + 90)")],
+          ["tests/test_export_snapshot.py"]),
+    Fault("f", "tour snapshot --projection cross mirrored",
+          [(SNAP, 'image = join(world.resized(max(1, size[0] // 4)), "cross")',
+            'image = join(world.resized(max(1, size[0] // 4)), "cross")[:, ::-1]')],
+          ["tests/test_export_snapshot.py"]),
+    Fault("g", "the fisheye dome master turned 90°",
+          [(SNAP, 'yaw=view["yaw"] if looking else 0.0', 'yaw=view["yaw"] if looking else 90.0')],
+          ["tests/test_export_snapshot.py"]),
+    Fault("g2", "the fisheye dome master mirrored (in export/projections.py)",
+          [("tour/export/projections.py", "    out = cube.sample(g.turn_yaw(d, -yaw_offset))\n",
+            "    out = cube.sample(g.turn_yaw(d, -yaw_offset))[:, ::-1]\n")],
+          ["tests/test_export_snapshot.py"]),
+    Fault("h", "tour snapshot --overlays ignored by the command line",
+          [(CLI, "projection=a.projection, overlays=a.overlays,",
+            "projection=a.projection, overlays=False,")],
+          ["tests/test_export_snapshot.py"]),
+    Fault("i", "tour bake --force ignored by the command line",
+          [(CLI, "force=a.force, options=a.option", "force=False, options=a.option")],
+          ["tests/test_cli_options.py"]),
+    Fault("j", "tour movie --path ignored by the command line",
+          [(CLI, "movie(a.tour, a.output, node=a.node, path=a.path,",
+            "movie(a.tour, a.output, node=a.node, path=None,")],
+          ["tests/test_export_movie.py"]),
+    Fault("n", "snapshot --exposure on 8-bit faces returns linear float (the old bug)",
+          [(SNAP, "        return np.rint(srgb_encode(linear) * 255).astype(np.uint8)\n",
+            "        return srgb_encode(linear)\n")],
+          ["tests/test_export_snapshot.py"]),
+    Fault("o", "tour bake --scheduler ignored by the command line",
+          [(CLI, "workers=a.workers, scheduler=a.scheduler,", "workers=a.workers, scheduler=None,")],
+          ["tests/test_cli_options.py"]),
+    Fault("p", "tour convert --convention ignored by the command line",
+          [(CLI, "convention=a.convention, to_convention", "convention=None, to_convention")],
+          ["tests/test_cli_options.py"]),
+    *[_turned_face(f, how) for f in ("px", "nx", "py", "ny", "pz", "nz")
+      for how in ("turned", "mirrored")],
+    Fault("m-rename", "a failed write renamed into place anyway (a partial file)",
+          [(ATOMIC, "        yield tmp\n        os.replace(tmp, path)\n    finally:\n",
+            "        yield tmp\n    finally:\n        os.replace(tmp, path)\n")],
+          ["tests/test_atomic.py"]),
+    Fault("m-tour", "the tour file written in place (partial on a failed write)",
+          [("tour/tourfile.py", '    write_atomic(path, text.encode("utf-8"))\n',
+            '    path.write_bytes(text.encode("utf-8"))\n')],
+          ["tests/test_atomic.py"]),
+    Fault("m-manifest", "the bake manifest written in place (partial on a failed write)",
+          [("tour/bake/manifest.py", "        write_atomic(self.path, text.encode())\n",
+            "        self.path.write_bytes(text.encode())\n")],
+          ["tests/test_atomic.py"]),
+    Fault("m-image", "images written in place (partial on a failed write)",
+          [("tour/images.py", "        with replacing(path, suffix) as tmp:\n"
+            "            _encode(path, tmp, image, suffix, quality)\n",
+            "        _encode(path, str(path), image, suffix, quality)\n")],
+          ["tests/test_atomic.py"]),
+]
+
+
+def make_copy(into: Path) -> Path:
+    """A copy of tour/ and tests/ (what faults patch), the rest linked."""
+    ignore = shutil.ignore_patterns("__pycache__", "*.pyc")
+    for name in ("tour", "tests"):
+        shutil.copytree(ROOT / name, into / name, ignore=ignore)
+    for name in ("README.md", "pyproject.toml", "tours", "assets", "docs", "bench"):
+        if (ROOT / name).exists():
+            (into / name).symlink_to(ROOT / name)
+    return into
+
+
+def apply(copy: Path, fault: Fault) -> None:
+    for file, old, new in fault.patches:
+        path = copy / file
+        text = path.read_text()
+        if text.count(old) != 1:
+            raise SystemExit(f"fault {fault.name}: {file} holds the text to patch "
+                             f"{text.count(old)} times, not once; update the fault")
+        path.write_text(text.replace(old, new))
+
+
+def run_tests(copy: Path, tests: list[str]) -> tuple[int, float]:
+    env = {**os.environ, "PYTHONPATH": str(copy), "PYTHONDONTWRITEBYTECODE": "1"}
+    start = time.monotonic()
+    r = subprocess.run([sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider",
+                        "-o", "addopts=", *tests], cwd=copy, env=env,
+                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    return r.returncode, time.monotonic() - start
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("only", nargs="*", help="fault names or prefixes (default: all)")
+    p.add_argument("--list", action="store_true", help="list the faults and exit")
+    p.add_argument("--no-baseline", action="store_true", help="skip the unpatched run")
+    a = p.parse_args(argv)
+    faults = [f for f in FAULTS if not a.only or any(f.name == o or f.name.startswith(o + "-")
+                                                     for o in a.only)]
+    if a.list or not faults:
+        for f in FAULTS:
+            print(f"{f.name:14} {f.what}  [{' '.join(Path(t).name for t in f.tests)}]")
+        return 0 if faults else 2
+    with tempfile.TemporaryDirectory(prefix="tour-faults-") as tmp:
+        if not a.no_baseline:
+            tests = sorted({t for f in faults for t in f.tests})
+            rc, secs = run_tests(make_copy(Path(tmp) / "base"), tests)
+            print(f"{'baseline':14} {'passed' if rc == 0 else 'FAILED':8} {secs:6.1f} s  "
+                  f"unpatched: {' '.join(Path(t).name for t in tests)}", flush=True)
+            if rc != 0:
+                print("the tests fail without any fault: fix them first", file=sys.stderr)
+                return 2
+        survived = []
+        for k, fault in enumerate(faults):
+            copy = make_copy(Path(tmp) / f"f{k}")
+            apply(copy, fault)
+            rc, secs = run_tests(copy, fault.tests)
+            # pytest: 1 = a test failed; 2-4 = errors (collection, usage); 5 = no tests
+            verdict = "killed" if rc in (1, 2, 3) else "SURVIVED"
+            if verdict == "SURVIVED":
+                survived.append(fault.name)
+            print(f"{fault.name:14} {verdict:8} {secs:6.1f} s  {fault.what}", flush=True)
+            shutil.rmtree(copy, ignore_errors=True)
+    print(f"{len(faults) - len(survived)} of {len(faults)} faults killed"
+          + (f"; survived: {' '.join(survived)}" if survived else ""))
+    return 1 if survived else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
