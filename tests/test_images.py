@@ -69,6 +69,24 @@ def test_tone_map_is_monotone_from_black_toward_white():
     assert y[-1] == 255 and y[0] <= 1
 
 
+#: Narkowicz's ACES fit f(x) = x(2.51x + 0.03) / (x(2.43x + 0.59) + 0.14)
+#: ("ACES Filmic Tone Mapping Curve", 2015) at a few linear values, worked out
+#: by hand, then the sRGB transfer function and 8 bits: x -> (f(x), 8-bit).
+#: (Reinhard's x / (1 + x) gives 25, 62, 109, 156, 188, 213, 242.)
+ACES_REFERENCE = [(0.01, 0.0038, 12), (0.05, 0.0443, 59), (0.18, 0.2669, 141),
+                  (0.5, 0.6163, 206), (1.0, 0.8038, 232), (2.0, 0.9149, 245), (8.0, 1.0031, 255)]
+
+
+@pytest.mark.parametrize("x,curve,byte", ACES_REFERENCE)
+def test_tone_map_is_narkowiczs_aces_fit_then_srgb(x, curve, byte):
+    c = min(curve, 1.0)  # the table is consistent: sRGB of the curve is the byte
+    assert round(255 * (12.92 * c if c <= 0.0031308 else 1.055 * c ** (1 / 2.4) - 0.055)) == byte
+    got = images.tone_map(np.full((1, 1, 3), x, np.float32))
+    assert got.dtype == np.uint8 and (got == byte).all(), (x, got[0, 0])
+    # The same value one stop darker with exposure +1.
+    assert (images.tone_map(np.full((1, 1, 3), x / 2, np.float32), exposure=1) == byte).all()
+
+
 def test_8_bit_to_hdr_decodes_srgb(tmp_path):
     a = np.full((4, 4, 3), 188, np.uint8)  # sRGB 188 is about 0.5 linear
     images.write_image(tmp_path / "a.exr", a)
