@@ -120,7 +120,7 @@ def test_dask_local_cluster_makes_the_same_faces_as_the_local_pool(walls, tmp_pa
     assert sorted(rendered(local)) == sorted(rendered(dask))
     faces = tour.load(dask / "tour.yaml")
     assert all(n.load_cube().size == 32 for n in faces.nodes.values())
-    assert len(rendered(dask)) == 6 * len(faces.nodes) and g.FACES
+    assert sorted(rendered(dask)) == sorted((n, f) for n in faces.nodes for f in g.FACES)
 
 
 def _bake_cli(*args):

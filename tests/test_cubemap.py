@@ -64,7 +64,11 @@ def test_seams_sample_the_neighbouring_face():
     faces = {f: np.zeros((8, 8, 3), np.float32) for f in g.FACES}
     faces["px"][:] = 1.0
     view = CubeMap(faces).view(yaw=45, pitch=0, fov=10, size=(2, 2))
-    assert np.allclose(view[:, :, 0], [[1, 0], [1, 0]]) is False
+    # The left column looks just inside py (black), the right just inside px
+    # (white), each a sixth of a texel from the edge: blended, not clamped to 0 and 1.
+    left, right = view[:, 0, 0], view[:, 1, 0]
+    assert ((0.05 < left) & (left < 0.45)).all() and ((0.55 < right) & (right < 0.95)).all()
+    assert np.allclose(left + right, 1, atol=1e-3)  # the two sides mirror each other
     edge = CubeMap(faces).sample(unit(np.array([[[1.0, 1.0, 0.0]]])))
     assert edge[0, 0, 0] == pytest.approx(0.5, abs=1e-3)
 

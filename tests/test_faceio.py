@@ -70,6 +70,10 @@ def test_hdr_faces_load_as_float32(tmp_path):
     save_cube(CubeMap({f: np.abs(a) for f, a in cube.faces.items()}), str(tmp_path / "{face}.hdr"))
     back = load_cube(str(tmp_path / "{face}.hdr"))
     assert back.hdr and back.size == 8
+    for f in g.FACES:
+        # float32, linear, the values written (RGBE keeps 8 bits of mantissa)
+        assert back.faces[f].dtype == np.float32, f
+        assert np.allclose(back.faces[f], np.abs(cube.faces[f]), rtol=0.01, atol=0.005), f
 
 
 def test_mismatched_face_sizes(tmp_path):

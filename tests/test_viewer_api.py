@@ -171,9 +171,10 @@ def test_construction_lines_are_drawn(viewer):
 
 def test_help_overlay_is_drawn_in_the_hud(viewer):
     plain = viewer.screenshot(chrome=True)
+    bare = viewer.screenshot()
     viewer.press("h")
     assert np.abs(viewer.screenshot(chrome=True).astype(int) - plain).mean() > 5
-    assert np.array_equal(viewer.screenshot(), viewer.screenshot())  # no HUD in screenshot()
+    assert np.array_equal(viewer.screenshot(), bare)  # the HUD is left out of screenshot()
 
 
 def test_number_keys_follow_links_and_backspace_goes_back(viewer):

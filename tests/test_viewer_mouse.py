@@ -101,6 +101,16 @@ def test_the_plan_without_a_plan_image_shows_a_grid_and_links(node_cubes):
     img = v.screenshot()
     mid = img[int(round((ay + by) / 2)), int(round((ax + bx) / 2))]
     assert mid.min() > 200                            # the a–b link, white
+
+    def grid_near(x, y) -> bool:
+        """A grid-coloured pixel (shapes.grid: 0.32, 0.32, 0.36) within a pixel of (x, y) m."""
+        wx, wy = (int(round(c)) for c in v.scene.plan.to_window(x, y))
+        patch = img[wy - 1:wy + 2, wx - 1:wx + 2].astype(int)
+        return bool((np.abs(patch - [82, 82, 92]).max(-1) <= 12).any())
+
+    # one line a metre, each way, and none between them
+    assert all(grid_near(x, 4.5) and not grid_near(x + 0.5, 4.5) for x in range(0, 4))
+    assert all(grid_near(-0.5, y) and not grid_near(-0.5, y + 0.5) for y in range(0, 4))
     v.close()
 
 
