@@ -124,6 +124,19 @@ FAULTS = [
     Fault("p", "tour convert --convention ignored by the command line",
           [(CLI, "convention=a.convention, to_convention", "convention=None, to_convention")],
           ["tests/test_cli_options.py"]),
+    # The faults that the repaired assertions (issue 16, "cannot fail") now catch:
+    Fault("q", "the plan's grid drawn every 2 m instead of every metre",
+          [("tour/viewer/shapes.py", "    a = lines(segs, (0.32, 0.32, 0.36))\n",
+            "    a = lines(segs[::2], (0.32, 0.32, 0.36))\n")],
+          ["tests/test_viewer_mouse.py"]),
+    Fault("r", "HDR faces read as float64",
+          [("tour/images.py", "    return np.ascontiguousarray(a[..., ::-1])  # OpenCV gives BGR\n",
+            "    return np.ascontiguousarray(a[..., ::-1], np.float64)\n")],
+          ["tests/test_faceio.py"]),
+    Fault("s", "the viewer's screenshot() includes the HUD text",
+          [("tour/viewer/viewer.py", "        return self.scene.capture(chrome=chrome)\n",
+            "        return self.scene.capture(chrome=True)\n")],
+          ["tests/test_viewer_api.py"]),
     *[_turned_face(f, how) for f in ("px", "nx", "py", "ny", "pz", "nz")
       for how in ("turned", "mirrored")],
     Fault("m-rename", "a failed write renamed into place anyway (a partial file)",
@@ -167,13 +180,16 @@ def apply(copy: Path, fault: Fault) -> None:
         path.write_text(text.replace(old, new))
 
 
-def run_tests(copy: Path, tests: list[str]) -> tuple[int, float]:
+def run_tests(copy: Path, tests: list[str]) -> tuple[int, float, str]:
+    """pytest's exit status, the seconds it took and the first failing test."""
     env = {**os.environ, "PYTHONPATH": str(copy), "PYTHONDONTWRITEBYTECODE": "1"}
     start = time.monotonic()
     r = subprocess.run([sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:cacheprovider",
-                        "-o", "addopts=", *tests], cwd=copy, env=env,
-                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    return r.returncode, time.monotonic() - start
+                        "-o", "addopts=", "-rfE", *tests], cwd=copy, env=env,
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    failed = [line.split()[1] for line in r.stdout.splitlines()
+              if line.startswith(("FAILED ", "ERROR ")) and len(line.split()) > 1]
+    return r.returncode, time.monotonic() - start, (failed[0] if failed else "")
 
 
 def main(argv=None) -> int:
@@ -191,22 +207,24 @@ def main(argv=None) -> int:
     with tempfile.TemporaryDirectory(prefix="tour-faults-") as tmp:
         if not a.no_baseline:
             tests = sorted({t for f in faults for t in f.tests})
-            rc, secs = run_tests(make_copy(Path(tmp) / "base"), tests)
+            rc, secs, first = run_tests(make_copy(Path(tmp) / "base"), tests)
             print(f"{'baseline':14} {'passed' if rc == 0 else 'FAILED':8} {secs:6.1f} s  "
                   f"unpatched: {' '.join(Path(t).name for t in tests)}", flush=True)
             if rc != 0:
-                print("the tests fail without any fault: fix them first", file=sys.stderr)
+                print(f"the tests fail without any fault ({first}): fix them first",
+                      file=sys.stderr)
                 return 2
         survived = []
         for k, fault in enumerate(faults):
             copy = make_copy(Path(tmp) / f"f{k}")
             apply(copy, fault)
-            rc, secs = run_tests(copy, fault.tests)
+            rc, secs, first = run_tests(copy, fault.tests)
             # pytest: 1 = a test failed; 2-4 = errors (collection, usage); 5 = no tests
             verdict = "killed" if rc in (1, 2, 3) else "SURVIVED"
             if verdict == "SURVIVED":
                 survived.append(fault.name)
-            print(f"{fault.name:14} {verdict:8} {secs:6.1f} s  {fault.what}", flush=True)
+            print(f"{fault.name:14} {verdict:8} {secs:6.1f} s  {fault.what}"
+                  + (f"\n{'':24}by {first}" if first else ""), flush=True)
             shutil.rmtree(copy, ignore_errors=True)
     print(f"{len(faults) - len(survived)} of {len(faults)} faults killed"
           + (f"; survived: {' '.join(survived)}" if survived else ""))
