@@ -69,13 +69,24 @@ FAULTS = [
             "    return tuple(POVRAY_WORLD @ np.asarray(v) for v in g.FRAMES[face])\n",
             "    f, r, u = (POVRAY_WORLD @ np.asarray(v) for v in g.FRAMES[face])\n"
             "    return (f, -r, -u) if face == 'nz' else (f, r, u)\n")],
-          ["tests/test_conventions.py", "tests/test_renderer_povray.py"]),
+          ["tests/test_renderer_povray.py", "tests/test_conventions.py"]),
     Fault("b2", "POV-Ray's camera for the side face ny mirrored",
           [("tour/conventions.py",
             "    return tuple(POVRAY_WORLD @ np.asarray(v) for v in g.FRAMES[face])\n",
             "    f, r, u = (POVRAY_WORLD @ np.asarray(v) for v in g.FRAMES[face])\n"
             "    return (f, -r, u) if face == 'ny' else (f, r, u)\n")],
           ["tests/test_renderer_povray.py"]),
+    Fault("b3", "the vtk renderer's bottom face nz turned 180°",
+          [("tour/renderers/base.py", "        return self.view(eye, forward, up, 90.0, (n, n))\n",
+            "        if face == 'nz':\n"
+            "            up = -up\n"
+            "        return self.view(eye, forward, up, 90.0, (n, n))\n")],
+          ["tests/test_renderer_vtk.py"]),
+    Fault("b4", "the vtk renderer's side face ny mirrored",
+          [("tour/renderers/base.py", "        return self.view(eye, forward, up, 90.0, (n, n))\n",
+            "        image = self.view(eye, forward, up, 90.0, (n, n))\n"
+            "        return image[:, ::-1] if face == 'ny' else image\n")],
+          ["tests/test_renderer_vtk.py"]),
     Fault("c", "write_atomic writes in place: no temporary file, no rename",
           [(ATOMIC,
             "    with replacing(path) as tmp:\n"
