@@ -99,8 +99,10 @@ def test_equirect_to_cube_against_py360convert_on_a_photograph_like_image():
     ours_db, theirs_db, between_db = psnr(ours, truth), psnr(theirs, truth), psnr(ours, theirs)
     print(f"PSNR vs truth: ours {ours_db:.1f} dB, py360convert {theirs_db:.1f} dB; "
           f"ours vs py360convert {between_db:.1f} dB")
-    # The two agree (same convention mapping: a wrong turn would be ~10 dB)
-    # and ours is the closer to the truth (py360convert's stretched grid).
+    # The two agree and ours is the closer to the truth (py360convert's
+    # stretched grid). This scene does not prove orientation (its sky is the
+    # same under any turn of pz, and a mirrored nx costs little overall): the
+    # direction-coloured tests above do, to a fraction of a pixel per face.
     assert between_db > 25
     assert ours_db > 30
     assert ours_db > theirs_db + 0.5
