@@ -31,7 +31,7 @@ def test_snapshot_equals_the_viewers_screenshot_of_the_same_state(tour_path):
         v.goto("n1")
         v.settle()
         v.look(yaw=30, pitch=-10, roll=5, fov=70)
-        assert psnr(shot, v.screenshot()) >= 50
+        assert psnr(shot, v.screenshot()) >= 60  # the same scene: identical here
     finally:
         v.close()
 
@@ -40,7 +40,7 @@ def test_rectilinear_snapshot_matches_the_cpu_reprojection(tour_path):
     t = tour.load(tour_path)
     shot = tour.snapshot(t, node="n2", yaw=-60, pitch=20, fov=80, size=(320, 180))
     cpu = t.node("n2").load_cube().view(yaw=-60, pitch=20, fov=80, size=(320, 180))
-    assert psnr(shot, cpu) >= 40
+    assert psnr(shot, cpu) >= 62  # 64.8 dB here; half a texel off scores 56
 
 
 def test_a_pan_has_one_frame_per_tick_and_turns_once():

@@ -87,6 +87,7 @@ def test_a_minified_view_matches_the_cpu_view_of_the_level_drawn(scene):
         assert s.sky.drawn_size == 64
         got = s.capture().astype(float)
         ref = cube.resized(64).view(yaw=30, pitch=20, fov=120, size=(160, 90)).astype(float)
-        assert 10 * np.log10(255 ** 2 / ((got - ref) ** 2).mean()) >= 40
+        # 58.2 dB here; half a texel off scores 51.6
+        assert 10 * np.log10(255 ** 2 / ((got - ref) ** 2).mean()) >= 56
     finally:
         s.window.SetSize(W, H)
