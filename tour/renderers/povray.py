@@ -54,7 +54,6 @@ class PovRayRenderer(Renderer):
         self.tmp = Path(tempfile.mkdtemp(prefix="tour-povray-"))
 
     def view(self, eye, forward, up, fov: float, size: tuple[int, int]) -> np.ndarray:
-        w, h = size
         f = np.asarray(forward, float)
         f = f / np.linalg.norm(f)
         u = np.asarray(up, float)
