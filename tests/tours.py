@@ -104,8 +104,9 @@ def node_of(image) -> int:
 
 def make_tour(folder: Path, count: int = 3, n: int = 64, spacing: float = 2.0,
               name: str = "test tour") -> Path:
-    """A row of ``count`` nodes along +x, each linked to the next, saved with
-    its faces as PNG files; returns the tour file's path."""
+    """A row of ``count`` nodes along +x, each linked to the next, each a
+    direction room of its own amplitude (AMPLITUDES, in turn) saved as PNG
+    faces; returns the tour file's path."""
     folder = Path(folder)
     nodes = {}
     for k in range(count):
