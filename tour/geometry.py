@@ -209,7 +209,7 @@ def fisheye_directions(size: int, yaw: float = 0.0, pitch: float = 90.0,
     The angle from the view direction grows linearly with the distance from
     the image centre, reaching fov/2 at the rim. Returns (directions
     (size, size, 3), inside mask (size, size)). The default looks straight up
-    with north (+y) at the top of the image.
+    with north (+y, the front) at the bottom of the image and east at its right.
     """
     c = face_coords(size)
     x, y = c[None, :], -c[:, None]
