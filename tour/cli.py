@@ -184,6 +184,23 @@ def dispatch(a) -> int:
     raise AssertionError(a.command)
 
 
+def _os_fix(e: OSError) -> str:
+    """What to do about an operating-system error, by its kind."""
+    import errno
+
+    fixes = {
+        errno.ENOSPC: "free space on that disk or choose another output, then run it again",
+        errno.EDQUOT: "free space on that disk or choose another output, then run it again",
+        errno.ENAMETOOLONG: "use a shorter file or folder name",
+        errno.EACCES: "choose a file or folder you may read and write",
+        errno.EPERM: "choose a file or folder you may read and write",
+        errno.EROFS: "the disk is read-only: choose an output on a writable disk",
+        errno.ENOENT: "check that the path exists",
+        errno.ENOTDIR: "a part of the path is a file, not a folder: check the path",
+    }
+    return fixes.get(e.errno, "check the path and the disk, then run the command again")
+
+
 def main(argv: list[str] | None = None) -> int:
     a = parser().parse_args(argv)
     try:
@@ -199,8 +216,7 @@ def main(argv: list[str] | None = None) -> int:
         # A fault of the machine, not of the input (a full disk, a vanished
         # folder) that no check before the work could foresee: one line all the same.
         where = f"{printable(e.filename)}: " if e.filename else ""
-        print(f"tour {a.command}: {where}{e.strerror or e}; free space or choose "
-              "another output, then run the command again", file=sys.stderr)
+        print(f"tour {a.command}: {where}{e.strerror or e}; {_os_fix(e)}", file=sys.stderr)
         return 2
     except MemoryError:
         print(f"tour {a.command}: out of memory; use smaller images or a smaller --size",
