@@ -76,6 +76,14 @@ class Scene:
     def sky(self) -> Skybox:
         return self.skies[self.current_sky]
 
+    @property
+    def full_resolution(self) -> bool:
+        """Whether the node shown is drawn from its full decode (not the quick
+        preview) at the pyramid level the current fov needs."""
+        sky = self.sky
+        return (sky.pyramid is not None and not sky.pyramid.preview
+                and sky.level == sky.pyramid.level_for(self.look.fov, self.size[1]))
+
     # --- state --------------------------------------------------------------
 
     def set_look(self, look: Look) -> None:
@@ -123,9 +131,10 @@ class Scene:
 
     def preload(self, pyramid: Pyramid) -> bool:
         """Upload the level of a node's pyramid that the current fov needs
-        (True if that took an upload): a later jump to it is a swap."""
+        (True if that took an upload): a later jump to it is a swap. Nothing
+        is uploaded that would push another preload out of the pool."""
         level = pyramid.level_for(self.look.fov, self.size[1])
-        if self.textures.has(pyramid, level):
+        if self.textures.has(pyramid, level) or not self.textures.fits(pyramid, level):
             return False
         self.textures.preload(pyramid, level, self.sky_renderer)
         return True

@@ -106,7 +106,10 @@ class TexturePool:
 
     Uploading a 1024² level takes ~30 ms on llvmpipe; uploading the current
     level of each cached neighbour ahead of time (``preload``, at idle) makes a
-    jump to it just a texture swap. Textures on screen are never dropped.
+    jump to it just a swap. The budget bounds the textures kept for later: the
+    ones on screen (``in_use``) and the one just asked for are never dropped,
+    whatever their size, so a narrow view of large faces (a 2048² level is a
+    76 MB atlas) always gets its full-resolution level even from a small pool.
     """
 
     def __init__(self, budget: int):
@@ -127,13 +130,23 @@ class TexturePool:
         return self._key(pyramid, level) in self._items
 
     def get(self, pyramid: Pyramid, level: int) -> vtk.vtkTexture:
+        """The texture of this level, made if needed; it stays until the
+        next call at least, and as long as it is in ``in_use``."""
         key = self._key(pyramid, level)
-        if key not in self._items:
+        item = self._items.get(key)
+        if item is None:
             atlas = pyramid.levels[level][1]
-            self._items[key] = (weakref.ref(pyramid), texture(atlas, bottom_up=True), atlas.nbytes)
+            item = (weakref.ref(pyramid), texture(atlas, bottom_up=True), atlas.nbytes)
+            self._items[key] = item
         self._items.move_to_end(key)
-        self._trim()
-        return self._items[key][1]
+        self._trim(keep=key)
+        return item[1]
+
+    def fits(self, pyramid: Pyramid, level: int) -> bool:
+        """Whether this level could be kept beside the textures kept now
+        (preloading one that does not would only evict another preload)."""
+        spare = sum(b for _, t, b in self._items.values() if t not in self.in_use)
+        return spare + pyramid.levels[level][1].nbytes <= self.budget
 
     def preload(self, pyramid: Pyramid, level: int, renderer) -> None:
         """Upload now (the caller's frame time), so a later jump only swaps."""
@@ -145,16 +158,18 @@ class TexturePool:
     def nbytes(self) -> int:
         return sum(b for _, _, b in self._items.values())
 
-    def _trim(self) -> None:
-        total = self.nbytes
+    def _trim(self, keep=None) -> None:
+        """Drop the least recently used textures not on screen (nor ``keep``)
+        until those left for later fit the budget."""
+        spare = sum(b for _, t, b in self._items.values() if t not in self.in_use)
         for key in list(self._items):
-            if total <= self.budget:
+            if spare <= self.budget:
                 break
             _, t, b = self._items[key]
-            if t in self.in_use:
+            if t in self.in_use or key == keep:
                 continue
             del self._items[key]
-            total -= b
+            spare -= b
 
 
 class Skybox:
@@ -184,13 +199,12 @@ class Skybox:
         self.yaw_offset = yaw_offset
         if pyramid is self.pyramid and level == self.level:
             return False
+        tex = self.pool.get(pyramid, level)
         n = pyramid.levels[level][0]
         if n not in self._sizes:
             self._sizes[n] = _quads(n)
         self.mapper.SetInputData(self._sizes[n])
-        old = self.actor.GetTexture()
-        self.pool.in_use.discard(old)
-        tex = self.pool.get(pyramid, level)
+        self.pool.in_use.discard(self.actor.GetTexture())
         self.pool.in_use.add(tex)
         self.actor.SetTexture(tex)
         self.pyramid, self.level = pyramid, level

@@ -109,6 +109,12 @@ class Viewer:
         return self.scene.size
 
     @property
+    def full_resolution(self) -> bool:
+        """Whether the node is drawn at full resolution: its full decode (not
+        the 1/8 preview), at the pyramid level the fov needs (see settle)."""
+        return self.scene.full_resolution
+
+    @property
     def message(self) -> str:
         """The HUD message shown now ('' if none)."""
         return self.scene.hud.said
