@@ -102,76 +102,91 @@ def write_tour(folder: Path, n: int = 2048, nodes: int = 8, files: bool = True) 
     return Tour("Soak", tour_nodes, "n0", 1.6, floors)
 
 
-def random_event(v, rng) -> str:
-    """Do one random thing to the viewer, as the window would; its kind."""
-    from tour.viewer.actions import look_toward
-
+def random_event(v, rng, jumps: float = 0.1) -> str:
+    """Do one random thing to the viewer, as the window would; its kind.
+    About a ``jumps`` share of events are ones that move to another node
+    (a hotspot, the plan, a link key, Backspace, a menu link, goto)."""
     w, h = v.size
     s = v.state
+    jump = rng.random() < jumps
     if s.prompt is not None:            # the view prompt (v): type, then Enter or Escape
-        key = rng.choice(["1", "2", "0", "minus", "space", "period", "BackSpace", "Return",
-                          "Return", "Escape", "x"])
-        v.press(key)
+        v.press(str(rng.choice(["1", "2", "0", "minus", "space", "period", "BackSpace",
+                                "Return", "Return", "Escape", "x"])))
         return "prompt"
     if s.menu:                          # the right-click menu: pick an item, or close it
         items = v.scene.menu.items
-        if rng.random() < 0.2 or not items:
+        allowed = [i for i, (_, a) in enumerate(items)
+                   if a != "quit" and (a.startswith("goto:") or a == "back") == jump]
+        if not allowed or rng.random() < 0.15:
             v.press("Escape")
-            return "menu"
-        i = int(rng.integers(len(items)))
-        if items[i][1] == "quit":
-            v.press("Escape")
-            return "menu"
-        v.click(*v.scene.menu.item_centre(i))
+        else:
+            v.click(*v.scene.menu.item_centre(int(rng.choice(allowed))))
         return "menu"
+    if jump:
+        return _jump_event(v, rng)
     r = rng.random()
-    if r < 0.30:
+    if r < 0.33:
         v.press(str(rng.choice(KEYS)), shift=bool(rng.random() < 0.2))
         return "key"
-    if r < 0.34:
+    if r < 0.37:
         v.press("v")
         return "key"
-    if r < 0.40:
-        links = v.tour.neighbours(s.node)
-        if links:
-            target = str(rng.choice(links))
-            if v.hotspot_pixel(target) is None:   # turn toward it: hotspots lie on the floor
-                look_toward(v, target)
-                v.look(pitch=-30.0)
-            if v.hotspot_pixel(target) is not None:
-                v.click(*v.hotspot_pixel(target))
-        return "hotspot"
-    if r < 0.44:
-        shown = [n for n in v.tour.nodes if v.plan_pixel(n) is not None]
-        if shown and rng.random() < 0.8:
-            v.click(*v.plan_pixel(str(rng.choice(shown))))
-        else:
-            v.click(float(rng.uniform(0, w)), float(rng.uniform(0, h)))
-        return "plan"
-    if r < 0.47:
+    if r < 0.41:                        # the plan: empty places, tabs, the inset's edge
+        v.click(float(rng.uniform(0, w)), float(rng.uniform(0, h)))
+        return "click"
+    if r < 0.45:
         v.click(float(rng.uniform(0, w)), float(rng.uniform(0, h)), button="right")
         return "menu"
-    if r < 0.62:
+    if r < 0.63:
         p0 = (float(rng.uniform(0, w)), float(rng.uniform(0, h)))
         p1 = (p0[0] + float(rng.normal(0, w / 6)), p0[1] + float(rng.normal(0, h / 6)))
         v.drag(p0, p1, button="middle" if rng.random() < 0.15 else "left")
         return "drag"
-    if r < 0.72:
+    if r < 0.75:
         v.scroll(int(rng.choice([-3, -1, 1, 1, 2])))
         return "wheel"
-    if r < 0.78:
+    if r < 0.82:
         v.hover(float(rng.uniform(0, w)), float(rng.uniform(0, h)))
         return "hover"
-    if r < 0.80:
-        v.goto(str(rng.choice(list(v.tour.nodes))))
-        return "jump"
     v.look(yaw=float(rng.uniform(-180, 180)), pitch=float(rng.uniform(-60, 60)),
            fov=float(rng.choice(FOVS)))
     return "view"
 
 
+def _jump_event(v, rng) -> str:
+    from tour.viewer.actions import look_toward
+
+    r = rng.random()
+    links = v.tour.neighbours(v.state.node)
+    if r < 0.4 and links:
+        target = str(rng.choice(links))
+        if v.hotspot_pixel(target) is None:   # turn toward it: hotspots lie on the floor
+            look_toward(v, target)
+            v.look(pitch=-30.0)
+        if v.hotspot_pixel(target) is not None:
+            v.click(*v.hotspot_pixel(target))
+        return "hotspot"
+    if r < 0.65:
+        shown = [n for n in v.tour.nodes if v.plan_pixel(n) is not None]
+        if shown:
+            v.click(*v.plan_pixel(str(rng.choice(shown))))
+        else:
+            v.press("p")                      # the plan was hidden: show it for next time
+        return "plan"
+    if r < 0.8:
+        v.press(str(rng.choice(["1", "2", "3", "BackSpace"])))
+        return "key"
+    if r < 0.9:
+        w, h = v.size
+        v.click(float(rng.uniform(0, w)), float(rng.uniform(0, h)), button="right")
+        return "menu"
+    v.goto(str(rng.choice(list(v.tour.nodes))))
+    return "jump"
+
+
 def soak(tour: Tour, cache_mb: int, events: int, seed: int = 0, size=(640, 360),
-         every: int = 1000, snapshots: Path | None = None, log=print) -> dict:
+         every: int = 1000, snapshots: Path | None = None, jumps: float = 0.1,
+         log=print) -> dict:
     """Run ``events`` random events; raise AssertionError at the first node not
     at full resolution after settle(). Returns counts, jumps and RSS (MB)."""
     from tour.viewer import Viewer
@@ -183,7 +198,7 @@ def soak(tour: Tour, cache_mb: int, events: int, seed: int = 0, size=(640, 360),
     v = Viewer(tour, size=size, offscreen=True, transition="fade", cache_mb=cache_mb,
                snapshots=snapshots or ".")
     kinds: dict[str, int] = {}
-    jumps, levels = 0, set()
+    moved, levels = 0, set()
     try:
         v.settle()
         v.render()
@@ -191,10 +206,10 @@ def soak(tour: Tour, cache_mb: int, events: int, seed: int = 0, size=(640, 360),
         t0 = time.perf_counter()
         for i in range(1, events + 1):
             before = v.state.node
-            kind = random_event(v, rng)
+            kind = random_event(v, rng, jumps)
             kinds[kind] = kinds.get(kind, 0) + 1
             if v.state.node != before:
-                jumps += 1
+                moved += 1
                 v.settle()
             v.render()
             if not v.full_resolution:
@@ -209,10 +224,10 @@ def soak(tour: Tour, cache_mb: int, events: int, seed: int = 0, size=(640, 360),
             if i % every == 0 or i == events:
                 rss.append(proc.memory_info().rss / 2**20)
                 log(f"  {i:6d} events  {time.perf_counter() - t0:6.0f} s  RSS {rss[-1]:6.0f} MB"
-                    f"  jumps {jumps}", flush=True)
+                    f"  jumps {moved}", flush=True)
     finally:
         v.close()
-    return {"cache_mb": cache_mb, "events": events, "jumps": jumps, "kinds": kinds,
+    return {"cache_mb": cache_mb, "events": events, "jumps": moved, "kinds": kinds,
             "levels": sorted(levels), "rss_mb": [round(x) for x in rss]}
 
 
@@ -223,16 +238,19 @@ def main(argv=None) -> int:
     a.add_argument("--faces", type=int, default=2048, help="face size of the generated tour")
     a.add_argument("--nodes", type=int, default=8)
     a.add_argument("--seed", type=int, default=0)
+    a.add_argument("--jumps", type=float, default=0.03,
+                   help="share of events that move to another node (each waits for the full decode)")
     a.add_argument("--tour-dir", help=argparse.SUPPRESS)   # the child run: a tour already written
     args = a.parse_args(argv)
     if args.tour_dir:
         folder = Path(args.tour_dir)
         tour = write_tour(folder, args.faces, args.nodes, files=False)
         out = soak(tour, args.cache_mb[0], args.events, args.seed,
-                   every=max(1, min(1000, args.events // 10)), snapshots=folder / "shots")
+                   every=max(1, min(1000, args.events // 10)), snapshots=folder / "shots",
+                   jumps=args.jumps)
         print("RESULT " + json.dumps(out), flush=True)
         return 0
-    print(f"viewer soak: {args.events} events, {args.nodes} nodes of 6×{args.faces}² JPEG faces, "
+    print(f"viewer soak: {args.events} events ({args.jumps:.0%} of them jumps), {args.nodes} nodes of 6×{args.faces}² JPEG faces, "
           f"window 640×360 offscreen, fade on, --cache-mb {' '.join(map(str, args.cache_mb))}")
     print(f"  machine: {describe()}")
     results = []
@@ -244,7 +262,8 @@ def main(argv=None) -> int:
             print(f"--cache-mb {mb}:", flush=True)
             r = subprocess.run([sys.executable, __file__, "--tour-dir", tmp, "--cache-mb", str(mb),
                                 "--events", str(args.events), "--faces", str(args.faces),
-                                "--nodes", str(args.nodes), "--seed", str(args.seed)],
+                                "--nodes", str(args.nodes), "--seed", str(args.seed),
+                                "--jumps", str(args.jumps)],
                                stdout=subprocess.PIPE, text=True)
             lines = r.stdout.splitlines()
             print("\n".join(ln for ln in lines if not ln.startswith("RESULT ")), flush=True)

@@ -24,7 +24,7 @@ def test_random_events_with_narrow_views_raise_nothing_and_end_at_full_resolutio
                            every=100, snapshots=tmp_path, log=lambda *a, **k: None)
     assert out["jumps"] >= 20
     assert 1024 in out["levels"]           # the narrow views drew the full-resolution level
-    assert {"key", "hotspot", "plan", "menu", "drag", "wheel", "view"} <= set(out["kinds"])
+    assert {"key", "hotspot", "plan", "menu", "drag", "wheel", "view", "click"} <= set(out["kinds"])
 
 
 @pytest.mark.slow
