@@ -74,8 +74,10 @@ def _fullscreen(v) -> None:
 
 
 def quit_viewer(v) -> None:
+    """Mark the viewer closed and end its window's event loop, if one runs
+    (VTK's X interactor crashes on TerminateApp before Initialize)."""
     v.closed = True
-    if v.interactor is not None:
+    if v.interactor is not None and v.interactor.GetInitialized():
         v.interactor.TerminateApp()
 
 

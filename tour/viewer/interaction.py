@@ -4,13 +4,17 @@ An observer on vtkInteractorStyleUser replaces VTK's default handlers; a
 no-op CharEvent observer also silences VTK's own keys ('r' moves the camera,
 'w' wireframe, 'e' exit, 'f' fly-to, '3' stereo). A repeating timer drives
 the fade, swaps in full decodes as they land and expires HUD messages.
+Every callback goes through a Guard (guard.py): nothing raised in one reaches
+the terminal as a traceback. ``close`` takes the loop down in an order that
+is safe with events still queued: timer, observers, then the window.
 """
 
 from __future__ import annotations
 
 import vtk
 
-from .actions import click
+from .actions import click, quit_viewer
+from .guard import Guard
 
 CLICK_SLOP = 3     # pixels a press may move and still be a click
 TIMER_MS = 30
@@ -35,6 +39,9 @@ class Interaction:
         self.pressed: str | None = None
         self.start = self.last = (0, 0)
         self.dragging = False
+        self.guard = Guard(viewer.scene.hud.say, lambda: quit_viewer(viewer))
+        self.timer: int | None = None
+        self._observed: list[tuple[object, int]] = []
         for event, handler in (
                 ("KeyPressEvent", self.on_key), ("CharEvent", lambda *a: None),
                 ("KeyReleaseEvent", lambda *a: None),
@@ -49,8 +56,19 @@ class Interaction:
                 ("MouseWheelBackwardEvent", lambda *a: self.on_wheel(-1)),
                 ("TimerEvent", self.on_timer),
                 ("ConfigureEvent", self.on_resize)):
-            style.AddObserver(event, handler)
+            self._observed.append((style, style.AddObserver(event, self._callback(handler))))
+        # The window manager's close button: quit as q does (VTK would only end the loop).
+        self._observed.append((iren, iren.AddObserver(
+            "ExitEvent", self._callback(lambda *a: quit_viewer(viewer)))))
         viewer.interactor = iren
+
+    def _callback(self, handler):
+        """``handler`` guarded, and inert once the viewer is closed: VTK still
+        dispatches the X events queued behind a quit before its loop ends."""
+        def call(*args):
+            if not self.v.closed:
+                handler(*args)
+        return self.guard(call)
 
     def position(self) -> tuple[int, int]:
         """The event position with (0, 0) at the top-left pixel."""
@@ -102,8 +120,25 @@ class Interaction:
         relayout(self.v)
 
     def start_loop(self) -> None:
-        """Show the window and block until it closes."""
-        self.iren.Initialize()
-        self.iren.CreateRepeatingTimer(TIMER_MS)
-        self.v.render()
-        self.iren.Start()
+        """Show the window and block until it closes (then ``close``)."""
+        try:
+            self.iren.Initialize()
+            self.timer = self.iren.CreateRepeatingTimer(TIMER_MS)
+            self.guard(self.v.render)()
+            if not self.v.closed:
+                self.iren.Start()
+        finally:
+            self.close()
+
+    def close(self) -> None:
+        """Stop the timer, drop every observer (no Python runs from VTK after
+        this), then close the viewer: decoders joined, window finalized."""
+        if self.timer is not None:
+            self.iren.DestroyTimer(self.timer)
+            self.timer = None
+        for obj, tag in self._observed:
+            obj.RemoveObserver(tag)
+        self._observed.clear()
+        self.v.closed = True
+        self.v.close()
+        self.v.interactor = None

@@ -182,5 +182,11 @@ class Scene:
         return out
 
     def close(self) -> None:
+        """Release every texture while the window's context exists, then
+        finalize the window: no GL object outlives it into interpreter exit."""
         self.hotspots.clear()
+        for s in self.skies:
+            s.actor.SetTexture(None)
+            s.pyramid = None
+        self.textures.release(self.window)
         self.window.Finalize()

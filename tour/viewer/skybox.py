@@ -154,6 +154,13 @@ class TexturePool:
         renderer.GetRenderWindow().MakeCurrent()
         t.Load(renderer)
 
+    def release(self, window) -> None:
+        """Free every texture's GL storage (before the window is finalized)."""
+        for _, t, _ in self._items.values():
+            t.ReleaseGraphicsResources(window)
+        self._items.clear()
+        self.in_use.clear()
+
     @property
     def nbytes(self) -> int:
         return sum(b for _, _, b in self._items.values())

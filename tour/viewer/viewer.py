@@ -74,6 +74,7 @@ class Viewer:
                              fullscreen=False)
         self._prompt: str | None = None
         self.closed = False
+        self._shut = False
         self.interactor = None
         start = node or tour.start
         tour.node(start)  # TourError naming the nodes if there is no such node
@@ -300,10 +301,17 @@ class Viewer:
         return path
 
     def close(self) -> None:
-        """Close the window and stop the decoders."""
+        """Close the window and stop the decoders (once; later calls do nothing).
+
+        The order matters when quitting in a flood of events: the event loop
+        is told to end, the decoder threads are joined (nothing lands after
+        this), then the textures are released and the window finalized."""
+        from .actions import quit_viewer
+
         if not self.closed:
-            self.closed = True
-            if self.interactor is not None:
-                self.interactor.TerminateApp()
+            quit_viewer(self)
+        if self._shut:
+            return
+        self._shut = True
         self.cache.close()
         self.scene.close()
