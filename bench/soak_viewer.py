@@ -66,6 +66,7 @@ def write_tour(folder: Path, n: int = 2048, nodes: int = 8, files: bool = True) 
     from PIL import Image
 
     base = face_cube(n) if files else None
+    folder.mkdir(parents=True, exist_ok=True)
     tints = [(1.0, 0.8, 0.8), (0.8, 1.0, 0.8), (0.8, 0.8, 1.0), (1.0, 1.0, 0.7)]
     half = (nodes + 1) // 2
     floors = {"ground": Floor("ground", "Ground floor", None, (-2.0, -2.0, 11.0, 5.0), 0.0),
