@@ -27,12 +27,11 @@ import numpy as np
 import psutil
 
 HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE))   # machine.py, when imported from a test
+sys.path.insert(0, str(HERE))   # bench_viewer.py and machine.py, when imported from a test
 
+from bench_viewer import procedural_cube  # noqa: E402
 from machine import describe  # noqa: E402
 
-from tour import CubeMap  # noqa: E402
-from tour import geometry as g  # noqa: E402
 from tour.model import Floor, Link, Node, Tour, View  # noqa: E402
 
 #: Apertures the soak jumps to: narrow ones need the full-resolution level.
@@ -43,29 +42,13 @@ KEYS = ("Left", "Right", "Up", "Down", "less", "greater", "plus", "minus", "r", 
         "Prior", "Next", "1", "2", "3", "4", "BackSpace", "h", "F", "s", "f")
 
 
-def face_cube(n: int, seed: int = 0) -> CubeMap:
-    """Smooth but structured uint8 faces (a few dozen waves in direction space)."""
-    rng = np.random.default_rng(seed)
-    waves = rng.normal(size=(3, 5, 3)) * 5
-    faces = {}
-    for f in g.FACES:
-        d = g.face_directions(f, n).astype(np.float32)
-        d /= np.linalg.norm(d, axis=-1, keepdims=True)
-        out = np.zeros((n, n, 3), np.float32)
-        for c in range(3):
-            for k, w in enumerate(waves[c]):
-                out[..., c] += np.sin(d @ w.astype(np.float32) + k)
-        faces[f] = np.clip(128 + 22 * out, 0, 255).astype(np.uint8)
-    return CubeMap(faces)
-
-
 def write_tour(folder: Path, n: int = 2048, nodes: int = 8, files: bool = True) -> Tour:
     """``nodes`` nodes on two floors, a 4-wide grid of links (stairs between
     the floors), each node's six n² JPEG faces tinted apart, a plan per floor;
     with ``files`` False only the Tour over files written before."""
     from PIL import Image
 
-    base = face_cube(n) if files else None
+    base = procedural_cube(n, 0) if files else None
     folder.mkdir(parents=True, exist_ok=True)
     tints = [(1.0, 0.8, 0.8), (0.8, 1.0, 0.8), (0.8, 0.8, 1.0), (1.0, 1.0, 0.7)]
     half = (nodes + 1) // 2
