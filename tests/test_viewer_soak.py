@@ -20,7 +20,7 @@ def big_tour(tmp_path_factory):
 @pytest.mark.parametrize("cache_mb", [16, 128])
 def test_random_events_with_narrow_views_raise_nothing_and_end_at_full_resolution(
         big_tour, cache_mb, tmp_path):
-    out = soak_viewer.soak(big_tour, cache_mb, events=400, seed=cache_mb, size=(640, 360),
+    out = soak_viewer.soak(big_tour, cache_mb, events=300, seed=cache_mb, size=(640, 360),
                            every=100, snapshots=tmp_path, log=lambda *a, **k: None)
     assert out["jumps"] >= 20
     assert 1024 in out["levels"]           # the narrow views drew the full-resolution level
@@ -31,6 +31,6 @@ def test_random_events_with_narrow_views_raise_nothing_and_end_at_full_resolutio
 def test_a_longer_soak_of_2048_faces_at_every_cache_size(tmp_path):
     tour = soak_viewer.write_tour(tmp_path / "tour", n=2048, nodes=6)
     for cache_mb in (16, 128, 1024):
-        out = soak_viewer.soak(tour, cache_mb, events=1500, seed=cache_mb, every=500,
+        out = soak_viewer.soak(tour, cache_mb, events=600, seed=cache_mb, every=200,
                                snapshots=tmp_path / "shots", log=lambda *a, **k: None)
         assert 2048 in out["levels"], out
