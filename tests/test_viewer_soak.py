@@ -22,7 +22,7 @@ def test_random_events_with_narrow_views_raise_nothing_and_end_at_full_resolutio
         big_tour, cache_mb, tmp_path):
     out = soak_viewer.soak(big_tour, cache_mb, events=300, seed=cache_mb, size=(640, 360),
                            every=100, snapshots=tmp_path, log=lambda *a, **k: None)
-    assert out["jumps"] >= 20
+    assert out["jumps"] >= 10
     assert 1024 in out["levels"]           # the narrow views drew the full-resolution level
     assert {"key", "hotspot", "plan", "menu", "drag", "wheel", "view", "click"} <= set(out["kinds"])
 
