@@ -187,6 +187,8 @@ def soak(tour: Tour, cache_mb: int, events: int, seed: int = 0, size=(640, 360),
         v.settle()
         v.render()
         rss = [proc.memory_info().rss / 2**20]
+        log(f"  {0:6d} events  {0:6.0f} s  RSS {rss[0]:6.0f} MB  (base: the first node shown)",
+            flush=True)
         t0 = time.perf_counter()
         for i in range(1, events + 1):
             before = v.state.node
@@ -234,8 +236,9 @@ def main(argv=None) -> int:
                    jumps=args.jumps)
         print("RESULT " + json.dumps(out), flush=True)
         return 0
-    print(f"viewer soak: {args.events} events ({args.jumps:.0%} of them jumps), {args.nodes} nodes of 6×{args.faces}² JPEG faces, "
-          f"window 640×360 offscreen, fade on, --cache-mb {' '.join(map(str, args.cache_mb))}")
+    print(f"viewer soak: {args.events} events ({args.jumps:.0%} of them jumps), {args.nodes} "
+          f"nodes of 6×{args.faces}² JPEG faces, window 640×360 offscreen, fade on, "
+          f"--cache-mb {' '.join(map(str, args.cache_mb))}")
     print(f"  machine: {describe()}")
     results = []
     with tempfile.TemporaryDirectory(prefix="tour-soak-") as tmp:
@@ -244,17 +247,21 @@ def main(argv=None) -> int:
         print(f"  (wrote the tour in {time.perf_counter() - t:.0f} s)", flush=True)
         for mb in args.cache_mb:
             print(f"--cache-mb {mb}:", flush=True)
-            r = subprocess.run([sys.executable, __file__, "--tour-dir", tmp, "--cache-mb", str(mb),
-                                "--events", str(args.events), "--faces", str(args.faces),
-                                "--nodes", str(args.nodes), "--seed", str(args.seed),
-                                "--jumps", str(args.jumps)],
-                               stdout=subprocess.PIPE, text=True)
-            lines = r.stdout.splitlines()
-            print("\n".join(ln for ln in lines if not ln.startswith("RESULT ")), flush=True)
-            if r.returncode != 0:
-                print(f"  FAILED at --cache-mb {mb} (exit {r.returncode})")
+            child = subprocess.Popen([sys.executable, __file__, "--tour-dir", tmp,
+                                      "--cache-mb", str(mb), "--events", str(args.events),
+                                      "--faces", str(args.faces), "--nodes", str(args.nodes),
+                                      "--seed", str(args.seed), "--jumps", str(args.jumps)],
+                                     stdout=subprocess.PIPE, text=True)
+            result = None
+            for line in child.stdout:     # the series as it comes, the result kept
+                if line.startswith("RESULT "):
+                    result = json.loads(line[7:])
+                else:
+                    print(line, end="", flush=True)
+            if child.wait() != 0 or result is None:
+                print(f"  FAILED at --cache-mb {mb} (exit {child.returncode})")
                 return 1
-            results.append(json.loads(next(ln for ln in lines if ln.startswith("RESULT "))[7:]))
+            results.append(result)
     print("summary (RSS in MB: the base after the first node, then every "
           f"{max(1, min(1000, args.events // 10))} events):")
     for r in results:
