@@ -74,6 +74,7 @@ class Viewer:
                              fullscreen=False)
         self._prompt: str | None = None
         self.closed = False
+        self._shut = False
         self.interactor = None
         start = node or tour.start
         tour.node(start)  # TourError naming the nodes if there is no such node
@@ -107,6 +108,12 @@ class Viewer:
     @property
     def size(self) -> tuple[int, int]:
         return self.scene.size
+
+    @property
+    def full_resolution(self) -> bool:
+        """Whether the node is drawn at full resolution: its full decode (not
+        the 1/8 preview), at the pyramid level the fov needs (see settle)."""
+        return self.scene.full_resolution
 
     @property
     def message(self) -> str:
@@ -295,10 +302,17 @@ class Viewer:
         return path
 
     def close(self) -> None:
-        """Close the window and stop the decoders."""
+        """Close the window and stop the decoders (once; later calls do nothing).
+
+        The order matters when quitting in a flood of events: the event loop
+        is told to end, the decoder threads are joined (nothing lands after
+        this), then the textures are released and the window finalized."""
+        from .actions import quit_viewer
+
         if not self.closed:
-            self.closed = True
-            if self.interactor is not None:
-                self.interactor.TerminateApp()
+            quit_viewer(self)
+        if self._shut:
+            return
+        self._shut = True
         self.cache.close()
         self.scene.close()
