@@ -138,7 +138,8 @@ class FaceCache:
     def _decode(self, node_id: str) -> Pyramid | None:
         try:
             pyramid = Pyramid(self._load(node_id))
-        except (TourError, OSError, ValueError, MemoryError) as e:
+        except Exception as e:  # noqa: BLE001 - any failure is this node's, shown in the HUD
+            # (a cv2.error or a bug must not leave a failed future pending for ever)
             with self._lock:
                 self._errors[node_id] = _message(node_id, e)
                 self._pending.pop(node_id, None)
