@@ -33,13 +33,18 @@ class Renderer:
 
     ``up`` is the scene's up axis ("z" or "y"); ``options`` are strings the
     user passed with ``--option``, each back-end reads them its own way.
+    ``allow_commands`` (``--allow-scene-commands``) lets a scene that is a
+    program run commands and files with the user's permissions.
     """
 
     name = "base"
     #: True when views are float32 radiance (HDR), False for uint8 RGB.
     hdr = False
+    #: True when scene files are programs (POV-Ray, Radiance): such back-ends
+    #: confine them and take ``allow_commands``.
+    scene_code = False
 
-    def __init__(self, scene, up: str = "z", options=()):
+    def __init__(self, scene, up: str = "z", options=(), allow_commands: bool = False):
         self.scene = Path(scene)
         if not self.scene.exists():
             raise TourError(f"{self.scene}: no such scene file; check the path")
@@ -47,6 +52,7 @@ class Renderer:
             raise TourError(f"{self.scene}: --up must be y or z, not {up!r}")
         self.up = up
         self.options = list(options)
+        self.allow_commands = allow_commands
 
     def view(self, eye, forward, up, fov: float, size: tuple[int, int]) -> np.ndarray:
         """An (h, w, 3) perspective image from ``eye`` looking along
@@ -101,9 +107,13 @@ def renderer_class(name: str) -> type:
     return getattr(import_module(module), cls)
 
 
-def open_renderer(scene, name: str | None = None, up: str = "z", options=()) -> Renderer:
+def open_renderer(scene, name: str | None = None, up: str = "z", options=(),
+                  allow_commands: bool = False) -> Renderer:
     """An instance of the named (or suffix-chosen) back-end for ``scene``."""
-    return renderer_class(renderer_name(scene, name))(scene, up=up, options=options)
+    cls = renderer_class(renderer_name(scene, name))
+    if cls.scene_code:
+        return cls(scene, up=up, options=options, allow_commands=allow_commands)
+    return cls(scene, up=up, options=options)
 
 
 def parse_options(options, defaults: dict, where: str) -> tuple[dict, list[str]]:

@@ -8,27 +8,47 @@ the camera's vectors are given explicitly (direction of length 1; right and
 up of length 2·tan(fov/2)·aspect and 2·tan(fov/2)); POV-Ray draws ``right``
 toward the image's right and ``up`` toward its top, whatever the handedness.
 
-POV-Ray refuses to write outside its permitted paths (povray.conf), so it
-runs in a temporary folder with the scene's folder as a library path (+L),
-writes there, and we read the picture back.
+A scene is a program (#fopen, #read, #write, photon files), so POV-Ray runs
+confined (sandbox.py): it reads only the scene's folder and POV-Ray's own
+files (include path, configuration), writes only its temporary work folder,
+executes nothing but itself; its configuration (a povray.conf of ours, found
+through HOME) forbids shell-outs, and no povray.ini from POVINI, the user's
+home or the scene's folder is read. A refused file is one line naming it.
 """
 
 from __future__ import annotations
 
 import math
+import os
+import re
 import shutil
 import subprocess
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
 from ..errors import TourError
 from ..images import read_image
+from . import sandbox, scratch
 from .base import Renderer
 
-#: quiet, no display window, PNG, antialiasing on (adaptive, threshold 0.3)
-DEFAULT_ARGS = ["-D", "-GA", "+FN", "+A0.3", "+AM2", "+R3"]
+#: no display window, PNG, antialiasing on (adaptive, threshold 0.3)
+DEFAULT_ARGS = ["-D", "+FN", "+A0.3", "+AM2", "+R3"]
+
+#: quiet but for warnings and fatal errors, which name the file and line (``-GA``
+#: would silence them too); they change no pixel, so they are not in the fingerprint
+MESSAGES = ["-GD", "-GR", "-GS"]
+
+#: POV-Ray's own user configuration (it cannot loosen the system's):
+#: no shell-outs; the file rules state the same policy as the sandbox (POV-Ray
+#: 3.7 ignores them, bug FS326, so the sandbox is what enforces them).
+CONF = """[File I/O Security]
+restricted
+[Shellout Security]
+forbidden
+[Permitted Paths]
+{paths}
+"""
 
 
 def pov(v) -> str:
@@ -42,15 +62,30 @@ class PovRayRenderer(Renderer):
     POV-Ray command-line switches (e.g. ``+A0.1``, ``+Q9``) passed through."""
 
     name = "povray"
+    scene_code = True
 
-    def __init__(self, scene, up: str = "z", options=()):
-        super().__init__(scene, up, options)
-        self.exe = shutil.which("povray")
-        if self.exe is None:
+    def __init__(self, scene, up: str = "z", options=(), allow_commands: bool = False):
+        super().__init__(scene, up, options, allow_commands)
+        exe = shutil.which("povray")
+        if exe is None:
             raise TourError(f"{self.scene}: the povray renderer needs POV-Ray; install it "
                             "(Debian: apt-get install povray)")
+        self.exe = os.path.realpath(exe)
         self.scene = self.scene.resolve()
-        self.tmp = Path(tempfile.mkdtemp(prefix="tour-povray-"))
+        self.confined = sandbox.abi() > 0
+        if not self.confined and not allow_commands:
+            raise TourError(f"{self.scene}: cannot confine POV-Ray here (it needs Linux 5.13 "
+                            "or later with Landlock on); pass --allow-scene-commands to let "
+                            "the scene read and write with your permissions")
+        self.tmp = scratch.make(self.name, self)
+        self.work = self.tmp / "work"
+        self.home = self.tmp / "home"
+        self.work.mkdir()
+        self.reads = [self.scene.parent, *_povray_files(self.exe), *_user_library_paths(options)]
+        conf = self.home / ".povray" / "3.7" / "povray.conf"
+        conf.parent.mkdir(parents=True)
+        conf.write_text(CONF.format(paths="\n".join(
+            [f'read* = "{p}"' for p in self.reads] + [f'read+write* = "{self.work}"'])))
 
     def view(self, eye, forward, up, fov: float, size: tuple[int, int]) -> np.ndarray:
         w, h = size
@@ -63,26 +98,96 @@ class PovRayRenderer(Renderer):
         t = math.tan(math.radians(fov) / 2)
         camera = (f"camera {{ perspective location {pov(eye)} direction {pov(f)}\n"
                   f"  right {pov(2 * t * w / h * r)} up {pov(2 * t * u)} }}\n")
-        wrapper = self.tmp / "view.pov"
+        wrapper = self.work / "view.pov"
         wrapper.write_text(f'#include "{self.scene}"\n{camera}')
-        out = self.tmp / "view.png"
+        out = self.work / "view.png"
         out.unlink(missing_ok=True)
         cmd = [self.exe, f"+I{wrapper.name}", f"+O{out.name}", f"+W{w}", f"+H{h}",
-               f"+L{self.scene.parent}", *DEFAULT_ARGS, *self.options]
-        run = subprocess.run(cmd, cwd=self.tmp, capture_output=True, text=True)
+               f"+L{self.scene.parent}", *DEFAULT_ARGS, *MESSAGES, *self.options]
+        if self.confined:
+            cmd = sandbox.command(cmd, read=[*self.reads, self.home, "/etc/povray"],
+                                  write=[self.work], execute=[self.exe])
+        env = {k: v for k, v in os.environ.items() if k != "POVINI"}
+        env["HOME"] = str(self.home)  # our povray.conf, and no user povray.ini
+        run = subprocess.run(cmd, cwd=self.work, capture_output=True, text=True, env=env)
         if run.returncode != 0 or not out.exists():
-            raise TourError(f"{self.scene}: POV-Ray failed: {_last_error(run.stderr)}")
+            raise TourError(self._failure(run.stderr))
+        if "shellout" in run.stderr.lower() and "prohibited" in run.stderr.lower():
+            raise TourError(f"{self.scene}: POV-Ray shell-outs (Pre_Scene_Command and the "
+                            "like) are forbidden in a bake; drop them from --option")
         return read_image(out)[..., :3]
+
+    def _failure(self, stderr: str) -> str:
+        """POV-Ray's error as one line; a file the sandbox refused says so."""
+        text = _unwrap(stderr)
+        where = [w for w in re.findall(r"File '([^']*)' line (\d+):", text)
+                 if Path(w[0]).name != "view.pov"]  # not our wrapper (an unclosed brace)
+        at = f"{where[-1][0]}:{where[-1][1]}" if where else str(self.scene)
+        path, mode = _refused_file(text)
+        if path is not None:
+            resolved = Path(os.path.normpath(self.scene.parent / path))
+            if mode == "read" and not any(_inside(resolved, d) for d in self.reads):
+                return (f"{at}: reading {path} is refused: a POV-Ray scene may read only "
+                        f"files under its own folder ({self.scene.parent}) and POV-Ray's "
+                        "include path; copy the file beside the scene")
+            if mode in ("write", "append") and (os.path.isabs(path) or ".." in Path(path).parts):
+                return (f"{at}: writing {path} is refused: a POV-Ray scene may write only "
+                        "into the bake's temporary folder; write to a plain file name, "
+                        "without a folder")
+        return f"{at}: POV-Ray failed: {_last_error(text)}"
 
     @classmethod
     def fingerprint(cls) -> dict:
         return {"args": DEFAULT_ARGS}
 
     def close(self) -> None:
-        shutil.rmtree(self.tmp, ignore_errors=True)
+        scratch.close(getattr(self, "tmp", None))
+
+
+def _povray_files(exe: str) -> list[Path]:
+    """POV-Ray's own read-only files beside its install prefix (include path,
+    ini folder): ``<prefix>/share/povray-3.*``."""
+    prefix = Path(exe).parent.parent
+    return sorted((prefix / "share").glob("povray-3*"))
+
+
+def _user_library_paths(options) -> list[Path]:
+    """Folders the user named with ``--option +L<dir>``: theirs to grant."""
+    out = []
+    for opt in options:
+        m = re.match(r"(?:\+L|Library_Path=)(.+)", opt, re.I)
+        if m:
+            out.append(Path(m.group(1).strip('"')).resolve())
+    return out
+
+
+def _unwrap(text: str) -> str:
+    """POV-Ray wraps its messages at 80 columns, continuing with a space."""
+    return re.sub(r"\n (?=\S)", " ", text)
+
+
+def _refused_file(text: str) -> tuple[str | None, str | None]:
+    """(path, "read"/"write"/"append") of the file POV-Ray could not open."""
+    m = re.search(r"Cannot open user file (.+?) \((read|write|append)\)", text)
+    if m:
+        return m.group(1), m.group(2)
+    m = re.search(r"Cannot (?:find|open include) file '?(.+?)'?(?:,| even|\.?\n|\.?$)", text, re.M)
+    if m:
+        return m.group(1), "read"
+    return None, None
+
+
+def _inside(path: Path, folder) -> bool:
+    try:
+        return Path(os.path.realpath(path)).is_relative_to(os.path.realpath(folder))
+    except OSError:
+        return False
 
 
 def _last_error(text: str) -> str:
+    """The most telling line: the parse error, else the last error, else the last line."""
     lines = [l.strip() for l in text.splitlines() if l.strip()]
+    parse = [l.split("Parse Error:", 1)[1].strip() for l in lines
+             if "Parse Error:" in l and "Possible Parse Error" not in l]
     errors = [l for l in lines if "error" in l.lower()]
-    return (errors or lines or ["no output"])[-1]
+    return (parse or errors or lines or ["no output"])[-1]
