@@ -91,6 +91,8 @@ def parser() -> argparse.ArgumentParser:
                    help="where to write the tour file (default DIR/tour.yaml)")
     p.add_argument("--option", action="append", default=[], metavar="ARG",
                    help="pass an option through to the renderer (repeatable)")
+    p.add_argument("--allow-scene-commands", action="store_true",
+                   help="let the scene run commands (Radiance ! lines) with your permissions")
 
     p = sub.add_parser("snapshot", help="export views of a tour, headless")
     p.add_argument("tour")
@@ -166,7 +168,8 @@ def dispatch(a) -> int:
 
         bake(a.scene, a.output, tour=a.tour, grid=a.grid, eye=a.eye, size=a.size,
              renderer=a.renderer, up=a.up, workers=a.workers, scheduler=a.scheduler,
-             force=a.force, options=a.option, tour_file=a.tour_file)
+             force=a.force, options=a.option, tour_file=a.tour_file,
+             allow_scene_commands=a.allow_scene_commands)
         return 0
     if a.command == "snapshot":
         from .export import snapshot_command

@@ -29,13 +29,15 @@ LOG = "bake.log"
 def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024,
          renderer: str | None = None, up: str = "z", workers: int | None = None,
          scheduler=None, force: bool = False, options=(), tour_file=None,
-         quality: int = 90, progress: bool | None = None) -> Path:
+         quality: int = 90, progress: bool | None = None,
+         allow_scene_commands: bool = False) -> Path:
     """Bake ``scene`` into the folder ``output``; returns the tour file written
     (``output/tour.yaml`` unless ``tour_file`` says otherwise).
 
     Nodes come from the tour file ``tour`` or a grid of ``grid`` metres over
     every floor of the model. ``scheduler`` is a Dask address (or Client);
     otherwise ``workers`` local processes render (default all cores).
+    ``allow_scene_commands`` lets a scene run commands (Radiance ``!`` lines).
     """
     scene = Path(scene).resolve()
     if not scene.is_file():
@@ -62,7 +64,7 @@ def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024
     for node in baked.nodes.values():
         node.faces = (out / "nodes" / node.id / "{face}.jpg").resolve()
     _render(baked, scene, name, up, size, options, out, workers, scheduler, force,
-            quality, progress)
+            quality, progress, allow_scene_commands)
     tour_path.parent.mkdir(parents=True, exist_ok=True)
     from ..tourfile import save
 
@@ -127,7 +129,7 @@ def _nodes_from_grid(scene: Path, name: str, up: str, spacing: float, eye: float
 
 
 def _render(t: Tour, scene, name, up, size, options, out, workers, scheduler, force,
-            quality, progress) -> None:
+            quality, progress, allow_commands=False) -> None:
     base = scene_settings(scene, name, up, options, size)
     manifest = Manifest(out)
     manifest.forget_nodes(set(t.nodes), out / "nodes")
@@ -146,7 +148,8 @@ def _render(t: Tour, scene, name, up, size, options, out, workers, scheduler, fo
                 todo.append(face)
         if todo:
             folder.mkdir(parents=True, exist_ok=True)
-            jobs.append(NodeJob(node.id, eye, todo, size, str(scene), name, up, options))
+            jobs.append(NodeJob(node.id, eye, todo, size, str(scene), name, up, options,
+                                allow_commands))
     if not jobs:
         return
     from tqdm import tqdm

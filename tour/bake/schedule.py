@@ -1,15 +1,23 @@
 """Where node jobs run: a local process pool (spawned, so each worker opens
 its own renderer and GL context) or an existing Dask distributed cluster.
-Both yield results as they finish, in any order."""
+Both yield results as they finish, in any order.
+
+Renderers are closed (their temporary folders removed) when the jobs are
+done, fail or are interrupted: SIGTERM is turned into KeyboardInterrupt in
+the bake and into a clean exit in the pool's workers."""
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing
+import multiprocessing.util
 import os
+import signal
+import threading
 from typing import Iterable, Iterator
 
 from ..errors import TourError
-from .work import NodeJob, render_node
+from .work import NodeJob, close_renderers, render_node
 
 
 def run_local(jobs: list[NodeJob], workers: int | None = None) -> Iterator[dict]:
@@ -19,21 +27,52 @@ def run_local(jobs: list[NodeJob], workers: int | None = None) -> Iterator[dict]
         raise TourError(f"--workers needs at least 1 process, not {workers}")
     if not jobs:
         return
-    if workers == 1:
-        for job in jobs:
-            yield render_node(job)
-        return
-    ctx = multiprocessing.get_context("spawn")
-    procs = min(workers, len(jobs))
-    threads = max(1, (os.cpu_count() or 1) // procs)
-    with ctx.Pool(procs, initializer=_share_cores, initargs=(threads,)) as pool:
-        yield from pool.imap_unordered(render_node, jobs, chunksize=1)
+    with _sigterm_interrupts():
+        if workers == 1:
+            try:
+                for job in jobs:
+                    yield render_node(job)
+            finally:
+                close_renderers()
+            return
+        ctx = multiprocessing.get_context("spawn")
+        procs = min(workers, len(jobs))
+        threads = max(1, (os.cpu_count() or 1) // procs)
+        # on an error or interrupt, leaving the block terminates the workers
+        with ctx.Pool(procs, initializer=_start_worker, initargs=(threads,)) as pool:
+            yield from pool.imap_unordered(render_node, jobs, chunksize=1)
+            pool.close()  # done: let the workers exit on their own
+            pool.join()
 
 
-def _share_cores(threads: int) -> None:
+def _start_worker(threads: int) -> None:
     """Mesa's llvmpipe starts a rendering thread per core in every process;
-    with several workers, give each its share (unless the user chose)."""
+    with several workers, give each its share (unless the user chose). The
+    worker closes its renderer when it exits, also when terminated."""
     os.environ.setdefault("LP_NUM_THREADS", str(threads))
+    signal.signal(signal.SIGTERM, _exit)
+    multiprocessing.util.Finalize(None, close_renderers, exitpriority=10)
+
+
+def _exit(signum, frame):
+    raise SystemExit(128 + signum)
+
+
+def _interrupt(signum, frame):
+    raise KeyboardInterrupt
+
+
+@contextlib.contextmanager
+def _sigterm_interrupts():
+    """SIGTERM as KeyboardInterrupt while jobs run, so cleanup code runs."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    old = signal.signal(signal.SIGTERM, _interrupt)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, old)
 
 
 def run_dask(jobs: list[NodeJob], address) -> Iterator[dict]:
@@ -51,10 +90,13 @@ def run_dask(jobs: list[NodeJob], address) -> Iterator[dict]:
         raise TourError(f"cannot reach the Dask scheduler at {address} ({e}); "
                         "check the address and that the scheduler runs") from None
     try:
-        futures = client.map(render_node, jobs, pure=False)
-        for future in as_completed(futures):
-            yield future.result()
+        with _sigterm_interrupts():
+            futures = client.map(render_node, jobs, pure=False)
+            for future in as_completed(futures):
+                yield future.result()
     finally:
+        with contextlib.suppress(Exception):
+            client.run(close_renderers)  # the workers' temporary folders
         if own:
             client.close()
 

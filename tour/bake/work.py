@@ -25,17 +25,24 @@ class NodeJob:
     renderer: str
     up: str = "z"
     options: list[str] = field(default_factory=list)
+    allow_commands: bool = False
 
 
 def render_node(job: NodeJob) -> dict:
     """Render ``job.faces``: {"node", "faces": {face: array}, "seconds"}."""
-    key = (job.renderer, job.scene, job.up, tuple(job.options))
+    key = (job.renderer, job.scene, job.up, tuple(job.options), job.allow_commands)
     if key not in _OPEN:
-        for r in _OPEN.values():
-            r.close()
-        _OPEN.clear()
-        _OPEN[key] = open_renderer(job.scene, job.renderer, job.up, job.options)
+        close_renderers()
+        _OPEN[key] = open_renderer(job.scene, job.renderer, job.up, job.options,
+                                   job.allow_commands)
     renderer = _OPEN[key]
     start = time.perf_counter()
     faces = {face: renderer.face(job.eye, face, job.size) for face in job.faces}
     return {"node": job.node, "faces": faces, "seconds": time.perf_counter() - start}
+
+
+def close_renderers() -> None:
+    """Close this process's open renderer (its temporary folder goes): at the
+    end of a bake, and when a worker process exits or is terminated."""
+    while _OPEN:
+        _OPEN.popitem()[1].close()

@@ -9,6 +9,13 @@ The rpict and oconv binaries come from the pyradiance wheel (or PATH).
 ``--option`` strings are rpict switches passed through (``-ab 1``, ``-aa .1``);
 ``ssaa=K`` renders K times larger and area-averages down (rpict has no
 supersampling of its own).
+
+A ``!`` line in a scene is a shell command oconv (and rpict, reading an
+unfrozen octree) would run; such a scene is refused, naming the line, unless
+the user passes ``--allow-scene-commands``. Without it the tools also run
+where the kernel lets them execute nothing but themselves (sandbox.py), so a
+command the scan missed fails instead of running. Our octree is frozen
+(``oconv -f``): rpict never reads the scene files again.
 """
 
 from __future__ import annotations
@@ -17,7 +24,6 @@ import math
 import os
 import shutil
 import subprocess
-import tempfile
 from pathlib import Path
 
 import cv2
@@ -25,7 +31,12 @@ import numpy as np
 
 from ..errors import TourError
 from ..images import read_image
+from . import sandbox, scratch
 from .base import Renderer, parse_options
+from .radiance_commands import scene_commands
+
+ALLOW = ("pass --allow-scene-commands to run scene commands; they run programs through "
+         "the shell with your permissions")
 
 #: repeatable by default: no pixel jitter, one sample per pixel, and rpict
 #: told not to change the resolution to fit the view's aspect (-pa 0)
@@ -66,26 +77,55 @@ class RadianceRenderer(Renderer):
 
     name = "radiance"
     hdr = True
+    scene_code = True
 
-    def __init__(self, scene, up: str = "z", options=()):
-        super().__init__(scene, up, options)
+    def __init__(self, scene, up: str = "z", options=(), allow_commands: bool = False):
+        super().__init__(scene, up, options, allow_commands)
         if up != "z":
             raise TourError(f"{self.scene}: Radiance scenes are z-up already; drop --up y")
         self.config, self.args = parse_options(options, {"ssaa": 1}, str(self.scene))
         self.scene = self.scene.resolve()
+        commands = [] if allow_commands else scene_commands(self.scene)
+        if commands:
+            c = commands[0]
+            raise TourError(f"{c.file}:{c.line}: the scene runs the command {c.text!r}; {ALLOW}")
         self.rpict = _tool("rpict")
-        self.tmp = Path(tempfile.mkdtemp(prefix="tour-radiance-"))
+        self.tmp = scratch.make(self.name, self)
+        try:
+            self._compile()
+        except BaseException:
+            self.close()
+            raise
+
+    def _compile(self) -> None:
         if self.scene.suffix.lower() == ".oct":
             self.octree = self.scene
-        else:
-            self.octree = self.tmp / "scene.oct"
-            with open(self.octree, "wb") as f:
-                run = subprocess.run([_tool("oconv"), self.scene.name], stdout=f,
-                                     stderr=subprocess.PIPE, text=False,
-                                     cwd=self.scene.parent, env=_env())
-            if run.returncode != 0:
-                raise TourError(f"{self.scene}: oconv failed: "
-                                f"{run.stderr.decode(errors='replace').strip()[-300:]}")
+            return
+        self.octree = self.tmp / "scene.oct"
+        with open(self.octree, "wb") as f:
+            # "./" so that a file name starting with "!" is not a command
+            run = subprocess.run(self._confined([_tool("oconv"), "-f", f"./{self.scene.name}"]),
+                                 stdout=f, stderr=subprocess.PIPE, text=False,
+                                 cwd=self.scene.parent, env=_env())
+        stderr = run.stderr.decode(errors="replace")
+        self._check_refused(stderr)
+        if run.returncode != 0:
+            raise TourError(f"{self.scene}: oconv failed: {stderr.strip()[-300:]}")
+
+    def _confined(self, cmd: list[str]) -> list[str]:
+        """``cmd`` allowed to execute nothing but itself, unless the user allows
+        scene commands or the kernel cannot confine."""
+        if self.allow_commands or sandbox.abi() < 1:
+            return cmd
+        return sandbox.command(cmd, execute=[cmd[0]], only_execute=True)
+
+    def _check_refused(self, stderr: str) -> None:
+        """A command the scan did not see, that the sandbox stopped."""
+        if not self.allow_commands and ('bad status from "!' in stderr
+                                        or "cannot execute" in stderr):
+            line = next(l for l in stderr.splitlines() if "!" in l)
+            raise TourError(f"{self.scene}: the scene ran a command and was stopped "
+                            f"({line.strip()}); {ALLOW}")
 
     def view(self, eye, forward, up, fov: float, size: tuple[int, int]) -> np.ndarray:
         w, h = size
@@ -98,8 +138,9 @@ class RadianceRenderer(Renderer):
                *DEFAULT_ARGS, *self.args, str(self.octree)]
         out = self.tmp / "view.hdr"
         with open(out, "wb") as f:
-            run = subprocess.run(cmd, stdout=f, stderr=subprocess.PIPE, cwd=self.scene.parent,
-                                 env=_env())
+            run = subprocess.run(self._confined(cmd), stdout=f, stderr=subprocess.PIPE,
+                                 cwd=self.scene.parent, env=_env())
+        self._check_refused(run.stderr.decode(errors="replace"))
         if run.returncode != 0:
             raise TourError(f"{self.scene}: rpict failed: "
                             f"{run.stderr.decode(errors='replace').strip()[-300:]}")
@@ -116,4 +157,4 @@ class RadianceRenderer(Renderer):
         return {"args": DEFAULT_ARGS}
 
     def close(self) -> None:
-        shutil.rmtree(self.tmp, ignore_errors=True)
+        scratch.close(getattr(self, "tmp", None))

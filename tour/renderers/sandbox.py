@@ -74,15 +74,16 @@ class _PathBeneath(ctypes.Structure):
     _fields_ = [("allowed_access", ctypes.c_uint64), ("parent_fd", ctypes.c_int32)]
 
 
-def confine(read=(), write=(), execute=()) -> None:
+def confine(read=(), write=(), execute=(), only_execute: bool = False) -> None:
     """Restrict this process and its children for good: read files under
     ``read``, create and write under ``write``, execute under ``execute``
-    (and start from SYSTEM). Paths that do not exist are skipped."""
+    (and start from SYSTEM); with ``only_execute``, restrict execution only.
+    Paths that do not exist are skipped."""
     version = abi()
     if version < 1:
         raise OSError("Landlock is not available")
     libc = _libc()
-    handled = _handled(version)
+    handled = EXECUTE if only_execute else _handled(version)
     attr = (ctypes.c_uint64 * 3)(handled, 0, 0)  # fs, net (ABI 4), scoped (ABI 6)
     fd = libc.syscall(_CREATE, ctypes.byref(attr), ctypes.c_size_t(8), ctypes.c_uint32(0))
     if fd < 0:
@@ -94,6 +95,8 @@ def confine(read=(), write=(), execute=()) -> None:
             rules[os.path.realpath(p)] = rules.get(os.path.realpath(p), 0) | rights
     try:
         for path, rights in rules.items():
+            if not rights & handled:
+                continue
             try:
                 pfd = os.open(path, os.O_PATH | os.O_CLOEXEC)
             except FileNotFoundError:
@@ -115,10 +118,10 @@ def confine(read=(), write=(), execute=()) -> None:
         os.close(fd)
 
 
-def command(cmd: list[str], read=(), write=(), execute=()) -> list[str]:
+def command(cmd: list[str], read=(), write=(), execute=(), only_execute: bool = False) -> list[str]:
     """The argv that runs ``cmd`` confined (see ``confine``)."""
     policy = json.dumps({"read": [str(p) for p in read], "write": [str(p) for p in write],
-                         "execute": [str(p) for p in execute]})
+                         "execute": [str(p) for p in execute], "only_execute": only_execute})
     return [sys.executable, "-I", "-S", os.path.abspath(__file__), policy, "--", *cmd]
 
 
@@ -128,7 +131,7 @@ def _main(argv: list[str]) -> None:
         sys.exit("usage: sandbox.py POLICY -- COMMAND [ARG...]")
     p = json.loads(policy)
     try:
-        confine(p["read"], p["write"], p["execute"])
+        confine(p["read"], p["write"], p["execute"], p["only_execute"])
     except OSError as e:
         print(f"tour sandbox: cannot confine {cmd[0]}: {e}", file=sys.stderr)
         sys.exit(126)
