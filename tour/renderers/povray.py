@@ -162,8 +162,17 @@ def _user_library_paths(options) -> list[Path]:
 
 
 def _unwrap(text: str) -> str:
-    """POV-Ray wraps its messages at 80 columns, continuing with a space."""
-    return re.sub(r"\n (?=\S)", " ", text)
+    """POV-Ray's messages as written: it cuts lines of 80 characters, inside
+    a word where it must, else before a space that starts the next line."""
+    out, last = [], 0
+    for line in text.split("\n"):
+        if out and (last >= 80 or (line.startswith(" ") and not line.startswith("  ")
+                                   and out[-1].strip())):
+            out[-1] += line
+        else:
+            out.append(line)
+        last = len(line)
+    return "\n".join(out)
 
 
 def _refused_file(text: str) -> tuple[str | None, str | None]:
