@@ -41,10 +41,10 @@ def refused(result, *words):
     return result.stderr
 
 
-def pov_scene(tmp_path, body: str) -> Path:
+def pov_scene(tmp_path, body: str, ball: bool = True) -> Path:
     scene = tmp_path / "scene" / "s.pov"
     scene.parent.mkdir(exist_ok=True)
-    scene.write_text(body + BALL)
+    scene.write_text(body + (BALL if ball else ""))
     return scene
 
 
@@ -95,11 +95,15 @@ def test_a_pov_scene_writing_through_dotdot_is_refused(tmp_path):
     assert not (tmp_path / "x.txt").exists()
 
 
-def test_a_pov_scene_writing_photons_outside_writes_nothing(tmp_path):
+def test_a_pov_scene_saving_photons_outside_writes_nothing(tmp_path):
     target = tmp_path / "photons.dat"
-    scene = pov_scene(tmp_path, f'global_settings {{ photons {{ count 20 save_file "{target}" }} }}\n'
-                                "light_source { <0, 5, 0> rgb 1 }\n")
-    bake(scene, tmp_path / "out")
+    scene = pov_scene(tmp_path, f'global_settings {{ photons {{ spacing 0.05 save_file "{target}" }} }}\n'
+                                "light_source { <0, 5, 0> rgb 1 }\n"
+                                "sphere { <0, 0, 5>, 1 pigment { rgbf 1 } finish { reflection 0.5 }\n"
+                                "  interior { ior 1.5 } photons { target reflection on refraction on } }\n"
+                                "plane { y, -1 pigment { rgb 1 } }\n", ball=False)
+    result = bake(scene, tmp_path / "out")
+    assert result.returncode == 0, result.stderr
     assert not target.exists()
 
 

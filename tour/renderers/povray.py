@@ -113,8 +113,8 @@ class PovRayRenderer(Renderer):
         if run.returncode != 0 or not out.exists():
             raise TourError(self._failure(run.stderr))
         if "shellout" in run.stderr.lower() and "prohibited" in run.stderr.lower():
-            raise TourError(f"{self.scene}: POV-Ray shell-outs (Pre_Scene_Command and the "
-                            "like) are forbidden in a bake; drop them from --option")
+            raise TourError(f"{self.scene}: POV-Ray shell-outs (Pre_Scene_Command and the like, "
+                            "from --option or an ini file) are forbidden in a bake; drop them")
         return read_image(out)[..., :3]
 
     def _failure(self, stderr: str) -> str:
