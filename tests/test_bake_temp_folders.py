@@ -63,7 +63,7 @@ def test_nothing_is_left_after_a_bake(tmp_path, renderer, workers):
     scene, tour_file, tmp = setup(tmp_path, renderer, nodes=2)
     out = tmp_path / "out"
     run = subprocess.run(command(scene, tour_file, out, workers=workers), env=env(tmp),
-                         capture_output=True, text=True)
+                         capture_output=True, text=True, timeout=120)
     assert run.returncode == 0, run.stderr
     assert (out / "nodes" / "n1" / "nz.jpg").exists()
     assert leftovers(tmp, out) == []
@@ -75,7 +75,7 @@ def test_nothing_is_left_after_a_failed_bake(tmp_path, renderer, workers):
     scene, tour_file, tmp = setup(tmp_path, renderer, BROKEN[renderer], nodes=2)
     out = tmp_path / "out"
     run = subprocess.run(command(scene, tour_file, out, workers=workers), env=env(tmp),
-                         capture_output=True, text=True)
+                         capture_output=True, text=True, timeout=120)
     assert run.returncode == 2 and run.stderr.count("\n") == 1, run.stderr
     assert leftovers(tmp, out) == []
 
@@ -135,7 +135,7 @@ def test_a_killed_bakes_folder_is_removed_by_the_next_bake(tmp_path, renderer):
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
     assert leftovers(tmp, out), "SIGKILL leaves the folder (the next bake's job)"
-    run = subprocess.run(cmd, env=env(tmp), capture_output=True, text=True)
+    run = subprocess.run(cmd, env=env(tmp), capture_output=True, text=True, timeout=300)
     assert run.returncode == 0, run.stderr
     assert leftovers(tmp, out) == []
 

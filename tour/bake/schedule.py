@@ -4,19 +4,19 @@ Both yield results as they finish, in any order.
 
 Renderers are closed (their temporary folders removed) when the jobs are
 done, fail or are interrupted: SIGTERM is turned into KeyboardInterrupt in
-the bake and into a clean exit in the pool's workers."""
+the bake, and a terminated pool worker closes its renderer and exits."""
 
 from __future__ import annotations
 
 import contextlib
 import multiprocessing
-import multiprocessing.util
 import os
 import signal
 import threading
 from typing import Iterable, Iterator
 
 from ..errors import TourError
+from ..renderers import scratch
 from .work import NodeJob, close_renderers, render_node
 
 
@@ -47,15 +47,17 @@ def run_local(jobs: list[NodeJob], workers: int | None = None) -> Iterator[dict]
 
 def _start_worker(threads: int) -> None:
     """Mesa's llvmpipe starts a rendering thread per core in every process;
-    with several workers, give each its share (unless the user chose). The
-    worker closes its renderer when it exits, also when terminated."""
+    with several workers, give each its share (unless the user chose).
+    Terminated, the worker removes its renderer's temporary folder first."""
     os.environ.setdefault("LP_NUM_THREADS", str(threads))
     signal.signal(signal.SIGTERM, _exit)
-    multiprocessing.util.Finalize(None, close_renderers, exitpriority=10)
 
 
 def _exit(signum, frame):
-    raise SystemExit(128 + signum)
+    # not SystemExit: raised inside a __del__ it would be ignored, and the
+    # worker would wait for tasks forever while the pool waits for it
+    scratch.close_all()
+    os._exit(128 + signum)
 
 
 def _interrupt(signum, frame):

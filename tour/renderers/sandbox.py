@@ -24,6 +24,7 @@ _CREATE, _ADD_RULE, _RESTRICT = 444, 445, 446
 _PATH_BENEATH = 1
 _VERSION = 1
 _NO_NEW_PRIVS = 38
+_SET_PDEATHSIG = 1
 
 EXECUTE, WRITE_FILE, READ_FILE, READ_DIR = 1 << 0, 1 << 1, 1 << 2, 1 << 3
 #: remove dir/file, make char/dir/reg/sock/fifo/block/sym
@@ -130,6 +131,8 @@ def _main(argv: list[str]) -> None:
     if sep != "--" or not cmd:
         sys.exit("usage: sandbox.py POLICY -- COMMAND [ARG...]")
     p = json.loads(policy)
+    # the tool dies with the process that started it (a terminated worker)
+    _libc().prctl(_SET_PDEATHSIG, 9, 0, 0, 0)
     try:
         confine(p["read"], p["write"], p["execute"], p["only_execute"])
     except OSError as e:

@@ -19,6 +19,9 @@ from pathlib import Path
 PREFIX = "tour-"
 OWNER = ".tour-owner"
 
+#: folders this process made and has not removed yet
+_LIVE: set[Path] = set()
+
 
 def _start_time(pid: int) -> str:
     """When process ``pid`` started (Linux clock ticks), "" where unknown."""
@@ -67,6 +70,7 @@ def make(renderer: str, owner=None) -> Path:
     garbage-collected or the interpreter exits, if ``close`` was not called."""
     sweep()
     folder = Path(tempfile.mkdtemp(prefix=f"{PREFIX}{renderer}-"))
+    _LIVE.add(folder)
     pid = os.getpid()
     (folder / OWNER).write_text(f"{pid} {_start_time(pid)}\n")
     if owner is not None:
@@ -78,3 +82,11 @@ def close(folder) -> None:
     """Remove a folder made by ``make`` (nothing if it is gone)."""
     if folder is not None:
         shutil.rmtree(folder, ignore_errors=True)
+        _LIVE.discard(Path(folder))
+
+
+def close_all() -> None:
+    """Remove every folder this process made (a worker that is terminated,
+    perhaps while a renderer is still starting)."""
+    for folder in list(_LIVE):
+        close(folder)
