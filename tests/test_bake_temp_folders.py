@@ -97,18 +97,21 @@ def start_slow_bake(tmp_path, renderer, workers):
     raise AssertionError(f"the bake ended before it could be interrupted: {proc.communicate()[1]}")
 
 
-def group_ends(pgid, seconds=10) -> bool:
-    """True when every process of the group has exited (Multiprocessing's
-    resource tracker follows the bake within moments); else kill them."""
+def group_ends(pgid, seconds=10) -> str:
+    """"" when every process of the group has exited (multiprocessing's
+    resource tracker follows the bake within moments); else kill them and
+    say which they were."""
     deadline = time.time() + seconds
     while time.time() < deadline:
         try:
             os.killpg(pgid, 0)
         except ProcessLookupError:
-            return True
+            return ""
         time.sleep(0.1)
+    left = subprocess.run(["ps", "-o", "pid,stat,args", "-g", str(pgid)],
+                          capture_output=True, text=True).stdout
     os.killpg(pgid, signal.SIGKILL)
-    return False
+    return left
 
 
 @pytest.mark.slow
@@ -123,7 +126,8 @@ def test_nothing_is_left_after_an_interrupted_bake(tmp_path, how, workers):
     try:
         stderr = proc.communicate(timeout=60)[1]
     finally:
-        assert group_ends(proc.pid), "a process of the bake outlived it"
+        left = group_ends(proc.pid)
+        assert not left, f"processes of the bake outlived it: {left}"
     assert proc.returncode == 130 and stderr == "tour bake: interrupted\n", stderr
     assert leftovers(tmp, out) == []
 

@@ -122,7 +122,8 @@ def confine(read=(), write=(), execute=(), only_execute: bool = False) -> None:
 def command(cmd: list[str], read=(), write=(), execute=(), only_execute: bool = False) -> list[str]:
     """The argv that runs ``cmd`` confined (see ``confine``)."""
     policy = json.dumps({"read": [str(p) for p in read], "write": [str(p) for p in write],
-                         "execute": [str(p) for p in execute], "only_execute": only_execute})
+                         "execute": [str(p) for p in execute], "only_execute": only_execute,
+                         "parent": os.getpid()})
     return [sys.executable, "-I", "-S", os.path.abspath(__file__), policy, "--", *cmd]
 
 
@@ -131,8 +132,11 @@ def _main(argv: list[str]) -> None:
     if sep != "--" or not cmd:
         sys.exit("usage: sandbox.py POLICY -- COMMAND [ARG...]")
     p = json.loads(policy)
-    # the tool dies with the process that started it (a terminated worker)
+    # the tool dies with the process that started it (a terminated worker),
+    # also when that happened before this line
     _libc().prctl(_SET_PDEATHSIG, 9, 0, 0, 0)
+    if os.getppid() != p["parent"]:
+        sys.exit(1)
     try:
         confine(p["read"], p["write"], p["execute"], p["only_execute"])
     except OSError as e:
