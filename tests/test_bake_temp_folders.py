@@ -166,3 +166,40 @@ def test_a_live_bakes_folder_is_kept(tmp_path):
         owner.wait()
     assert scratch.sweep(tmp_path) == [live]
     assert foreign.exists()
+
+
+@pytest.mark.slow
+def test_nothing_is_left_on_dask_workers(tmp_path, monkeypatch):
+    import tempfile
+
+    import distributed
+
+    from tour.bake import bake
+
+    scene, tour_file, tmp = setup(tmp_path, "povray", nodes=2)
+    monkeypatch.setenv("TMPDIR", str(tmp))  # the workers' temporary folder too
+    monkeypatch.setattr(tempfile, "tempdir", None)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster:
+        bake(scene, tmp_path / "out", tour=tour_file, size=16,
+             scheduler=cluster.scheduler_address)
+        assert (tmp_path / "out" / "nodes" / "n1" / "nz.jpg").exists()
+        assert leftovers(tmp, tmp_path / "out") == []  # while the workers still run
+
+
+def test_povray_without_landlock_is_refused_unless_allowed(tmp_path, monkeypatch):
+    """On a kernel that cannot confine POV-Ray, a scene runs only when the
+    user allows it to act with their permissions."""
+    from tour import TourError
+    from tour.renderers import sandbox
+    from tour.renderers.base import open_renderer
+
+    scene, _, _ = setup(tmp_path, "povray")
+    monkeypatch.setattr(sandbox, "abi", lambda: 0)
+    with pytest.raises(TourError, match="cannot confine POV-Ray here.*--allow-scene-commands"):
+        open_renderer(scene)
+    r = open_renderer(scene, allow_commands=True)
+    try:
+        assert r.face((0, 0, 1.6), "py", 8).shape == (8, 8, 3)
+    finally:
+        r.close()
