@@ -123,7 +123,7 @@ class RadianceRenderer(Renderer):
         """A command the scan did not see, that the sandbox stopped."""
         if not self.allow_commands and ('bad status from "!' in stderr
                                         or "cannot execute" in stderr):
-            line = next(l for l in stderr.splitlines() if "!" in l)
+            line = next((l for l in stderr.splitlines() if "!" in l), stderr.strip())
             raise TourError(f"{self.scene}: the scene ran a command and was stopped "
                             f"({line.strip()}); {ALLOW}")
 

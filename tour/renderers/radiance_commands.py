@@ -164,10 +164,9 @@ def octree_commands(path, cwd, seen=None) -> list[Command]:
     that are commands, and the commands in the scene files it reads again."""
     path = Path(path)
     found = []
-    try:
-        names = octree_files(path)
-    except OSError:
+    if not path.is_file():
         return found  # rpict reports a missing octree itself
+    names = octree_files(path)
     for name in names:
         if name.startswith("!"):
             found.append(Command(path, 0, name[1:]))

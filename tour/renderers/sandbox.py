@@ -15,6 +15,7 @@ does and nothing is done between fork and exec. Standard library only.
 from __future__ import annotations
 
 import ctypes
+import functools
 import json
 import os
 import sys
@@ -48,6 +49,7 @@ def _libc():
     return libc
 
 
+@functools.lru_cache(maxsize=None)
 def abi() -> int:
     """The kernel's Landlock ABI version, 0 when Landlock is missing or off."""
     if not sys.platform.startswith("linux"):
