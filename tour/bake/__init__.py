@@ -34,13 +34,15 @@ LOG = "bake.log"
 def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024,
          renderer: str | None = None, up: str = "z", workers: int | None = None,
          scheduler=None, force: bool = False, options=(), tour_file=None,
-         quality: int = 90, progress: bool | None = None) -> Path:
+         quality: int = 90, progress: bool | None = None,
+         allow_scene_commands: bool = False) -> Path:
     """Bake ``scene`` into the folder ``output``; returns the tour file written
     (``output/tour.yaml`` unless ``tour_file`` says otherwise).
 
     Nodes come from the tour file ``tour`` or a grid of ``grid`` metres over
     every floor of the model. ``scheduler`` is a Dask address (or Client);
     otherwise ``workers`` local processes render (default all cores).
+    ``allow_scene_commands`` lets a scene run commands (Radiance ``!`` lines).
     """
     scene = Path(scene).resolve()
     if not scene.is_file():
@@ -75,7 +77,8 @@ def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024
         baked, draw_plans = _grid_tour(scene, name, up, grid, eye, out, writable)
     for node in baked.nodes.values():
         node.faces = inside(out, out / "nodes" / node.id) / "{face}.jpg"
-    work = _faces_to_render(baked, scene, name, up, size, options, out, force, quality)
+    work = _faces_to_render(baked, scene, name, up, size, options, out, force, quality,
+                            allow_scene_commands)
     if draw_plans:
         draw_plans()
     _render(work, out, workers, scheduler, quality, progress)
@@ -167,7 +170,8 @@ class Work:
     log: BakeLog
 
 
-def _faces_to_render(t: Tour, scene, name, up, size, options, out, force, quality) -> Work:
+def _faces_to_render(t: Tour, scene, name, up, size, options, out, force, quality,
+                     allow_commands: bool = False) -> Work:
     """The faces not done yet (by the manifest, or by the log of a killed
     bake), after removing what an earlier bake left that this one does not
     make; TourError when the disk has clearly no room for them."""
@@ -191,7 +195,8 @@ def _faces_to_render(t: Tour, scene, name, up, size, options, out, force, qualit
                     node.id, face, key, files, logged.get((node.id, face)))):
                 todo.append(face)
         if todo:
-            jobs.append(NodeJob(node.id, eye, todo, size, str(scene), name, up, options))
+            jobs.append(NodeJob(node.id, eye, todo, size, str(scene), name, up, options,
+                                allow_commands))
     total = sum(len(j.faces) for j in jobs)
     if total:
         need_space(out, [face_bytes(size, s) for s in suffixes] * total,
