@@ -179,3 +179,16 @@ def test_image_size_reads_only_the_header(tmp_path):
     images.write_image(tmp_path / "a.png", rgb8(8, 20))
     for n in ("a.hdr", "a.exr", "a.png"):
         assert images.image_size(tmp_path / n) == (20, 8)
+
+
+def test_a_radiance_header_with_a_long_command_line_reads_like_a_short_one(tmp_path):
+    # rpict writes its whole command line into the header; OpenCV alone
+    # refuses lines of about 128 characters or more.
+    pixels = (np.random.default_rng(5).random((8, 16, 3)) * 50).astype(np.float32)
+    short = images.write_image(tmp_path / "short.hdr", pixels)
+    data = short.read_bytes()
+    end = data.find(b"\n\n")
+    command = b"rpict -vta -vh 90 -vv 90 " + b"-ab 2 -ad 512 " * 30
+    long = tmp_path / "long.hdr"
+    long.write_bytes(data[:end] + b"\n" + command + b"\nEXPOSURE=1.0" + data[end:])
+    assert np.array_equal(images.read_image(long), images.read_image(short))

@@ -269,6 +269,21 @@ def _c_output_silenced():
                     os.close(saved)
 
 
+def _short_header(data: bytes) -> bytes:
+    """The file with its header cut to the signature and the FORMAT line.
+
+    OpenCV's RGBE reader gives up on a header line of about 128 characters or
+    more, and rpict writes its whole command line into the header (long with
+    options such as ``-ab 2 -ad 512``); the other lines carry nothing the
+    pixels need (OpenCV ignores EXPOSURE as well)."""
+    end = data.find(b"\n\n")
+    if end < 0:
+        return data
+    lines = data[:end].split(b"\n")
+    keep = [line for line in lines[1:] if line.startswith(b"FORMAT=")]
+    return b"\n".join([b"#?RADIANCE", *keep]) + data[end:]
+
+
 def _read_hdr(path: Path) -> np.ndarray:
     width, height = _hdr_size(path)
     # Four bytes a pixel, run-length coding adds at most 1/128 and four bytes
@@ -276,7 +291,7 @@ def _read_hdr(path: Path) -> np.ndarray:
     # is not read.
     most = 65536 + height * (4 + (width * 4 * 129 + 127) // 128)
     with open(path, "rb") as f:
-        data = np.frombuffer(f.read(most), np.uint8)
+        data = np.frombuffer(_short_header(f.read(most)), np.uint8)
     with _c_output_silenced():
         a = cv2.imdecode(data, cv2.IMREAD_UNCHANGED)
     if a is None or a.ndim != 3 or a.dtype != np.float32:
