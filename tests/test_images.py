@@ -182,13 +182,16 @@ def test_image_size_reads_only_the_header(tmp_path):
 
 
 def test_a_radiance_header_with_a_long_command_line_reads_like_a_short_one(tmp_path):
-    # rpict writes its whole command line into the header; OpenCV alone
-    # refuses lines of about 128 characters or more.
+    # rpict writes its whole command line into the header; OpenCV's reader
+    # reads lines in 128-byte pieces and loses its place on some lengths
+    # (127 characters fails, 128 does not), so try every length up to 400.
     pixels = (np.random.default_rng(5).random((8, 16, 3)) * 50).astype(np.float32)
     short = images.write_image(tmp_path / "short.hdr", pixels)
     data = short.read_bytes()
     end = data.find(b"\n\n")
-    command = b"rpict -vta -vh 90 -vv 90 " + b"-ab 2 -ad 512 " * 30
-    long = tmp_path / "long.hdr"
-    long.write_bytes(data[:end] + b"\n" + command + b"\nEXPOSURE=1.0" + data[end:])
-    assert np.array_equal(images.read_image(long), images.read_image(short))
+    expected = images.read_image(short)
+    for n in range(100, 400):
+        command = (b"rpict -vta -vh 90 -vv 90 " + b"-ab 2 -ad 512 " * 30)[:n]
+        long = tmp_path / f"long{n}.hdr"
+        long.write_bytes(data[:end] + b"\n" + command + b"\nEXPOSURE=1.0" + data[end:])
+        assert np.array_equal(images.read_image(long), expected), n
