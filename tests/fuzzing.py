@@ -379,6 +379,12 @@ def hostile_path(draw, kind: str) -> tuple[str, dict]:
 # --- mutating a document ------------------------------------------------------------
 
 
+def rarely(draw, n: int) -> bool:
+    """True about once in ``n`` draws. (Hypothesis draws the ends of a range
+    far more often than the middle, so the test is on a middle value.)"""
+    return draw(st.integers(0, n + 1)) == n // 2 + 1
+
+
 def _slots(value, out=None):
     """Every (container, key) pair in a document, to pick one to change."""
     out = [] if out is None else out
@@ -467,7 +473,7 @@ def tour_documents(draw):
 def tour_texts(draw):
     """The bytes of a mutated tour file, its extra files, and what was done."""
     doc, files, notes = draw(tour_documents())
-    text = to_yaml(doc, ascii_only=draw(st.integers(0, 3)) > 0)
+    text = to_yaml(doc, ascii_only=not rarely(draw, 4))
     for _ in range(draw(st.integers(0, 2))):
         what = draw(st.sampled_from([
             "char", "char", "delete", "dupline", "truncate", "bom", "document", "tabs",
@@ -558,7 +564,7 @@ def output_patterns(draw, kind: str):
         root = output_root(pattern, kind)
         if _inside_out(root):  # the folder the user names is always under out/
             break
-    shown = f"{HERE}/work/{pattern}" if draw(st.integers(0, 4)) == 0 else pattern
+    shown = f"{HERE}/work/{pattern}" if rarely(draw, 5) else pattern
     return shown, root
 
 
@@ -575,7 +581,7 @@ def tour_cases(draw, heavy: bool = True):
     files.update(extra)
     files["work/tour.yaml"] = data
     tour = "tour.yaml"
-    if draw(st.integers(0, 19)) == 0:
+    if rarely(draw, 20):
         special = draw(st.sampled_from(["fifo", "dir", "dev", "missing", "long", "symlink-dev"]))
         notes.append(f"tour-{special}")
         if special == "fifo":
@@ -622,7 +628,7 @@ def pattern_cases(draw):
                                                    else l) for l in other.get("links", [])]
     files["work/tour.yaml"] = to_yaml(doc).encode("utf-8", "surrogatepass")
     files["work/out"] = Dir()
-    if draw(st.integers(0, 3)) == 0:
+    if rarely(draw, 4):
         pattern, root = draw(output_patterns("convert"))
         return Case(files, ["convert", "a/{face}.png", "-o", pattern], root, f"convert -o {pattern!r}")
     pattern, root = draw(output_patterns("snapshot-all"))
@@ -987,9 +993,15 @@ def call_in_worker(function: str, path: str, cwd: str) -> tuple:
 
         if isinstance(e, TourError):
             return "tour-error", ""
-        tb = traceback.format_exception(type(e), e, e.__traceback__)
-        return type(e).__name__, "".join(tb[-3:])[-600:]
+        return type(e).__name__, f"{type(e).__name__}: {(str(e).strip().splitlines() or [''])[0][:200]} {_where(e)}"
     return "ok", ""
+
+
+def _where(e: BaseException) -> str:
+    """The deepest line of tour's own code in an exception's traceback."""
+    frames = [f for f in traceback.extract_tb(e.__traceback__) if f"{os.sep}tour{os.sep}" in f.filename]
+    return f"(at tour/{frames[-1].filename.rsplit(os.sep + 'tour' + os.sep, 1)[1]}:{frames[-1].lineno})" \
+        if frames else ""
 
 
 class Worker:

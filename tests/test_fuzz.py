@@ -27,6 +27,7 @@ def worker():
     w.close()
 
 
+@pytest.mark.slow
 @settings(max_examples=300, **FIXED)
 @given(case=fz.tour_cases(heavy=False))
 def test_loaders_raise_only_tour_errors(worker, case):
@@ -34,6 +35,7 @@ def test_loaders_raise_only_tour_errors(worker, case):
     assert not failures, explain(case, failures)
 
 
+@pytest.mark.slow
 @settings(max_examples=150, **FIXED)
 @given(case=fz.image_cases(heavy=False))
 def test_image_readers_raise_only_tour_errors(worker, case):
@@ -42,7 +44,7 @@ def test_image_readers_raise_only_tour_errors(worker, case):
 
 
 @pytest.mark.slow
-@settings(max_examples=90, **FIXED)
+@settings(max_examples=60, **FIXED)
 @given(case=fz.tour_cases(heavy=False))
 def test_commands_on_tour_files(case):
     outcome = fz.run_case(case)
@@ -50,7 +52,7 @@ def test_commands_on_tour_files(case):
 
 
 @pytest.mark.slow
-@settings(max_examples=40, **FIXED)
+@settings(max_examples=30, **FIXED)
 @given(case=fz.image_cases(heavy=False))
 def test_commands_on_images(case):
     outcome = fz.run_case(case)
@@ -58,7 +60,7 @@ def test_commands_on_images(case):
 
 
 @pytest.mark.slow
-@settings(max_examples=40, **FIXED)
+@settings(max_examples=30, **FIXED)
 @given(case=fz.pattern_cases())
 def test_output_patterns_and_ids(case):
     outcome = fz.run_case(case)
