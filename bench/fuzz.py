@@ -4,7 +4,7 @@ through the real command line, by the thousand.
     nice python bench/fuzz.py [--tours 2000] [--images 300] [--patterns 200]
                               [--jobs 2] [--seed 0] [--failures DIR] [--log FILE]
 
-Cases come from the strategies in tests/fuzzing.py (the ones tests/test_fuzz.py
+Cases come from the strategies in tests/hostile.py (the ones tests/test_fuzz.py
 runs a few hundred of in CI), drawn with a fixed seed so a campaign can be run
 again; each runs as `python -m tour ...` in a fresh folder with a 20 s limit.
 The summary counts exit statuses, tracebacks, runs over the limit, files
@@ -26,6 +26,7 @@ HERE = Path(__file__).resolve().parent
 sys.path[:0] = [str(HERE.parent / "tests"), str(HERE.parent)]
 
 import fuzzing as fz  # noqa: E402  (tests/ is put on the path above)
+import hostile  # noqa: E402
 from machine import describe  # noqa: E402
 
 
@@ -58,8 +59,8 @@ def main(argv=None) -> int:
 
     print(f"machine: {describe()}")
     started = time.monotonic()
-    groups = [("tour", fz.tour_cases(), args.tours), ("image", fz.image_cases(), args.images),
-              ("pattern", fz.pattern_cases(), args.patterns)]
+    groups = [("tour", hostile.tour_cases(), args.tours), ("image", hostile.image_cases(), args.images),
+              ("pattern", hostile.pattern_cases(), args.patterns)]
     cases = [(group, c) for group, strategy, n in groups if n > 0 for c in draw(strategy, n, args.seed)]
     print(f"drew {len(cases)} cases in {time.monotonic() - started:.0f} s; running {args.jobs} at a time")
     log = open(args.log, "a", buffering=1) if args.log else None

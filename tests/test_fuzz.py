@@ -1,5 +1,5 @@
 """The fuzzer in CI: mutated tour files, images and output patterns (see
-tests/fuzzing.py) through tour's loaders in-process and through the real
+tests/hostile.py) through tour's loaders in-process and through the real
 command line, with a fixed seed. Each run must end with exit 0 or 2, one
 line, no traceback, within 20 s, and nothing written outside its output.
 bench/fuzz.py runs the same cases by the thousand."""
@@ -10,6 +10,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 
 import fuzzing as fz
+import hostile
 
 #: Fixed seed, no example database: every run tries the same cases.
 FIXED = dict(derandomize=True, database=None, deadline=None, print_blob=False,
@@ -29,7 +30,7 @@ def worker():
 
 @pytest.mark.slow
 @settings(max_examples=300, **FIXED)
-@given(case=fz.tour_cases(heavy=False))
+@given(case=hostile.tour_cases(heavy=False))
 def test_loaders_raise_only_tour_errors(worker, case):
     failures = fz.run_in_process(case, worker, ("load", "validate"))
     assert not failures, explain(case, failures)
@@ -37,7 +38,7 @@ def test_loaders_raise_only_tour_errors(worker, case):
 
 @pytest.mark.slow
 @settings(max_examples=150, **FIXED)
-@given(case=fz.image_cases(heavy=False))
+@given(case=hostile.image_cases(heavy=False))
 def test_image_readers_raise_only_tour_errors(worker, case):
     failures = fz.run_in_process(case, worker, ("image_size", "read_image"), target=case.image)
     assert not failures, explain(case, failures)
@@ -45,7 +46,7 @@ def test_image_readers_raise_only_tour_errors(worker, case):
 
 @pytest.mark.slow
 @settings(max_examples=60, **FIXED)
-@given(case=fz.tour_cases(heavy=False))
+@given(case=hostile.tour_cases(heavy=False))
 def test_commands_on_tour_files(case):
     outcome = fz.run_case(case)
     assert not outcome.failures, explain(case, outcome.failures)
@@ -53,7 +54,7 @@ def test_commands_on_tour_files(case):
 
 @pytest.mark.slow
 @settings(max_examples=30, **FIXED)
-@given(case=fz.image_cases(heavy=False))
+@given(case=hostile.image_cases(heavy=False))
 def test_commands_on_images(case):
     outcome = fz.run_case(case)
     assert not outcome.failures, explain(case, outcome.failures)
@@ -61,7 +62,7 @@ def test_commands_on_images(case):
 
 @pytest.mark.slow
 @settings(max_examples=30, **FIXED)
-@given(case=fz.pattern_cases())
+@given(case=hostile.pattern_cases())
 def test_output_patterns_and_ids(case):
     outcome = fz.run_case(case)
     assert not outcome.failures, explain(case, outcome.failures)
@@ -79,7 +80,7 @@ def test_a_write_beside_the_output_is_seen(tmp_path):
 
 
 def test_a_traceback_or_a_second_line_is_seen():
-    case = fz.Case({}, ["info", "tour.yaml"])
+    case = hostile.Case({}, ["info", "tour.yaml"])
     o = fz.Outcome(1, "", "Traceback (most recent call last):\n  File \"x\"\nValueError: boom\n", 0.1)
     fz.judge(case, o, None)
     assert ("traceback", "ValueError: boom") in o.failures and "exit status" in o.kinds
@@ -92,7 +93,7 @@ def test_a_traceback_or_a_second_line_is_seen():
 
 
 def test_a_hang_and_a_write_outside_are_seen_in_a_real_run():
-    case = fz.Case({"tmp": fz.Dir(), "beside/keep.txt": b"x"}, ["info", "tour.yaml"], None)
+    case = hostile.Case({"tmp": hostile.Dir(), "beside/keep.txt": b"x"}, ["info", "tour.yaml"], None)
     sleeper = [sys.executable, "-c", "import time; time.sleep(30)"]
     outcome = fz.run_case(case, timeout=1.0, program=sleeper)
     assert outcome.kinds == ["timeout"] and outcome.seconds < 5
