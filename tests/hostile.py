@@ -113,16 +113,20 @@ def image_bytes(kind: str, width: int = 8, height: int = 8) -> bytes:
         buf = io.BytesIO()
         Image.fromarray(np.full((height, width), 30000, np.uint16)).save(buf, "PNG")
         return buf.getvalue()
-    suffix = {"png": ".png", "jpg": ".jpg", "hdr": ".hdr", "exr": ".exr"}[kind]
+    suffix = {"png": ".png", "jpg": ".jpg", "hdr": ".hdr", "exr": ".exr", "exr-inf": ".exr"}[kind]
+    pixels = np.full((height, width, 3), 120, np.uint8)
+    if kind == "exr-inf":  # a valid EXR of infinite and NaN pixels
+        pixels = np.full((height, width, 3), np.inf, np.float32)
+        pixels[0, 0] = np.nan
     with tempfile.TemporaryDirectory() as d:
         path = Path(d) / f"x{suffix}"
-        images.write_image(path, np.full((height, width, 3), 120, np.uint8))
+        images.write_image(path, pixels)
         return path.read_bytes()
 
 
-IMAGE_KINDS = ("png", "png-rgba", "png-p", "png-16", "jpg", "hdr", "exr")
+IMAGE_KINDS = ("png", "png-rgba", "png-p", "png-16", "jpg", "hdr", "exr", "exr-inf")
 SUFFIX = {"png": ".png", "png-rgba": ".png", "png-p": ".png", "png-16": ".png",
-          "jpg": ".jpg", "hdr": ".hdr", "exr": ".exr"}
+          "jpg": ".jpg", "hdr": ".hdr", "exr": ".exr", "exr-inf": ".exr"}
 
 
 def base_document() -> dict:
@@ -647,11 +651,11 @@ def with_dimensions(data: bytes, kind: str, width: int, height: int) -> bytes:
         return data
     if kind == "hdr":
         return re.sub(rb"\n-Y \d+ \+X \d+\n", f"\n-Y {height} +X {width}\n".encode(), data, count=1)
-    if kind == "exr":
+    if kind.startswith("exr"):
         i = data.find(b"dataWindow\0box2i\0")
         if i >= 0:
             j = i + len(b"dataWindow\0box2i\0") + 4
-            box = struct.pack("<iiii", 0, 0, width - 1, height - 1)
+            box = struct.pack("<iiii", 0, 0, min(width, 2**31 - 1) - 1, min(height, 2**31 - 1) - 1)
             return data[:j] + box + data[j + 16:]
     return data
 
@@ -677,8 +681,11 @@ def image_files(draw, width: int = 8, height: int = 8):
                 b[draw(st.integers(0, limit - 1))] ^= 1 << draw(st.integers(0, 7))
             data = bytes(b)
         elif what == "dimensions":
-            w = draw(st.sampled_from([0, 1, 7, 9, 16384, 30000, 65500, 2**31 - 1, 2**32 - 1]))
-            h = draw(st.sampled_from([0, 1, 8, 16384, 30000, 65500, 2**31 - 1]))
+            w, h = draw(st.one_of(
+                st.tuples(st.sampled_from([0, 1, 7, 9, 16384, 30000, 65500, 2**31 - 1, 2**32 - 1]),
+                          st.sampled_from([0, 1, 8, 16384, 30000, 65500, 2**31 - 1])),
+                # at and just under the pixel limit: a small file that would decode to GBs
+                st.sampled_from([(16384, 16384), (16383, 16384), (16384, 8192), (65535, 4096)])))
             data = with_dimensions(data, kind, w, h)
             notes[-1] = f"dimensions {w}x{h}"
         elif what == "chunk" and kind.startswith("png"):
@@ -705,7 +712,7 @@ def image_cases(draw, heavy: bool = True):
     """A tour (or a convert) whose one image is mutated: a face, the plan,
     or a single panorama; named with its own suffix or a wrong one."""
     where = draw(st.sampled_from(["face", "face", "plan", "pano", "cross", "convert", "convert-six"]))
-    shape = {"pano": (16, 8), "cross": (32, 24), "plan": (16, 16)}.get(
+    shape = {"pano": (32, 16), "cross": (32, 24), "plan": (16, 16)}.get(
         where if where != "convert" else "pano", (8, 8))
     data, kind, note = draw(image_files(*shape))
     suffix = draw(st.sampled_from([SUFFIX[kind]] * 3 + [".png", ".jpg", ".jpeg", ".hdr", ".exr",
