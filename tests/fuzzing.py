@@ -72,8 +72,8 @@ def materialise(case: Case, root: Path) -> None:
             os.mkfifo(path)
         elif isinstance(what, Symlink):
             os.symlink(_fill(what.target, root), path)
-        else:
-            path.write_bytes(what)
+        else:  # a tour file may name the root too (an absolute id)
+            path.write_bytes(what.replace(HERE.encode(), os.fsencode(root)) if rel.endswith(".yaml") else what)
     (root / "work").mkdir(exist_ok=True)
 
 

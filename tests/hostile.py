@@ -752,3 +752,93 @@ def image_cases(draw, heavy: bool = True):
     size = ["--projection", "equirect", "--size", "32x16"] if which == "equirect" else ["--size", "48x32"]
     return Case(files, ["snapshot", "tour.yaml", "--node", "a", *size, "-o", "out/view.png"], "out",
                 note, image)
+
+
+# --- the inputs issue 14 names, one case each ----------------------------------------
+
+
+def _tour_case(argv, text: str | bytes | None = None, output=None, doc=None, files=None) -> Case:
+    """The valid tour with its YAML (``text``, or ``doc`` written out) and
+    ``files`` (paths under work/) replaced, running ``argv``."""
+    all_files = base_files()
+    data = text if text is not None else to_yaml(doc if doc is not None else base_document())
+    all_files["work/tour.yaml"] = data.encode("utf-8", "surrogatepass") if isinstance(data, str) else data
+    all_files.update({"work/" + k: v for k, v in (files or {}).items()})
+    all_files["work/out"] = Dir()
+    return Case(all_files, argv, output, " ".join(argv))
+
+
+def _with(change) -> dict:
+    doc = base_document()
+    change(doc)
+    return doc
+
+
+def _node_a(**values):
+    return _with(lambda d: d["nodes"][0].update(values))
+
+
+def _plan(path):
+    return _with(lambda d: d["floors"]["ground"].update(plan=path))
+
+
+def _ids(*ids):
+    def change(doc):
+        for node, new in zip(doc["nodes"], ids):
+            old, node["id"] = node["id"], new
+            doc["start"] = new if doc["start"] == old else doc["start"]
+            for other in doc["nodes"]:
+                other["links"] = [new if l == old else {**l, "to": new} if isinstance(l, dict) and l["to"] == old
+                                  else l for l in other.get("links", [])]
+    return _with(change)
+
+
+def issue_cases() -> dict:
+    """Each hostile input issue 14 reports, as a case (name -> Case)."""
+    png, face = image_bytes("png"), lambda **kw: _node_a(faces=["a/bad" + kw.get("suffix", ".png")]
+                                                              + [f"a/{f}.png" for f in FACES[1:]])
+    snap_all = ["snapshot", "tour.yaml", "--all", "--projection", "cross", "-o"]
+    hdr, exr = image_bytes("hdr"), image_bytes("exr")
+    bomb = to_yaml(_node_a(title=Raw("[" + ", ".join(["*s"] * 2000) + "]"))).replace(
+        "name: \"Fuzz house\"", 'name: &s "' + "A" * 500_000 + '"', 1)
+    cases = {
+        "yaml control character": _tour_case(["validate", "tour.yaml"], "name: t\x80\x1b\nnodes: []\n"),
+        "integer of 4,301 digits": _tour_case(["info", "tour.yaml"], doc=_node_a(position=[huge_int(4301), 0])),
+        "300-character tour path": _tour_case(["info", "t" * 300 + ".yaml"]),
+        "300-character faces path": _tour_case(["validate", "tour.yaml"], doc=_node_a(faces="x" * 300 + "/{face}.png")),
+        "surrogate in an id (info)": _tour_case(["info", "tour.yaml"], doc=_ids("a\ud800")),
+        "surrogate in an id (snapshot --all)": _tour_case(snap_all + ["out/"], doc=_ids("a\ud800"), output="out"),
+        "control and bidi characters in an id": _tour_case(
+            ["validate", "tour.yaml"], doc=_with(lambda d: d["nodes"][0]["links"].append("x\x1b[2J\r\n\u202ey"))),
+        "NUL in an id (snapshot --all)": _tour_case(snap_all + ["out/"], doc=_ids("a\x00"), output="out"),
+        "alias bomb of bytes (1 MB string aliased 2,000 times)": _tour_case(
+            ["validate", "tour.yaml"], bomb),
+        "-o with a stray brace": _tour_case(snap_all + ["out/}{node}.png"], output="out"),
+        "-o with {node:>99999999}": _tour_case(snap_all + ["out/{node:>99999999}.png"], output="out"),
+        "-o with {} and {face}": _tour_case(snap_all + ["out/{}{face}{node}.png"], output="out"),
+        "id ../x in snapshot --all": _tour_case(snap_all + ["out/{node}.png"], doc=_ids("../x"), output="out"),
+        "id ../x into a named folder": _tour_case(snap_all + ["out/shots/"], doc=_ids("../x"), output="out/shots"),
+        "absolute id in snapshot --all": _tour_case(snap_all + ["out/"], doc=_ids(f"{HERE}/beside/x"), output="out"),
+        "named pipe as the tour file": _tour_case(["validate", "pipe.yaml"], files={"pipe.yaml": Fifo()}),
+        "named pipe as a face": _tour_case(["validate", "tour.yaml"], doc=face(), files={"a/bad.png": Fifo()}),
+        "named pipe as the plan": _tour_case(["info", "tour.yaml"], doc=_plan("plans/pipe.png"),
+                                             files={"plans/pipe.png": Fifo()}),
+        "/dev/zero as the plan": _tour_case(["validate", "tour.yaml"], doc=_plan("/dev/zero")),
+        "JPEG claiming 16384² pixels": _tour_case(
+            ["validate", "tour.yaml"], doc=face(suffix=".jpg"),
+            files={"a/bad.jpg": with_dimensions(image_bytes("jpg"), "jpg", 16384, 16384)}),
+        "corrupt HDR face": _tour_case(["validate", "tour.yaml"], doc=face(suffix=".hdr"),
+                                       files={"a/bad.hdr": hdr[:len(hdr) // 2 + 10]}),
+        "corrupt EXR face": _tour_case(["info", "tour.yaml"], doc=face(suffix=".exr"),
+                                       files={"a/bad.exr": with_dimensions(exr, "exr", 1, 30000)}),
+        "EXR of infinite pixels": _tour_case(["convert", "in/pano.exr", "-o", "out/pano.png"], output="out",
+                                             files={"in/pano.exr": image_bytes("exr-inf", 32, 16)}),
+        "plan with a bomb header": _tour_case(["validate", "tour.yaml"],
+                                              files={"plans/ground.png": with_dimensions(png, "png", 100_000, 100_000)}),
+        "plan of garbage BMP": _tour_case(["validate", "tour.yaml"], doc=_plan("plans/ground.bmp"),
+                                          files={"plans/ground.bmp": b"BM" + bytes(range(256)) * 2}),
+    }
+    for chunk in ("zTXt", "iTXt", "iCCP"):
+        cases[f"PNG {chunk} chunk inflating to 50 MB"] = _tour_case(
+            ["validate", "tour.yaml"], doc=face(), files={"a/bad.png": png_with_chunk(png, chunk, 50 << 20)})
+    return cases

@@ -28,6 +28,17 @@ def worker():
     w.close()
 
 
+ISSUE = hostile.issue_cases()
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ISSUE)
+def test_each_input_issue_14_names(name):
+    case = ISSUE[name]
+    outcome = fz.run_case(case)
+    assert not outcome.failures, explain(case, outcome.failures)
+
+
 @pytest.mark.slow
 @settings(max_examples=300, **FIXED)
 @given(case=hostile.tour_cases(heavy=False))
