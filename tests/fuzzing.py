@@ -137,8 +137,10 @@ def environment(root: Path) -> dict:
     """The child's environment: this worktree's tour, a home and a temp folder
     of the case's own (watched like everything else under the root)."""
     env = dict(os.environ, PYTHONPATH=str(ROOT), HOME=str(root / "home"), TMPDIR=str(root / "tmp"),
-               PYTHONDONTWRITEBYTECODE="1", PYTHONFAULTHANDLER="")
+               PYTHONDONTWRITEBYTECODE="1")
     env.pop("PYTHONWARNINGS", None)
+    # Mesa keeps its shader cache under XDG_CACHE_HOME: the driver's, not
+    # tour's, so it goes to one shared folder outside the watched root.
     env["XDG_CACHE_HOME"] = str(Path(tempfile.gettempdir()) / "tour-fuzz-cache")
     return env
 
