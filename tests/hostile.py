@@ -320,8 +320,7 @@ def hostile_path(draw, kind: str) -> tuple[str, dict]:
             files["work/s/px.png"] = Symlink("loop.png")
             files["work/s/loop.png"] = Symlink("px.png")
         else:
-            files[f"work/s/{draw(st.sampled_from(FACES))}.png"] = Symlink(
-                target.replace("../../", "../../../") if target.startswith("..") else target)
+            files[f"work/s/{draw(st.sampled_from(FACES))}.png"] = Symlink(target)
         return "s/{face}.png", files
     if choice == "long":
         n = draw(st.sampled_from([255, 256, 300, 1000, 5000]))
@@ -477,8 +476,10 @@ def tour_texts(draw):
         elif what == "alias-bomb":
             # One long string aliased many times: few YAML nodes, many bytes.
             size, count = draw(st.integers(1000, 500_000)), draw(st.integers(10, 2000))
-            text = (f"x-bomb: &s \"{'A' * size}\"\nx-uses: [" + ", ".join(["*s"] * count) + "]\n"
-                    + text)
+            uses = "[" + ", ".join(["*s"] * count) + "]"
+            text = f"x-bomb: &s \"{'A' * size}\"\n" + (
+                f"x-uses: {uses}\n" + text if draw(st.booleans())
+                else re.sub(r"(?m)^(name|  - id|    title): .*$", lambda m: f"{m.group(1)}: {uses}", text, count=1))
         elif what == "laughs":
             width, levels = draw(st.integers(2, 12)), draw(st.integers(2, 9))
             lines = ["l0: &l0 [lol]"]
