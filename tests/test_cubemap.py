@@ -44,6 +44,15 @@ def test_to_equirect_is_exact(cube):
     assert error_px(eq, g.equirect_directions(4 * N), N) < 0.05
 
 
+@pytest.mark.parametrize("n", range(1, 9))
+def test_to_equirect_of_tiny_cubes_is_close(n):
+    # Faces smaller than the seam strips (n < 4) take the atlas path; a face
+    # of 3 pixels used to fail with a broadcast error.
+    eq = direction_cube(n).to_equirect(4 * n)
+    assert eq.shape == (2 * n, 4 * n, 3)
+    assert error_px(eq, g.equirect_directions(4 * n), n) < 0.1
+
+
 def test_from_equirect_is_exact():
     eq = direction_equirect(4 * N)
     cube = CubeMap.from_equirect(eq, N)

@@ -113,7 +113,9 @@ class CubeMap:
         width = 4 * self.size if width is None else int(width)
         if width < 2 or width % 2:
             raise TourError(f"an equirectangular width must be even and positive, not {width}")
-        if self.channels > 4:  # OpenCV remaps at most four channels at once
+        # OpenCV remaps at most four channels at once; the face-by-face plan
+        # needs faces of at least 2 PAD pixels for its seam strips.
+        if self.channels > 4 or self.size < 2 * PAD:
             mx, my = _to_equirect_maps(self.size, width, interpolation)
             return remap(self.atlas(), mx, my, interpolation)
         faces = [self.faces[f] for f in g.FACES]

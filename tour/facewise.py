@@ -78,8 +78,10 @@ def seam_strips(faces) -> np.ndarray:
     out = np.zeros((24 * STRIP, m) + faces[0].shape[2:], dtype=faces[0].dtype)
     body = slice(PAD, PAD + n)
     for k, face in enumerate(faces):
-        rows = [face[:2 * PAD], face[n - 1:n - 1 - 2 * PAD:-1],
-                face[:, :2 * PAD].swapaxes(0, 1), face[:, n - 1:n - 1 - 2 * PAD:-1].swapaxes(0, 1)]
+        # The 2 PAD rows (columns) next to each edge, counted from the edge
+        # inward; [::-1][:k], not [n-1:n-1-k:-1], which is empty when k = n.
+        rows = [face[:2 * PAD], face[::-1][:2 * PAD],
+                face[:, :2 * PAD].swapaxes(0, 1), face[:, ::-1][:, :2 * PAD].swapaxes(0, 1)]
         for edge, r in enumerate(rows):
             top = (4 * k + edge) * STRIP + PAD
             out[top:top + 2 * PAD, body] = r
