@@ -34,17 +34,31 @@ def key(ui, keysym):
     ui.style.InvokeEvent("KeyPressEvent")
 
 
-def test_a_failing_callback_is_logged_once_shown_in_the_hud_and_the_viewer_goes_on(
-        window, caplog, capfd):
+def test_a_decoder_failing_in_a_way_nobody_foresaw_is_the_nodes_error(window, capfd):
     v, ui = window
+    for _ in range(3):
+        key(ui, "1")                # a -> b: the decoder raises every time
+        ui.style.InvokeEvent("TimerEvent")
+    assert "decoder state corrupted" in v.message and v.state.node == "a"
+    assert "Traceback" not in capfd.readouterr().err
+
+
+def test_a_failing_callback_is_logged_once_shown_in_the_hud_and_the_viewer_goes_on(
+        window, caplog, capfd, monkeypatch):
+    v, ui = window
+
+    def broken(node_id, *args, **kwargs):   # a bug in an action nobody foresaw
+        raise RuntimeError("jump state corrupted")
+
+    monkeypatch.setattr(v, "goto", broken)
     with caplog.at_level(logging.ERROR, logger="tour.viewer"):
         for _ in range(5):
-            key(ui, "1")            # a -> b: the decoder raises every time
+            key(ui, "1")
             ui.style.InvokeEvent("TimerEvent")
     lines = [r.getMessage() for r in caplog.records if r.name == "tour.viewer"]
-    assert len(lines) == 1 and "RuntimeError" in lines[0] and "decoder state corrupted" in lines[0]
+    assert len(lines) == 1 and "RuntimeError" in lines[0] and "jump state corrupted" in lines[0]
     assert "\n" not in lines[0]
-    assert "decoder state corrupted" in v.message and v.state.node == "a"
+    assert "jump state corrupted" in v.message and v.state.node == "a"
     assert "Traceback" not in capfd.readouterr().err
     key(ui, "Right")
     assert v.state.yaw == 95.0      # still answering keys
