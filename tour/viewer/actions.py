@@ -14,10 +14,21 @@ from .viewer import ZOOM
 FINE_STEP = 1.0
 
 
+#: The turning actions: (yaw, pitch) directions, in steps.
+TURNS = {"turn_left": (-1, 0), "turn_right": (1, 0), "turn_up": (0, 1), "turn_down": (0, -1)}
+
+
 def _turn(v, dyaw: float = 0.0, dpitch: float = 0.0, shift: bool = False) -> None:
     step = FINE_STEP if shift else v.step_deg
     look = v.scene.look
     v.look(yaw=look.yaw + dyaw * step, pitch=look.pitch + dpitch * step)
+
+
+def turn(v, action: str, steps: float, shift: bool = False) -> None:
+    """Turn as the key of ``action`` does, by ``steps`` steps (a fraction
+    while a key is held: see held.py)."""
+    dyaw, dpitch = TURNS[action]
+    _turn(v, dyaw * steps, dpitch * steps, shift)
 
 
 def _toggle(v, name: str) -> bool:

@@ -2,8 +2,14 @@
 
 An observer on vtkInteractorStyleUser replaces VTK's default handlers; a
 no-op CharEvent observer also silences VTK's own keys ('r' moves the camera,
-'w' wireframe, 'e' exit, 'f' fly-to, '3' stereo). A repeating timer drives
-the fade, swaps in full decodes as they land and expires HUD messages.
+'w' wireframe, 'e' exit, 'f' fly-to, '3' stereo).
+
+Input never queues: events only change the state and ask for a frame; a
+repeating timer (about one display frame) draws at most one frame per tick,
+turns by the time a key is held (held.py), drives a fade to its end, swaps
+in full decodes as they land and expires HUD messages. So a jump, however
+started, finishes with no further input, and a release or ``q`` acts on the
+next tick however many key repeats were sent.
 Every callback goes through a Guard (guard.py): nothing raised in one reaches
 the terminal as a traceback. ``close`` takes the loop down in an order that
 is safe with events still queued: timer, observers, then the window.
@@ -11,13 +17,17 @@ is safe with events still queued: timer, observers, then the window.
 
 from __future__ import annotations
 
+import time
+
 import vtk
 
-from .actions import click, quit_viewer
+from .actions import TURNS, click, quit_viewer, turn
 from .guard import Guard
+from .held import RATE, Held
+from .keys import action_of
 
 CLICK_SLOP = 3     # pixels a press may move and still be a click
-TIMER_MS = 30
+TIMER_MS = 15      # a tick: about one display frame
 
 
 def relayout(v) -> None:
@@ -41,10 +51,12 @@ class Interaction:
         self.dragging = False
         self.guard = Guard(viewer.scene.hud.say, lambda: quit_viewer(viewer))
         self.timer: int | None = None
+        self.held = Held()
+        self.dirty = True              # a frame is owed
         self._observed: list[tuple[object, int]] = []
         for event, handler in (
                 ("KeyPressEvent", self.on_key), ("CharEvent", lambda *a: None),
-                ("KeyReleaseEvent", lambda *a: None),
+                ("KeyReleaseEvent", self.on_key_release),
                 ("LeftButtonPressEvent", lambda *a: self.on_press("left")),
                 ("LeftButtonReleaseEvent", lambda *a: self.on_release("left")),
                 ("MiddleButtonPressEvent", lambda *a: self.on_press("middle")),
@@ -76,12 +88,34 @@ class Interaction:
         return int(x), self.v.size[1] - 1 - int(y)
 
     def redraw(self) -> None:
+        self.dirty = False
         if not self.v.closed:
             self.v.render()
 
     def on_key(self, *_):
-        self.v.press(self.iren.GetKeySym() or "", shift=bool(self.iren.GetShiftKey()))
-        self.redraw()
+        keysym, shift = self.iren.GetKeySym() or "", bool(self.iren.GetShiftKey())
+        v = self.v
+        action = None if v._prompt is not None or v.scene.menu.open else action_of(keysym, shift)
+        if action in TURNS:
+            # The step at once on a new press; a repeat only keeps the key down.
+            if self.held.press(keysym, shift, time.perf_counter()):
+                v.press(keysym, shift=shift)
+        else:
+            v.press(keysym, shift=shift)
+        self.dirty = True
+
+    def on_key_release(self, *_):
+        self.held.release(self.iren.GetKeySym() or "", time.perf_counter())
+
+    def turn_held(self, now: float) -> bool:
+        """Turn by the time each held key has been down; True if it turned."""
+        turned = False
+        for keysym, shift, seconds in self.held.advance(now):
+            action = action_of(keysym, shift)
+            if action in TURNS:
+                turn(self.v, action, RATE * seconds, shift)
+                turned = True
+        return turned
 
     def on_press(self, button: str):
         self.pressed, self.dragging = button, False
@@ -91,7 +125,7 @@ class Interaction:
         if self.pressed == button and not self.dragging:
             click(self.v, *self.start, button=button)
         self.pressed, self.dragging = None, False
-        self.redraw()
+        self.dirty = True
 
     def on_move(self, *_):
         p = self.position()
@@ -101,23 +135,27 @@ class Interaction:
             if self.dragging:
                 self.v.drag(self.last, p, self.pressed)
                 self.last = p
-                self.redraw()
+                self.dirty = True
                 return
         if self.v.hover(*p):
-            self.redraw()
+            self.dirty = True
 
     def on_wheel(self, clicks: int):
         self.v.scroll(clicks)
-        self.redraw()
+        self.dirty = True
 
     def on_timer(self, *_):
-        if self.v._poll() or self.v.scene.fade.active or self.v.state.fps:
+        """One tick: at most one frame, and only if something changed."""
+        turned = self.turn_held(time.perf_counter())
+        landed = self.v._poll()
+        if turned or landed or self.dirty or self.v.scene.fade.active or self.v.state.fps:
             self.redraw()
-        elif self.pressed is None:
+        elif self.pressed is None and not self.held.busy:
             self.v.idle()
 
     def on_resize(self, *_):
         relayout(self.v)
+        self.dirty = True
 
     def start_loop(self) -> None:
         """Show the window and block until it closes (then ``close``)."""

@@ -145,13 +145,20 @@ class Scene:
             self.set_look(self.look)
 
     def step(self) -> bool:
-        """Advance the fade; True while it still needs frames."""
-        if not self.fade.active:
-            self.skies[1 - self.current_sky].actor.SetVisibility(False)
-            self.sky.actor.GetProperty().SetOpacity(1.0)
+        """Set up the fade's next frame; True while frames after it are owed.
+        The fade's last frame (its time is up) is the destination alone."""
+        opacity = self.fade.opacity()
+        if opacity >= 1.0:
+            self.finish_fade()
             return False
-        self.sky.actor.GetProperty().SetOpacity(self.fade.opacity())
+        self.sky.actor.GetProperty().SetOpacity(opacity)
         return True
+
+    def finish_fade(self) -> None:
+        """End a running fade now: the outgoing cube hidden, the new one opaque."""
+        self.fade.finish()
+        self.skies[1 - self.current_sky].actor.SetVisibility(False)
+        self.sky.actor.GetProperty().SetOpacity(1.0)
 
     # --- toggles ------------------------------------------------------------
 

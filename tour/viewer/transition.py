@@ -2,7 +2,10 @@
 
 The incoming cube is drawn slightly smaller (so it lies in front) with an
 opacity rising from 0 to 1 over at most 300 ms; the camera keeps turning
-freely meanwhile.
+freely meanwhile. A fade stays ``running`` until the frame at opacity 1 has
+been set up (``finish``): whoever draws frames (the window's timer, or
+``Viewer.settle``) can tell that one more frame is owed, so a jump never
+rests on a blend of two nodes.
 """
 
 from __future__ import annotations
@@ -28,14 +31,15 @@ class Fade:
 
     @property
     def active(self) -> bool:
-        return self._t0 is not None and self.opacity() < 1.0
+        """Whether the fade still owes frames (its last one at opacity 1 included)."""
+        return self._t0 is not None
 
     def opacity(self) -> float:
-        """Opacity of the incoming cube now: 0 at the start, 1 when done."""
+        """Opacity of the incoming cube now: 0 at the start, 1 when due to end."""
         if self._t0 is None:
             return 1.0
-        t = (time.perf_counter() - self._t0) / self.seconds
-        if t >= 1.0:
-            self._t0 = None
-            return 1.0
-        return max(0.0, t)
+        return min(1.0, max(0.0, (time.perf_counter() - self._t0) / self.seconds))
+
+    def finish(self) -> None:
+        """End the fade now (its next frame is the destination alone)."""
+        self._t0 = None

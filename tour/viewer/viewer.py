@@ -187,10 +187,14 @@ class Viewer:
         return False
 
     def settle(self, timeout: float = 30.0) -> None:
-        """Wait until the node shown is at full resolution (for scripts and tests)."""
+        """Wait until the node shown is at full resolution and its transition
+        is over (for scripts and tests): the next screenshot is the node's
+        final view, never a blend. A running fade is brought to its end at
+        once, as its time would (a loaded machine may not draw its frames)."""
         if self._refining is not None:
             self._refining[1].result(timeout)
         self._poll()
+        self.scene.finish_fade()
 
     def _poll(self) -> bool:
         """Swap in a full decode that has landed; True if the picture changed."""
