@@ -61,12 +61,12 @@ def snapshot(path, tmp_path, node, yaw, pitch=0.0, fov=90.0):
 class Window:
     """`tour run` in Xvfb: its window id, xdotool input and captures."""
 
-    def __init__(self, display, path, cwd):
-        self.display = display
+    def __init__(self, display, path, cwd, size=SIZE):
+        self.display, self.cwd = display, Path(cwd)
         self.env = dict(os.environ, DISPLAY=display,
                         PYTHONPATH=str(Path(tour.__file__).parent.parent))
         self.proc = subprocess.Popen(
-            [sys.executable, "-m", "tour", "run", str(path), "--size", f"{SIZE[0]}x{SIZE[1]}"],
+            [sys.executable, "-m", "tour", "run", str(path), "--size", f"{size[0]}x{size[1]}"],
             cwd=cwd, env=self.env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         try:
             self.id = self.x("search", "--sync", "--name", "tour: Test house - a$").split()[0]
@@ -83,8 +83,13 @@ class Window:
     def x(self, *args):
         return xdotool(self.env, *args)
 
-    def grab(self) -> np.ndarray:
-        return np.asarray(ImageGrab.grab(bbox=self.bbox, xdisplay=self.display).convert("RGB"))
+    def grab(self, centre=None) -> np.ndarray:
+        """The window's pixels; only a centre×centre square at its middle if given."""
+        box = self.bbox
+        if centre:
+            cx, cy = (box[0] + box[2]) // 2, (box[1] + box[3]) // 2
+            box = (cx - centre // 2, cy - centre // 2, cx + centre // 2, cy + centre // 2)
+        return np.asarray(ImageGrab.grab(bbox=box, xdisplay=self.display).convert("RGB"))
 
     def move(self, x, y):
         self.x("mousemove", "--window", self.id, int(round(x)), int(round(y)))
@@ -100,12 +105,24 @@ class Window:
                            text=True, timeout=30)
         return r.returncode == 0 and "IsViewable" in r.stdout
 
-    def frames(self, seconds):
-        """(time, capture) pairs for ``seconds`` from now, as fast as they come."""
+    def frames(self, seconds, centre=None):
+        """(time, capture) pairs for ``seconds`` from now, as fast as they come
+        (the time each capture was taken: after it was asked for)."""
         out, end = [], time.perf_counter() + seconds
         while time.perf_counter() < end:
-            out.append((time.perf_counter(), self.grab()))
+            img = self.grab(centre)
+            out.append((time.perf_counter(), img))
         return out
+
+    def yaw(self) -> float:
+        """The yaw shown, as the window says it: `s` saves a snapshot named by it."""
+        before = set(self.cwd.glob("*.png"))
+        self.x("key", "s")
+        end = time.monotonic() + 30
+        while not (new := set(self.cwd.glob("*.png")) - before) and time.monotonic() < end:
+            time.sleep(0.05)
+        [name] = [p.name for p in new]
+        return float(name.split("_yaw")[1].split("_")[0])
 
     def close(self):
         if self.proc.poll() is None:
@@ -174,22 +191,36 @@ def still_since(frames, t_release):
 
 
 def test_a_held_key_stops_at_its_release_and_q_acts_at_once_under_load(display, tmp_path):
+    """At 1280×720 with both cores busy: the turn follows the time held
+    (RATE steps a second after HOLD_DELAY), the picture stops changing within
+    0.25 s of the release, and q after a held key takes the window down
+    within 0.5 s."""
+    from tour.viewer.held import HOLD_DELAY, RATE
+
     path = write_tour(tmp_path / "house", n=128, two_floors=True)
-    w = Window(display, path, tmp_path)
+    w = Window(display, path, tmp_path, size=(1280, 720))
     try:
         time.sleep(1.0)
+        yaw0 = w.yaw()
         with cpu_burners(2):
             time.sleep(0.5)
-            before = w.grab()
+            before = w.grab(centre=160)
+            t_press = time.perf_counter()
             w.x("keydown", "Right")
             time.sleep(5.0)
             t_release = time.perf_counter()
             w.x("keyup", "Right")
-            frames = w.frames(1.5)
+            frames = w.frames(1.5, centre=160)
             assert not np.array_equal(before, frames[0][1])      # it did turn
             stop, quiet = still_since(frames, t_release)
-            print(f"stop {stop * 1000:.0f} ms after the release ({len(frames)} captures)")
+            yaw1 = w.yaw()
+            step = 5.0
+            expected = step + RATE * step * (t_release - t_press - HOLD_DELAY)
+            off = (yaw1 - yaw0 - expected + 180) % 360 - 180
+            print(f"stop {stop * 1000:.0f} ms after the release ({len(frames)} captures); "
+                  f"turned {expected + off:.0f}° for {expected:.0f}° expected")
             assert quiet >= 1.0 and stop <= 0.25, (stop, quiet)
+            assert abs(off) <= 20, (yaw0, yaw1, expected)
             w.x("keydown", "Right")
             time.sleep(2.0)
             w.x("keyup", "Right")

@@ -72,7 +72,8 @@ def test_auto_repeat_pairs_are_coalesced_and_the_release_stops_the_turn():
         turned += sum(s for _, _, s in h.advance(t + 0.003))
     let_go = t + 0.01
     h.release("Left", let_go)
-    assert h.advance(let_go + REPEAT_GAP / 2) == []      # perhaps a repeat yet
+    turned += sum(s for _, _, s in h.advance(let_go + REPEAT_GAP / 2))  # stops at once
+    assert turned == pytest.approx(let_go - HOLD_DELAY) and h.busy     # perhaps a repeat yet
     turned += sum(s for _, _, s in h.advance(let_go + 2 * REPEAT_GAP))   # let go: up to the release
     assert turned == pytest.approx(let_go - HOLD_DELAY)
     assert h.advance(let_go + 1) == [] and not h.busy

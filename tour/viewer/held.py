@@ -4,10 +4,10 @@ A press turns by one step at once; a key still down after HOLD_DELAY turns
 on at RATE steps a second, by the time elapsed, so however slowly frames
 come the view never falls behind the hand and stops when the key is let go.
 X's auto-repeat sends a KeyRelease and a KeyPress for every repeat: a
-release is only taken as the key let go once REPEAT_GAP passes with no press
-of the same key (meanwhile the turn waits, and is made up if the key turns
-out to be still down), and a press while the key is down is a repeat,
-coalesced (it does nothing).
+release stops the turn at once, but the key is only forgotten once
+REPEAT_GAP passes with no press of it; a press before that (or while the
+key is down) is a repeat, coalesced: it does nothing but resume the turn,
+which makes up the time since the release.
 """
 
 from __future__ import annotations
@@ -65,13 +65,13 @@ class Held:
         keys let go for good are forgotten."""
         out = []
         for keysym, k in list(self.keys.items()):
-            if k.released is not None and now - k.released < REPEAT_GAP:
-                continue               # perhaps a repeat: wait for its press
-            end = now if k.released is None else k.released
+            # Released: the turn stops there at once. If the release was half
+            # of a repeat, its press resumes the turn and makes up the gap.
+            end = now if k.released is None else min(now, k.released)
             start = max(k.done, k.down + HOLD_DELAY)
             if end > start:
                 out.append((keysym, k.shift, end - start))
             k.done = max(k.done, end)
-            if k.released is not None:
-                del self.keys[keysym]
+            if k.released is not None and now - k.released >= REPEAT_GAP:
+                del self.keys[keysym]  # let go for good
         return out

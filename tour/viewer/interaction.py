@@ -28,6 +28,7 @@ from .keys import action_of
 
 CLICK_SLOP = 3     # pixels a press may move and still be a click
 TIMER_MS = 15      # a tick: about one display frame
+BREATH = 0.004     # seconds at least between frames, for pending events
 
 
 def relayout(v) -> None:
@@ -53,6 +54,7 @@ class Interaction:
         self.timer: int | None = None
         self.held = Held()
         self.dirty = True              # a frame is owed
+        self.frame_end = self.frame_cost = 0.0
         self._observed: list[tuple[object, int]] = []
         for event, handler in (
                 ("KeyPressEvent", self.on_key), ("CharEvent", lambda *a: None),
@@ -145,13 +147,24 @@ class Interaction:
         self.dirty = True
 
     def on_timer(self, *_):
-        """One tick: at most one frame, and only if something changed."""
-        turned = self.turn_held(time.perf_counter())
-        landed = self.v._poll()
-        if turned or landed or self.dirty or self.v.scene.fade.active or self.v.state.fps:
+        """One tick: at most one frame, and only if something changed.
+
+        VTK's loop fires timers after every event it dispatches, so a frame
+        that takes longer than a tick would be drawn once per X event (each
+        auto-repeat) and the events would queue behind the frames. A frame
+        therefore waits a breath after the last one (a quarter of its cost)
+        during which the loop reads every pending event."""
+        now = time.perf_counter()
+        if self.turn_held(now) or self.v._poll():
+            self.dirty = True
+        if not (self.dirty or self.v.scene.fade.active or self.v.state.fps):
+            if self.pressed is None and not self.held.busy:
+                self.v.idle()
+            return
+        if now - self.frame_end >= BREATH + self.frame_cost / 4:
             self.redraw()
-        elif self.pressed is None and not self.held.busy:
-            self.v.idle()
+            end = time.perf_counter()
+            self.frame_cost, self.frame_end = end - now, end
 
     def on_resize(self, *_):
         relayout(self.v)
