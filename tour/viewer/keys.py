@@ -8,10 +8,10 @@ from __future__ import annotations
 
 #: (keysyms, label, action, help text) in the order the help lists them.
 BINDINGS = [
-    (("Left",), "Left", "turn_left", "turn left by the step (Shift: 1°)"),
-    (("Right",), "Right", "turn_right", "turn right by the step (Shift: 1°)"),
-    (("Up",), "Up", "turn_up", "look up by the step (Shift: 1°)"),
-    (("Down",), "Down", "turn_down", "look down by the step (Shift: 1°)"),
+    (("Left",), "Left", "turn_left", "turn left by the step, on while held (Shift: 1°)"),
+    (("Right",), "Right", "turn_right", "turn right by the step, on while held (Shift: 1°)"),
+    (("Up",), "Up", "turn_up", "look up by the step, on while held (Shift: 1°)"),
+    (("Down",), "Down", "turn_down", "look down by the step, on while held (Shift: 1°)"),
     # As the report's viewer: < decreases the aperture, > increases it; + and -
     # zoom in and out, as in image viewers.
     (("less", "plus", "equal", "KP_Add"), "< +", "narrow", "narrow the aperture (zoom in)"),
