@@ -45,6 +45,7 @@ def test_goto_settle_screenshot_is_the_static_view_under_load(tmp_path):
                 assert not v.scene.fade.active and v.full_resolution
     finally:
         v.close()
+    print(f"worst of {len(worst)}: {min(worst):.1f} dB")
     bad = [(i, plan[i], round(s, 1)) for i, s in enumerate(worst) if s < 45]
     assert not bad, bad
 
