@@ -208,14 +208,18 @@ def test_a_held_key_stops_at_its_release_and_q_acts_at_once_under_load(display, 
             t_press = time.perf_counter()
             w.x("keydown", "Right")
             time.sleep(5.0)
-            t_release = time.perf_counter()
+            t_up = time.perf_counter()
             w.x("keyup", "Right")
+            # The release is when X has the key-up: xdotool returns once it
+            # has sent it, and starting xdotool on a loaded machine takes
+            # tens of milliseconds that are not the viewer's.
+            t_release = time.perf_counter()
             frames = w.frames(1.5, centre=160)
             assert not np.array_equal(before, frames[0][1])      # it did turn
             stop, quiet = still_since(frames, t_release)
             yaw1 = w.yaw()
             step = 5.0
-            expected = step + RATE * step * (t_release - t_press - HOLD_DELAY)
+            expected = step + RATE * step * (t_up - t_press - HOLD_DELAY)
             off = (yaw1 - yaw0 - expected + 180) % 360 - 180
             print(f"stop {stop * 1000:.0f} ms after the release ({len(frames)} captures); "
                   f"turned {expected + off:.0f}° for {expected:.0f}° expected")
