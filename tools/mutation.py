@@ -1,0 +1,203 @@
+"""Mutation testing of the modules whose mistakes are silent, one module at a time.
+
+Each module's mutants (made by mutmut 3) run against only the test files that cover
+that module, listed in MODULES; mutmut narrows further to the tests that call the
+mutated function. Mutants that cannot change behaviour are named, each with its reason,
+in tools/equivalent_mutants.txt. Prints per module: mutants, killed, survived,
+equivalent and score = killed / (mutants - equivalent).
+
+    pip install -e '.[mutation]'
+    nice -n 19 python tools/mutation.py geometry layouts      # some modules
+    nice -n 19 python tools/mutation.py                       # all of them (long)
+    python tools/mutation.py --list                           # modules and their tests
+
+Work happens in .mutation/<module>/ (ignored by git): the survivors' diffs are written
+to .mutation/<module>/survivors.txt. The exit status is 1 when a module scores under
+--bound (default 90 %), so the run can gate a change.
+"""
+
+from __future__ import annotations
+
+import argparse
+import fnmatch
+import json
+import os
+import shutil
+import subprocess
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+WORK = ROOT / ".mutation"
+EQUIVALENTS = Path(__file__).resolve().parent / "equivalent_mutants.txt"
+#: what the tests read besides tour/ and tests/ (mutmut copies tests/ and pyproject.toml)
+ALSO_COPY = ["README.md", "assets", "tours"]
+
+
+@dataclass(frozen=True)
+class Module:
+    path: str                      # the source file, relative to the repository
+    tests: tuple[str, ...]         # the test files that cover it
+    functions: tuple[str, ...] = ()  # mutmut name globs when only some functions count
+
+
+#: module -> what is mutated and which test files may kill its mutants
+MODULES: dict[str, Module] = {
+    "geometry": Module("tour/geometry.py", (
+        "tests/test_geometry.py", "tests/test_conventions.py", "tests/test_layouts.py",
+        "tests/test_seams.py", "tests/test_cubemap.py", "tests/test_export_projections.py",
+        "tests/test_geometry_exact.py")),
+    "conventions": Module("tour/conventions.py", (
+        "tests/test_conventions.py", "tests/test_faceio.py", "tests/test_py360convert.py",
+        "tests/test_conventions_exact.py")),
+    "atlas": Module("tour/atlas.py", (
+        "tests/test_cubemap.py", "tests/test_convert.py", "tests/test_atlas_exact.py")),
+    "layouts": Module("tour/layouts.py", (
+        "tests/test_layouts.py", "tests/test_py360convert.py", "tests/test_convert.py",
+        "tests/test_layouts_exact.py")),
+    "seams": Module("tour/seams.py", ("tests/test_seams.py", "tests/test_seams_exact.py")),
+    "panorama": Module("tour/panorama.py", (
+        "tests/test_cubemap.py", "tests/test_py360convert.py", "tests/test_convert.py",
+        "tests/test_export_projections.py", "tests/test_panorama_exact.py")),
+    "facewise": Module("tour/facewise.py", (
+        "tests/test_cubemap.py", "tests/test_convert.py", "tests/test_export_projections.py",
+        "tests/test_py360convert.py", "tests/test_facewise_exact.py")),
+    "atomic": Module("tour/atomic.py", (
+        "tests/test_tourfile.py", "tests/test_images.py", "tests/test_faceio.py",
+        "tests/test_atomic_failures.py")),
+    "images": Module("tour/images.py", (
+        "tests/test_images.py", "tests/test_tone_map_exact.py"),
+        ("tour.images.x_tone_map__mutmut_*", "tour.images.x_srgb_encode__mutmut_*",
+         "tour.images.x_srgb_decode__mutmut_*")),
+    "projections": Module("tour/export/projections.py", (
+        "tests/test_export_projections.py", "tests/test_projections_exact.py")),
+    "snapshot": Module("tour/export/snapshot.py", (
+        "tests/test_export_snapshot.py", "tests/test_snapshot_exact.py")),
+    "skybox": Module("tour/viewer/skybox.py", (
+        "tests/test_viewer_fidelity.py", "tests/test_viewer_cache.py",
+        "tests/test_skybox_exact.py")),
+    "renderers": Module("tour/renderers/*.py", (
+        "tests/test_renderer_vtk.py", "tests/test_renderer_povray.py",
+        "tests/test_renderer_radiance.py", "tests/test_renderer_cameras.py"),
+        ("tour.renderers.base.xǁRendererǁface__mutmut_*",
+         "tour.renderers.povray.xǁPovRayRendererǁview__mutmut_*",
+         "tour.renderers.radiance.xǁRadianceRendererǁview__mutmut_*",
+         "tour.renderers.vtk.xǁVTKRendererǁview__mutmut_*")),
+    "cli": Module("tour/cli.py", (
+        "tests/test_convert.py", "tests/test_bad_inputs.py", "tests/test_readme.py",
+        "tests/test_export_snapshot.py", "tests/test_export_movie.py",
+        "tests/test_bake_run.py", "tests/test_validate.py", "tests/test_cli_flags.py")),
+}
+
+SHOWN = 60   # survivors whose diffs survivors.txt shows (mutmut show takes a second each)
+KILLED = {1, 3, 36, 24, -24, 152, 255, 37}   # test failed, pytest error, timeout, type check
+
+
+def equivalents() -> dict[str, str]:
+    """mutant name -> why it cannot change behaviour, from EQUIVALENTS."""
+    found = {}
+    for line in EQUIVALENTS.read_text(encoding="utf-8").splitlines():
+        if line.strip() and not line.startswith("#"):
+            name, _, reason = line.partition(" ")
+            found[name] = reason.strip()
+    return found
+
+
+def prepare(name: str, module: Module) -> Path:
+    """A fresh work folder for ``name`` holding links to the code and mutmut's setup.cfg."""
+    work = WORK / name
+    shutil.rmtree(work, ignore_errors=True)
+    work.mkdir(parents=True)
+    for entry in ["tour", "tests", "pyproject.toml", *ALSO_COPY]:
+        (work / entry).symlink_to(ROOT / entry)
+    tests = [t for t in module.tests if (ROOT / t).exists()]
+    lines = ["[mutmut]", "source_paths = tour", "only_mutate =", f"    {module.path}",
+             "pytest_add_cli_args_test_selection ="]
+    lines += [f"    {t}" for t in tests]
+    lines += ["also_copy ="] + [f"    {a}" for a in ALSO_COPY]
+    # a mutant that loops or grows an array forever is a kill; do not wait 15x for it
+    lines += ["use_git_change_detection = false", "timeout_multiplier = 5", ""]
+    (work / "setup.cfg").write_text("\n".join(lines), encoding="utf-8")
+    # made before Python starts: an import tried while a PYTHONPATH folder is missing
+    # caches it as absent, and tour would then come from the installed copy
+    (work / "mutants").mkdir()
+    return work
+
+
+def results(work: Path, module: Module) -> dict[str, int]:
+    """mutant name -> mutmut exit code, for the mutants of ``module`` that count."""
+    codes: dict[str, int] = {}
+    for meta in (work / "mutants").glob(module.path.replace(".py", ".py.meta")):
+        codes.update(json.loads(meta.read_text(encoding="utf-8"))["exit_code_by_key"])
+    if module.functions:
+        codes = {k: v for k, v in codes.items()
+                 if any(fnmatch.fnmatch(k, f) for f in module.functions)}
+    return codes
+
+
+def run(name: str, module: Module, children: int) -> dict:
+    work = prepare(name, module)
+    env = {**os.environ, "PYTHONPATH": str(work / "mutants")}
+    cmd = [sys.executable, "-m", "mutmut", "run", "--max-children", str(children),
+           *module.functions]
+    start = time.monotonic()
+    with open(work / "mutmut.log", "w") as log:
+        done = subprocess.run(cmd, cwd=work, env=env, stdout=log, stderr=subprocess.STDOUT)
+    seconds = time.monotonic() - start
+    codes = results(work, module)
+    if done.returncode != 0 and not codes:
+        raise SystemExit(f"{name}: mutmut failed, see {work / 'mutmut.log'}")
+    named = equivalents()
+    survivors = sorted(k for k, v in codes.items() if v not in KILLED)
+    equivalent = [k for k in survivors if k in named]
+    stale = sorted(k for k in named if k in codes and codes[k] in KILLED)
+    with open(work / "survivors.txt", "w", encoding="utf-8") as out:
+        for k in survivors[:SHOWN]:
+            shown = subprocess.run([sys.executable, "-m", "mutmut", "show", k], cwd=work,
+                                   env=env, capture_output=True, text=True)
+            mark = f"equivalent: {named[k]}" if k in named else "SURVIVED"
+            out.write(f"## {k}  ({mark})\n{shown.stdout}\n")
+    total = len(codes)
+    killed = total - len(survivors)
+    counted = total - len(equivalent)
+    return {"module": name, "mutants": total, "killed": killed,
+            "survived": len(survivors) - len(equivalent), "equivalent": len(equivalent),
+            "score": killed / counted if counted else 1.0, "seconds": seconds,
+            "stale": stale, "survivors": [k for k in survivors if k not in named]}
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("modules", nargs="*", help=f"some of: {' '.join(MODULES)}")
+    parser.add_argument("--children", type=int, default=2, help="mutants run at once")
+    parser.add_argument("--bound", type=float, default=0.90, help="lowest passing score")
+    parser.add_argument("--list", action="store_true", help="print the modules and their tests")
+    args = parser.parse_args(argv)
+    if args.list:
+        for name, m in MODULES.items():
+            print(f"{name:12} {m.path:28} {' '.join(m.tests)}")
+        return 0
+    unknown = [m for m in args.modules if m not in MODULES]
+    if unknown:
+        parser.error(f"unknown module(s) {' '.join(unknown)}; choose from {' '.join(MODULES)}")
+    rows = []
+    print(f"{'module':12} {'mutants':>7} {'killed':>7} {'survived':>8} {'equiv':>6} "
+          f"{'score':>7} {'seconds':>8}", flush=True)
+    for name in args.modules or list(MODULES):
+        r = run(name, MODULES[name], args.children)
+        rows.append(r)
+        print(f"{name:12} {r['mutants']:7} {r['killed']:7} {r['survived']:8} "
+              f"{r['equivalent']:6} {100 * r['score']:6.1f}% {r['seconds']:8.0f}", flush=True)
+        for k in r["survivors"][:20]:
+            print(f"    survived: {k}")
+        if len(r["survivors"]) > 20:
+            print(f"    ... and {len(r['survivors']) - 20} more: {WORK / name / 'survivors.txt'}")
+        for k in r["stale"]:
+            print(f"    listed as equivalent but killed (remove it): {k}")
+    return 0 if all(r["score"] >= args.bound for r in rows) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
