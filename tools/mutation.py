@@ -66,7 +66,7 @@ MODULES: dict[str, Module] = {
         "tests/test_py360convert.py", "tests/test_facewise_exact.py")),
     "atomic": Module("tour/atomic.py", (
         "tests/test_tourfile.py", "tests/test_images.py", "tests/test_faceio.py",
-        "tests/test_atomic_failures.py")),
+        "tests/test_atomic_exact.py")),
     "images": Module("tour/images.py", (
         "tests/test_images.py", "tests/test_tone_map_exact.py"),
         ("tour.images.x_tone_map__mutmut_*", "tour.images.x_srgb_encode__mutmut_*",

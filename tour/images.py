@@ -233,6 +233,8 @@ def tone_map(image: np.ndarray, exposure: float = 0.0) -> np.ndarray:
     """
     x = np.maximum(np.nan_to_num(image.astype(np.float32), nan=0.0, posinf=1e30), 0)
     x *= np.float32(2.0 ** exposure)
+    # the curve is 1 from x ≈ 7.3 on, and x² past 1.8e19 overflows float32 into NaN (black)
+    x = np.minimum(x, np.float32(1e4))
     x = np.clip(x * (2.51 * x + 0.03) / (x * (2.43 * x + 0.59) + 0.14), 0, 1)
     return np.rint(srgb_encode(x) * 255).astype(np.uint8)
 

@@ -1,0 +1,74 @@
+"""The tone map and the sRGB transfer functions against their published
+formulas, worked out here in float64: Narkowicz's ACES fit (2015) and
+IEC 61966-2-1 sRGB. Any other curve (Reinhard, a gamma of 2.2) is levels away."""
+
+import numpy as np
+import pytest
+
+from tour import images
+
+
+def aces(x):
+    return np.clip(x * (2.51 * x + 0.03) / (x * (2.43 * x + 0.59) + 0.14), 0, 1)
+
+
+def encode(v):
+    return np.where(v <= 0.0031308, 12.92 * v, 1.055 * v ** (1 / 2.4) - 0.055)
+
+
+def decode(c):
+    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+
+
+RAMP = np.geomspace(1e-5, 50.0, 3000)
+
+
+def levels(linear, exposure=0.0):
+    """What tone_map should give, in 8-bit levels."""
+    return np.rint(encode(aces(linear * 2.0 ** exposure)) * 255)
+
+
+def test_tone_map_is_the_aces_fit_then_srgb():
+    out = images.tone_map(np.repeat(RAMP[None, :, None], 3, 2).astype(np.float32))
+    assert out.dtype == np.uint8 and out.shape == (1, RAMP.size, 3)
+    diff = np.abs(out[0, :, 0].astype(int) - levels(RAMP))
+    assert diff.max() <= 1 and np.count_nonzero(diff) < RAMP.size // 100
+
+
+@pytest.mark.parametrize("exposure", [-2.0, 1.0, 3.5])
+def test_exposure_scales_by_two_to_the_ev(exposure):
+    out = images.tone_map(RAMP[None, :, None].astype(np.float32), exposure)
+    diff = np.abs(out[0, :, 0].astype(int) - levels(RAMP, exposure))
+    assert diff.max() <= 1 and np.count_nonzero(diff) < RAMP.size // 100
+
+
+def test_tone_map_of_odd_values():
+    """NaN is black, +inf and huge values white, negatives black, channels independent."""
+    image = np.array([[[np.nan, np.inf, -np.inf], [-3.0, 1e6, 0.18]]], np.float32)
+    out = images.tone_map(image)
+    assert out[0, 0].tolist() == [0, 255, 0]
+    assert out[0, 1].tolist() == [0, 255, int(levels(np.array(0.18)))]
+    # past 1.8e19 the curve's x² overflows float32: still white, never black
+    huge = images.tone_map(np.array([[[1e20, 3e38, 1e30]]], np.float32))
+    assert huge[0, 0].tolist() == [255, 255, 255]
+
+
+def test_srgb_encode_follows_the_standard():
+    v = np.linspace(0, 1, 4001)
+    np.testing.assert_allclose(images.srgb_encode(v), encode(v), rtol=2e-6, atol=1e-7)
+    assert images.srgb_encode(np.float32(0.002)) == pytest.approx(12.92 * 0.002, rel=1e-6)
+
+
+def test_srgb_decode_of_every_8_bit_level():
+    c = np.arange(256, dtype=np.uint8)
+    out = images.srgb_decode(c)
+    assert out.dtype == np.float32
+    np.testing.assert_allclose(out, decode(c / 255.0), rtol=2e-6, atol=1e-8)
+
+
+def test_srgb_decode_of_floats_takes_them_as_encoded_values():
+    c = np.linspace(0, 1, 1001)
+    out = images.srgb_decode(c)
+    assert out.dtype == np.float32
+    np.testing.assert_allclose(out, decode(c), rtol=2e-6, atol=1e-8)
+    np.testing.assert_allclose(images.srgb_encode(out), c, atol=1e-5)
