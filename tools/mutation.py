@@ -52,21 +52,18 @@ MODULES: dict[str, Module] = {
     "conventions": Module("tour/conventions.py", (
         "tests/test_conventions.py", "tests/test_faceio.py", "tests/test_py360convert.py",
         "tests/test_conventions_exact.py")),
-    "atlas": Module("tour/atlas.py", (
-        "tests/test_cubemap.py", "tests/test_convert.py", "tests/test_atlas_exact.py")),
+    "atlas": Module("tour/atlas.py", ("tests/test_cubemap.py", "tests/test_atlas_exact.py")),
     "layouts": Module("tour/layouts.py", (
-        "tests/test_layouts.py", "tests/test_py360convert.py", "tests/test_convert.py",
-        "tests/test_layouts_exact.py")),
+        "tests/test_layouts.py", "tests/test_py360convert.py", "tests/test_layouts_exact.py")),
     "seams": Module("tour/seams.py", ("tests/test_seams.py", "tests/test_seams_exact.py")),
     "panorama": Module("tour/panorama.py", (
-        "tests/test_cubemap.py", "tests/test_py360convert.py", "tests/test_convert.py",
+        "tests/test_cubemap.py", "tests/test_py360convert.py",
         "tests/test_export_projections.py", "tests/test_panorama_exact.py")),
     "facewise": Module("tour/facewise.py", (
-        "tests/test_cubemap.py", "tests/test_convert.py", "tests/test_export_projections.py",
+        "tests/test_cubemap.py", "tests/test_export_projections.py",
         "tests/test_py360convert.py", "tests/test_facewise_exact.py")),
     "atomic": Module("tour/atomic.py", (
-        "tests/test_tourfile.py", "tests/test_images.py", "tests/test_faceio.py",
-        "tests/test_atomic_exact.py")),
+        "tests/test_tourfile.py", "tests/test_images.py", "tests/test_atomic_exact.py")),
     "images": Module("tour/images.py", (
         "tests/test_images.py", "tests/test_tone_map_exact.py"),
         ("tour.images.x_tone_map__mutmut_*", "tour.images.x_srgb_encode__mutmut_*",
@@ -92,7 +89,9 @@ MODULES: dict[str, Module] = {
 }
 
 SHOWN = 60   # survivors whose diffs survivors.txt shows (mutmut show takes a second each)
-KILLED = {1, 3, 36, 24, -24, 152, 255, 37}   # test failed, pytest error, timeout, type check
+#: exit codes that are kills: a test failed, pytest error, timeout, type check (35, mutmut
+#: failing to run the tests, is not a kill)
+KILLED = {1, 3, 36, 24, -24, 152, 255, 37}
 
 
 def equivalents() -> dict[str, str]:
@@ -118,7 +117,12 @@ def prepare(name: str, module: Module) -> Path:
     lines += [f"    {t}" for t in tests]
     lines += ["also_copy ="] + [f"    {a}" for a in ALSO_COPY]
     # a mutant that loops or grows an array forever is a kill; do not wait 15x for it
-    lines += ["use_git_change_detection = false", "timeout_multiplier = 5", ""]
+    lines += ["use_git_change_detection = false", "timeout_multiplier = 5",
+              # mutmut hands node ids back to pytest: ids such as "4N×2N" must stay as they are
+              "pytest_add_cli_args =",
+              "    -o",
+              "    disable_test_id_escaping_and_forfeit_all_rights_to_community_support=true",
+              ""]
     (work / "setup.cfg").write_text("\n".join(lines), encoding="utf-8")
     # made before Python starts: an import tried while a PYTHONPATH folder is missing
     # caches it as absent, and tour would then come from the installed copy
