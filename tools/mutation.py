@@ -11,7 +11,9 @@ equivalent and score = killed / (mutants - equivalent).
     nice -n 19 python tools/mutation.py                       # all of them (long)
     python tools/mutation.py --list                           # modules and their tests
 
-Work happens in .mutation/<module>/ (ignored by git): the survivors' diffs are written
+mutmut leaves decorated functions (@lru_cache, @property) unmutated; the functions they
+call are mutated, and tools/mutation_fresh_caches.py empties the caches before each test
+so those mutants run. Work happens in .mutation/<module>/ (ignored by git): the survivors' diffs are written
 to .mutation/<module>/survivors.txt. The exit status is 1 when a module scores under
 --bound (default 90 %), so the run can gate a change.
 """
@@ -117,12 +119,11 @@ def prepare(name: str, module: Module) -> Path:
     lines += [f"    {t}" for t in tests]
     lines += ["also_copy ="] + [f"    {a}" for a in ALSO_COPY]
     # a mutant that loops or grows an array forever is a kill; do not wait 15x for it
+    # forkserver: each mutant's process is forked from one that ran no test, so it holds
+    # no thread pool (tour.remap keeps one; a fork of it would hang) and no cached maps
+    lines += ["process_isolation = forkserver"]
     lines += ["use_git_change_detection = false", "timeout_multiplier = 5",
-              # mutmut hands node ids back to pytest: ids such as "4N×2N" must stay as they are
-              "pytest_add_cli_args =",
-              "    -o",
-              "    disable_test_id_escaping_and_forfeit_all_rights_to_community_support=true",
-              ""]
+              "pytest_add_cli_args =", "    -p", "    mutation_fresh_caches", ""]
     (work / "setup.cfg").write_text("\n".join(lines), encoding="utf-8")
     # made before Python starts: an import tried while a PYTHONPATH folder is missing
     # caches it as absent, and tour would then come from the installed copy
@@ -143,7 +144,7 @@ def results(work: Path, module: Module) -> dict[str, int]:
 
 def run(name: str, module: Module, children: int) -> dict:
     work = prepare(name, module)
-    env = {**os.environ, "PYTHONPATH": str(work / "mutants")}
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(work / "mutants"), str(ROOT / "tools")])}
     cmd = [sys.executable, "-m", "mutmut", "run", "--max-children", str(children),
            *module.functions]
     start = time.monotonic()
@@ -151,7 +152,9 @@ def run(name: str, module: Module, children: int) -> dict:
         done = subprocess.run(cmd, cwd=work, env=env, stdout=log, stderr=subprocess.STDOUT)
     seconds = time.monotonic() - start
     codes = results(work, module)
-    if done.returncode != 0 and not codes:
+    # mutmut hands pytest's node ids back to it, and pytest does not find ids that it
+    # escaped (a parameter id such as "4N×2N"): keep such test files out of MODULES
+    if done.returncode != 0:
         raise SystemExit(f"{name}: mutmut failed, see {work / 'mutmut.log'}")
     named = equivalents()
     survivors = sorted(k for k, v in codes.items() if v not in KILLED)
