@@ -1,0 +1,56 @@
+"""facewise: the seam strips are the atlas's padded faces cut along each edge
+(so sampling face by face reads what sampling the atlas reads), and a face plan
+samples any grid of directions, not only panoramas."""
+
+import numpy as np
+import pytest
+
+from directions import direction_cube
+from tour import CubeMap
+from tour import geometry as g
+from tour.atlas import PAD
+from tour.facewise import face_plan, sample_faces, seam_strips
+
+
+def random_cube(n, seed=0):
+    rng = np.random.default_rng(seed)
+    return CubeMap({f: rng.integers(0, 256, (n, n, 3), dtype=np.uint8) for f in g.FACES})
+
+
+def strips_from_the_atlas(cube):
+    """Rows [-PAD, 2 PAD) of each padded face along edges top, bottom, left,
+    right, turned so the edge is horizontal (facewise's docstring)."""
+    n = cube.size
+    m = n + 2 * PAD
+    atlas = cube.atlas()
+    out = []
+    for k in range(6):
+        ox, oy = (k % 3) * m, (k // 3) * m
+        p = atlas[oy:oy + m, ox:ox + m]
+        out += [p[:3 * PAD], p[::-1][:3 * PAD], p[:, :3 * PAD].swapaxes(0, 1),
+                p[:, ::-1][:, :3 * PAD].swapaxes(0, 1)]
+    return np.concatenate(out)
+
+
+@pytest.mark.parametrize("n", [8, 11])
+def test_seam_strips_of_8_bit_faces_are_the_atlas_borders_exactly(n):
+    cube = random_cube(n)
+    strips = seam_strips([cube.faces[f] for f in g.FACES])
+    assert strips.dtype == np.uint8
+    np.testing.assert_array_equal(strips, strips_from_the_atlas(cube))
+
+
+def test_seam_strips_of_float_faces_match_the_atlas_borders():
+    cube = direction_cube(10)
+    strips = seam_strips([cube.faces[f] for f in g.FACES])
+    assert strips.dtype == np.float32
+    np.testing.assert_allclose(strips, strips_from_the_atlas(cube), atol=1e-6)
+
+
+@pytest.mark.parametrize("interpolation", ["nearest", "bilinear", "bicubic"])
+def test_a_plan_for_a_tall_view_samples_what_the_atlas_does(interpolation):
+    cube = direction_cube(12)
+    d = g.view_directions(9, 70, 30, -20, 0, 150).astype(np.float32)
+    plan = face_plan(d, cube.size, interpolation)
+    out = sample_faces([cube.faces[f] for f in g.FACES], plan, interpolation)
+    np.testing.assert_allclose(out, cube.sample(d, interpolation), atol=2e-3)
