@@ -1,0 +1,63 @@
+"""The skybox geometry: each face a grid of quads on the cube at distance SKY,
+its texture coordinates on the texel edges of that face's interior in the
+atlas (a half-texel shift would blur every face), and the pyramid's levels."""
+
+import numpy as np
+import pytest
+from vtk.util import numpy_support
+
+from directions import direction_cube
+from tour import geometry as g
+from tour.atlas import PAD
+from tour.viewer.skybox import MIN_LEVEL, SKY, Pyramid, _quads
+
+
+@pytest.mark.parametrize("n,k", [(8, 1), (6, 3)])
+def test_quads_sit_on_the_faces_with_texel_edge_coordinates(n, k):
+    poly = _quads(n, k)
+    points = numpy_support.vtk_to_numpy(poly.GetPoints().GetData())
+    tcoords = numpy_support.vtk_to_numpy(poly.GetPointData().GetTCoords())
+    per_face = (k + 1) ** 2
+    assert points.shape == (6 * per_face, 3) and tcoords.shape == (6 * per_face, 2)
+    assert tcoords.dtype == np.float32
+    m = n + 2 * PAD
+    s = np.linspace(-1, 1, k + 1)
+    for i, face in enumerate(g.FACES):
+        f, r, u = g.frame(face)
+        ox, oy = (i % 3) * m + PAD, (i // 3) * m + PAD
+        for row, b in enumerate(s[::-1]):          # grid row 0 at the top, b = +1
+            for col, a in enumerate(s):
+                p = i * per_face + row * (k + 1) + col
+                np.testing.assert_allclose(points[p], SKY * (f + a * r + b * u))
+                # a = -1 is the left edge of the face's column 0 in the atlas
+                x = (ox + (a + 1) * n / 2) / (3 * m)
+                y = 1 - (oy + (1 - b) * n / 2) / (2 * m)
+                np.testing.assert_allclose(tcoords[p], [x, y], atol=1e-7)
+    assert poly.GetNumberOfPolys() == 6 * k * k
+
+
+def test_quad_cells_are_the_grid_squares_in_order():
+    k = 2
+    poly = _quads(4, k)
+    cells = numpy_support.vtk_to_numpy(poly.GetPolys().GetConnectivityArray())
+    cells = cells.reshape(-1, 4)
+    assert cells.tolist()[:4] == [[0, 1, 4, 3], [1, 2, 5, 4], [3, 4, 7, 6], [4, 5, 8, 7]]
+    assert cells.tolist()[4] == [9, 10, 13, 12]
+
+
+def test_pyramid_halves_down_to_the_smallest_level_and_picks_enough_texels():
+    pyr = Pyramid(direction_cube(128))
+    assert [n for n, _ in pyr.levels] == [128, 64, 32]
+    assert pyr.size == 128 and MIN_LEVEL == 32
+    for n, a in pyr.levels:
+        m = n + 2 * PAD
+        assert a.shape == (2 * m, 3 * m, 3) and a.dtype == np.uint8
+        assert a.flags["C_CONTIGUOUS"]
+    assert pyr.nbytes == sum(a.nbytes for _, a in pyr.levels)
+    # 90° in a 64-pixel window needs 64 texels per face: level 64, not 32
+    assert pyr.level_for(90, 64) == 1
+    assert pyr.level_for(90, 65) == 0
+    assert pyr.level_for(90, 32) == 2
+    assert pyr.level_for(90, 4000) == 0
+    # odd sizes are not halved
+    assert [n for n, _ in Pyramid(direction_cube(66)).levels] == [66, 33]
