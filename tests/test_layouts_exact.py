@@ -101,3 +101,36 @@ def test_join_equirect_gives_a_panorama_of_the_width_asked():
     pano = layouts.join(faces, "equirect", width=64)
     assert pano.shape == (32, 64, 3)
     np.testing.assert_allclose(pano, CubeMap(faces).to_equirect(64), atol=1e-6)
+
+
+def test_check_shape_gives_the_face_size_of_each_layout():
+    assert layouts.check_shape("cross", 4, 3) == 1          # N = 1 is a cube too
+    assert layouts.check_shape("hstrip", 6, 1) == 1
+    assert layouts.check_shape("equirect", 64, 32) == 16
+    assert layouts.check_shape("quarters", 16, 8) == 4
+
+
+def test_check_shape_refuses_odd_panoramas_and_odd_quarters_with_the_fix():
+    with pytest.raises(TourError) as e:
+        layouts.check_shape("equirect", 5, 2)
+    assert str(e.value) == ("a equirect image is 2H×H, but this one is 5×2; pick the layout "
+                            "that matches (--from / layout:) or fix the image")
+    with pytest.raises(TourError) as e:
+        layouts.check_shape("quarters", 20, 10)
+    assert str(e.value) == ("a quarters image needs an even face size N, but N = 5; "
+                            "resize the faces to an even size")
+
+
+def test_detect_names_every_shape_it_knows():
+    with pytest.raises(TourError) as e:
+        layouts.detect(5, 5)
+    assert str(e.value) == (
+        "a 5×5 image is no layout tour knows (cross 4N×3N, quarters 4N×2N, hstrip 6N×N, "
+        "vstrip N×6N, dice 4N×3N, horizon 6N×N, equirect 2H×H); give six face files "
+        "instead, or crop the image to one of these shapes")
+
+
+def test_faces_that_share_no_edge_are_named():
+    with pytest.raises(ValueError) as e:
+        layouts.edge_side("px", "nx")
+    assert str(e.value) == "px and nx share no edge"
