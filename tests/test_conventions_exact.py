@@ -23,3 +23,54 @@ def test_a_gl_convention_gives_each_face_the_frame_of_its_slot():
     ours = c.CONVENTIONS["pannellum"]
     for key in keys:
         np.testing.assert_array_equal(made.frame_in_ours(key), ours.frame_in_ours(key))
+
+
+def test_aliases_and_case_name_the_same_convention():
+    assert c.get("GL") is c.CONVENTIONS["opengl"]
+    assert c.get("Three") is c.CONVENTIONS["threejs"]
+    assert c.get("radiance") is c.OURS and c.get(None) is c.OURS
+    assert c.get("Cube2") is c.CONVENTIONS["irrlicht"]
+
+
+def test_an_unknown_convention_lists_the_known_ones():
+    import pytest
+    from tour import TourError
+
+    with pytest.raises(TourError) as e:
+        c.get("unity")
+    assert str(e.value) == ("unknown convention 'unity': use one of "
+                            + ", ".join(c.CONVENTIONS))
+    assert ", ".join(c.CONVENTIONS).startswith("ours, opengl, vtk, pannellum")
+
+
+def test_faces_missing_or_too_few_are_named():
+    import pytest
+    from tour import TourError
+
+    face = np.zeros((2, 2, 3), np.uint8)
+    pannellum = c.CONVENTIONS["pannellum"]
+    with pytest.raises(TourError) as e:
+        pannellum.to_ours({"front": face, "back": face})
+    assert str(e.value) == ("a pannellum cube needs faces front right back left up down; "
+                            "missing right left up down")
+    with pytest.raises(TourError) as e:
+        pannellum.to_ours([face] * 5)
+    assert str(e.value) == "a pannellum cube needs six faces, not 5"
+
+
+def test_reorient_refuses_frames_looking_different_ways():
+    import pytest
+    from tour import geometry as g
+
+    with pytest.raises(ValueError) as e:
+        c.reorient(np.zeros((2, 2)), g.frame("px"), g.frame("nx"))
+    assert str(e.value) == "reorient needs two frames looking the same way"
+
+
+def test_a_face_looking_between_axes_is_a_broken_convention():
+    import pytest
+
+    bad = c.Convention("bad", ("k",), {"k": ((1, 1, 0), (0, 0, 1), (1, -1, 0))}, np.eye(3), "")
+    with pytest.raises(AssertionError) as e:
+        bad.our_face("k")
+    assert str(e.value) == "bad:k looks along [1. 1. 0.]"
