@@ -134,3 +134,12 @@ def test_faces_that_share_no_edge_are_named():
     with pytest.raises(ValueError) as e:
         layouts.edge_side("px", "nx")
     assert str(e.value) == "px and nx share no edge"
+
+
+def test_quarters_are_told_by_one_pixel_inside_the_bottom_triangles():
+    image = np.zeros((16, 32, 3), np.uint8)
+    image[12, 0] = 255        # nz's triangle under nx: its widest row, at the corner
+    assert layouts.detect(32, 16, image) == "quarters"
+    image[12, 0] = 0
+    image[15, 0] = 255        # outside every triangle: a panorama
+    assert layouts.detect(32, 16, image) == "equirect"
