@@ -30,8 +30,10 @@ def test_fisheye_yaw_offset_turns_world_into_face_yaw(cube):
 
 
 def test_equirect_and_world_cube_default_to_no_offset(cube):
-    d = g.equirect_directions(128)
-    assert error_px(projections.equirect(cube, 128), d, N) < 0.05
+    d = g.equirect_directions(96)                  # not the default width 4N
+    assert error_px(projections.equirect(cube, 96), d, N) < 0.05
+    # even a one-degree offset turns the panorama
+    assert error_px(projections.equirect(cube, 96, 1.0), g.turn_yaw(d, -1.0), N) < 0.05
     assert projections.world_cube(cube) is cube
     turned = projections.world_cube(cube, -90)
     assert error_px(turned["py"], g.face_directions("px", N), N) < 0.05
