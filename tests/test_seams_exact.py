@@ -27,6 +27,7 @@ def test_signal_scales_8_and_16_bit_and_compresses_hdr():
     np.testing.assert_allclose(seams._signal(np.array([[0, 51, 255]], np.uint8))[..., 0],
                                [[0, 0.2, 1]], rtol=1e-6)
     np.testing.assert_allclose(seams._signal(np.array([[65535]], np.uint16)), [[[1.0]]])
+    assert seams._signal(np.array([[7]], np.uint8)).dtype == np.float32
     hdr = np.array([[[0.0, 1.0, 3.0, 9.0], [-1.0, np.nan, 0.25, 0]]], np.float32)
     out = seams._signal(hdr)
     assert out.dtype == np.float32 and out.shape == (1, 2, 3)     # colour only
@@ -62,3 +63,13 @@ def test_faces_too_small_to_tell_and_the_limit_of_problems():
     rng = np.random.default_rng(0)
     tiny = {f: rng.integers(0, 256, (3, 3, 3), np.uint8) for f in g.FACES}
     assert seams.diagnose(tiny) == []
+
+
+def test_diagnose_stops_at_its_limit():
+    import numpy as np
+    from scenes import photo_cube
+
+    cube = photo_cube(32)
+    faces = dict(cube.faces, pz=np.rot90(cube.faces["pz"], 2), nx=cube.faces["nx"][::-1])
+    assert len(seams.diagnose(faces, limit=1)) == 1
+    assert len(seams.diagnose(faces)) == 2
