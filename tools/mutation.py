@@ -10,6 +10,7 @@ equivalent and score = killed / (mutants - equivalent).
     nice -n 19 python tools/mutation.py geometry layouts      # some modules
     nice -n 19 python tools/mutation.py                       # all of them (long)
     python tools/mutation.py --list                           # modules and their tests
+    python tools/mutation.py --recount seams                  # score the last run again
 
 mutmut leaves decorated functions (@lru_cache, @property) unmutated; the functions they
 call are mutated, and tools/mutation_fresh_caches.py empties the caches before each test
@@ -142,30 +143,37 @@ def results(work: Path, module: Module) -> dict[str, int]:
     return codes
 
 
-def run(name: str, module: Module, children: int) -> dict:
-    work = prepare(name, module)
+def run(name: str, module: Module, children: int, again: bool = True) -> dict:
+    """Run (or, with again=False, only report the last run of) one module's mutants."""
+    work = WORK / name
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(work / "mutants"), str(ROOT / "tools")])}
-    cmd = [sys.executable, "-m", "mutmut", "run", "--max-children", str(children),
-           *module.functions]
-    start = time.monotonic()
-    with open(work / "mutmut.log", "w") as log:
-        done = subprocess.run(cmd, cwd=work, env=env, stdout=log, stderr=subprocess.STDOUT)
-    seconds = time.monotonic() - start
+    seconds = float("nan")
+    if again:
+        prepare(name, module)
+        cmd = [sys.executable, "-m", "mutmut", "run", "--max-children", str(children),
+               *module.functions]
+        start = time.monotonic()
+        with open(work / "mutmut.log", "w") as log:
+            done = subprocess.run(cmd, cwd=work, env=env, stdout=log, stderr=subprocess.STDOUT)
+        seconds = time.monotonic() - start
+        # mutmut hands pytest's node ids back to it, and pytest does not find ids that it
+        # escaped (a parameter id such as "4N×2N"): keep such test files out of MODULES
+        if done.returncode != 0:
+            raise SystemExit(f"{name}: mutmut failed, see {work / 'mutmut.log'}")
+    elif not (work / "mutants").is_dir():
+        raise SystemExit(f"{name}: not run yet (no {work / 'mutants'})")
     codes = results(work, module)
-    # mutmut hands pytest's node ids back to it, and pytest does not find ids that it
-    # escaped (a parameter id such as "4N×2N"): keep such test files out of MODULES
-    if done.returncode != 0:
-        raise SystemExit(f"{name}: mutmut failed, see {work / 'mutmut.log'}")
     named = equivalents()
     survivors = sorted(k for k, v in codes.items() if v not in KILLED)
     equivalent = [k for k in survivors if k in named]
     stale = sorted(k for k in named if k in codes and codes[k] in KILLED)
-    with open(work / "survivors.txt", "w", encoding="utf-8") as out:
-        for k in survivors[:SHOWN]:
-            shown = subprocess.run([sys.executable, "-m", "mutmut", "show", k], cwd=work,
-                                   env=env, capture_output=True, text=True)
-            mark = f"equivalent: {named[k]}" if k in named else "SURVIVED"
-            out.write(f"## {k}  ({mark})\n{shown.stdout}\n")
+    if again:  # a recount keeps the run's diffs
+        with open(work / "survivors.txt", "w", encoding="utf-8") as out:
+            for k in survivors[:SHOWN]:
+                shown = subprocess.run([sys.executable, "-m", "mutmut", "show", k], cwd=work,
+                                       env=env, capture_output=True, text=True)
+                mark = f"equivalent: {named[k]}" if k in named else "SURVIVED"
+                out.write(f"## {k}  ({mark})\n{shown.stdout}\n")
     total = len(codes)
     killed = total - len(survivors)
     counted = total - len(equivalent)
@@ -181,6 +189,8 @@ def main(argv=None) -> int:
     parser.add_argument("--children", type=int, default=2, help="mutants run at once")
     parser.add_argument("--bound", type=float, default=0.90, help="lowest passing score")
     parser.add_argument("--list", action="store_true", help="print the modules and their tests")
+    parser.add_argument("--recount", action="store_true",
+                        help="run nothing: score the last run again (after naming equivalents)")
     args = parser.parse_args(argv)
     if args.list:
         for name, m in MODULES.items():
@@ -193,7 +203,7 @@ def main(argv=None) -> int:
     print(f"{'module':12} {'mutants':>7} {'killed':>7} {'survived':>8} {'equiv':>6} "
           f"{'score':>7} {'seconds':>8}", flush=True)
     for name in args.modules or list(MODULES):
-        r = run(name, MODULES[name], args.children)
+        r = run(name, MODULES[name], args.children, again=not args.recount)
         rows.append(r)
         print(f"{name:12} {r['mutants']:7} {r['killed']:7} {r['survived']:8} "
               f"{r['equivalent']:6} {100 * r['score']:6.1f}% {r['seconds']:8.0f}", flush=True)
