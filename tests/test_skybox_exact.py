@@ -7,9 +7,11 @@ import pytest
 from vtk.util import numpy_support
 
 from directions import direction_cube
+from tour import CubeMap
 from tour import geometry as g
 from tour.atlas import PAD
 from tour.viewer.skybox import MIN_LEVEL, SKY, Pyramid, _quads
+from tour.viewer.textures import to_uint8
 
 
 @pytest.mark.parametrize("n,k", [(8, 1), (6, 3)])
@@ -54,6 +56,9 @@ def test_pyramid_halves_down_to_the_smallest_level_and_picks_enough_texels():
         assert a.shape == (2 * m, 3 * m, 3) and a.dtype == np.uint8
         assert a.flags["C_CONTIGUOUS"]
     assert pyr.nbytes == sum(a.nbytes for _, a in pyr.levels)
+    # kept bottom row first, as VTK images are
+    top_down = CubeMap({f: to_uint8(a) for f, a in direction_cube(128).faces.items()}).atlas()
+    np.testing.assert_array_equal(pyr.levels[0][1], top_down[::-1])
     # 90° in a 64-pixel window needs 64 texels per face: level 64, not 32
     assert pyr.level_for(90, 64) == 1
     assert pyr.level_for(90, 65) == 0
