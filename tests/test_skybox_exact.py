@@ -66,3 +66,43 @@ def test_pyramid_halves_down_to_the_smallest_level_and_picks_enough_texels():
     assert pyr.level_for(90, 4000) == 0
     # odd sizes are not halved
     assert [n for n, _ in Pyramid(direction_cube(66)).levels] == [66, 33]
+
+
+def test_skybox_shows_a_level_turned_into_world_yaw_and_keeps_its_texture_in_use():
+    from tour.viewer.skybox import Skybox, TexturePool
+
+    pool = TexturePool(10 ** 9)
+    sky = Skybox(pool)
+    assert sky.pyramid is None and sky.level is None and sky.drawn_size is None
+    assert sky.relevel(90, 64) is False                   # nothing shown yet
+    prop = sky.actor.GetProperty()
+    assert not prop.GetLighting() and prop.GetAmbient() == 1.0 and prop.GetDiffuse() == 0.0
+    assert sky.actor.GetMapper() is sky.mapper
+    pyr = Pyramid(direction_cube(64))
+    assert sky.show(pyr, 90, 64, yaw_offset=30) is True
+    # world yaw is clockwise, VTK's rotation about z counter-clockwise
+    assert sky.actor.GetOrientation() == pytest.approx((0, 0, -30))
+    assert sky.drawn_size == 64 and sky.yaw_offset == 30
+    first = sky.actor.GetTexture()
+    assert first in pool.in_use and pool.has(pyr, 0)
+    assert sky.show(pyr, 90, 64, yaw_offset=30) is False    # same level: no upload
+    assert sky.relevel(90, 32) is True                      # a narrower window: level 32
+    assert sky.drawn_size == 32 and sky.actor.GetOrientation() == pytest.approx((0, 0, -30))
+    assert first not in pool.in_use and sky.actor.GetTexture() in pool.in_use
+
+
+def test_texture_pool_keeps_within_its_budget_but_never_drops_what_is_shown():
+    from tour.viewer.skybox import TexturePool
+
+    a, b = Pyramid(direction_cube(64)), Pyramid(direction_cube(64))
+    one = a.levels[0][1].nbytes
+    pool = TexturePool(one + 1)
+    ta = pool.get(a, 0)
+    assert pool.get(a, 0) is ta and pool.nbytes == one
+    pool.in_use.add(ta)
+    pool.get(b, 0)                       # over budget: b's own texture is the one to go
+    assert pool.has(a, 0)
+    pool.in_use.clear()
+    pool.get(b, 1)
+    assert not pool.has(a, 0) and pool.nbytes <= one + 1
+    assert not pool.has(Pyramid(direction_cube(32)), 0)

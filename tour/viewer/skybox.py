@@ -147,7 +147,8 @@ class TexturePool:
 
     def _trim(self) -> None:
         total = self.nbytes
-        for key in list(self._items):
+        # never the texture just asked for (the last): get() hands it out next
+        for key in list(self._items)[:-1]:
             if total <= self.budget:
                 break
             _, t, b = self._items[key]
