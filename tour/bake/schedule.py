@@ -38,8 +38,10 @@ def run_local(jobs: list[NodeJob], workers: int | None = None) -> Iterator[dict]
         ctx = multiprocessing.get_context("spawn")
         procs = min(workers, len(jobs))
         threads = max(1, (os.cpu_count() or 1) // procs)
+        with _sigint_ignored():  # inherited: the workers start deaf to Ctrl-C
+            pool = ctx.Pool(procs, initializer=_start_worker, initargs=(threads,))
         # on an error or interrupt, leaving the block terminates the workers
-        with ctx.Pool(procs, initializer=_start_worker, initargs=(threads,)) as pool:
+        with pool:
             yield from pool.imap_unordered(render_node, jobs, chunksize=1)
             pool.close()  # done: let the workers exit on their own
             pool.join()
@@ -75,6 +77,22 @@ def _sigterm_interrupts():
         yield
     finally:
         signal.signal(signal.SIGTERM, old)
+
+
+@contextlib.contextmanager
+def _sigint_ignored():
+    """Ctrl-C ignored while the pool's workers start. A terminal sends it to
+    the whole process group; a worker that took it would print its own
+    traceback. Ignored at their start, Python leaves it ignored in them, and
+    the bake alone answers it, terminating them (SIGTERM: they clean up)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, old)
 
 
 def run_dask(jobs: list[NodeJob], address) -> Iterator[dict]:
