@@ -126,7 +126,7 @@ def test_right_click_menu_lists_links_and_runs_items(viewer):
     viewer.click(40, 40, button="right")
     menu = viewer.scene.menu
     labels = [label for label, _ in menu.items]
-    assert labels[0] == "Go to Kitchen" and "Quit" in labels and "Save snapshot" in labels
+    assert labels[0] == "1  Go to Kitchen" and "Quit" in labels and "Save snapshot" in labels
     drawn = viewer.screenshot(chrome=True).astype(int)
     viewer.click(*menu.item_centre(0))
     assert viewer.state.node == "b" and not viewer.state.menu
@@ -141,3 +141,19 @@ def test_right_click_menu_lists_links_and_runs_items(viewer):
     viewer.click(40, 40, button="right")
     viewer.click(*menu.item_centre([a for _, a in menu.items].index("quit")))
     assert viewer.state.closed
+
+
+def test_the_menu_numbers_links_as_the_number_keys_take_them(viewer):
+    from tour.viewer.actions import menu_items      # what the right-click menu shows
+
+    hub = max(viewer.tour.nodes, key=lambda n: len(viewer.tour.neighbours(n)))
+    viewer.goto(hub)
+    viewer.settle()
+    links = [(label.split()[0], action[5:]) for label, action in menu_items(viewer)
+             if action.startswith("goto:")]
+    assert len(links) >= 2
+    for number, target in links:
+        viewer.press(number)
+        assert viewer.state.node == target, (number, target)
+        viewer.goto(hub)
+        viewer.settle()

@@ -152,8 +152,10 @@ def run_action(v, action: str, keysym: str = "", shift: bool = False) -> None:
 
 
 def menu_items(v) -> list[tuple[str, str]]:
-    """The right-click menu: links first, then toggles, snapshot, quit."""
-    items = [(f"Go to {v.tour.nodes[n].label()}", f"goto:{n}") for n in v.tour.neighbours(v.node)]
+    """The right-click menu: links first, numbered as the keys 1-9 take them,
+    then toggles, snapshot, quit."""
+    items = [(f"{f'{i}  ' if i <= 9 else '   '}Go to {v.tour.nodes[n].label()}", f"goto:{n}")
+             for i, n in enumerate(v.tour.neighbours(v.node), 1)]
     if v.history:
         items.append(("Back", "back"))
     mark = lambda on: "[x]" if on else "[ ]"  # noqa: E731
