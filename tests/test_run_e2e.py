@@ -121,3 +121,25 @@ def test_click_through_the_tour_snapshot_and_quit(display, tmp_path):
     # What the window saved is what the offscreen scene draws for that state.
     mse = ((image.astype(float) - expected) ** 2).mean()
     assert mse <= 255 ** 2 / 10 ** 4, mse                    # PSNR ≥ 40 dB
+
+
+@pytest.mark.slow
+def test_a_window_larger_than_the_screen_is_fitted_to_it_with_a_notice(display, tmp_path):
+    path = write_tour(tmp_path / "house", n=32)
+    env = dict(os.environ, DISPLAY=display, PYTHONPATH=str(Path(tour.__file__).parent.parent))
+    proc = subprocess.Popen([sys.executable, "-m", "tour", "run", str(path), "--transition",
+                             "none", "--size", "3200x2000"], cwd=tmp_path, env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        window = xdotool(env, "search", "--sync", "--name", "tour: Test house - a$").split()[0]
+        geometry = xdotool(env, "getwindowgeometry", window)
+        w, h = map(int, geometry.split("Geometry:")[1].split()[0].split("x"))
+        assert (w, h) == (1472, 920), geometry      # 1600x1000 less 80 px, shape kept
+        xdotool(env, "key", "--window", window, "q")
+        _, stderr = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 0
+    assert stderr == ("tour run: a 3200x2000 window does not fit the 1600x1000 screen; "
+                      "opening it at 1472x920\n"), stderr

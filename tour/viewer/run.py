@@ -46,6 +46,7 @@ def run(tour_path, node=None, view=None, size=(1280, 720), fullscreen=False,
         cache.close()
         raise TourError(f"{tour_path}: tour run needs a display and DISPLAY is not set; "
                         "run it in a desktop session, or export views with tour snapshot")
+    size = fitted_to_screen(size)
     viewer = Viewer(t, size=size, offscreen=False, node=node, view=view,
                     construction=construction, step=step, transition=transition,
                     cache_mb=cache_mb, cache=cache)
@@ -56,6 +57,30 @@ def run(tour_path, node=None, view=None, size=(1280, 720), fullscreen=False,
         ui.start_loop()
     finally:
         viewer.close()
+
+
+#: Room left on the screen for the title bar and a desktop's panels (pixels).
+SCREEN_MARGIN = (0, 80)
+
+
+def fitted_to_screen(size: tuple[int, int]) -> tuple[int, int]:
+    """``size``, or the largest size of the same shape that fits the screen
+    (less SCREEN_MARGIN) when it does not, with a one-line notice on stderr:
+    a window larger than the screen would open partly off it."""
+    from ..render_window import render_window
+
+    probe = render_window(offscreen=False)
+    screen = tuple(probe.GetScreenSize())   # opens the display connection only
+    probe.Finalize()
+    w, h = size
+    room = (screen[0] - SCREEN_MARGIN[0], screen[1] - SCREEN_MARGIN[1])
+    if min(room) < 1 or (w <= room[0] and h <= room[1]):
+        return size
+    scale = min(room[0] / w, room[1] / h)
+    fitted = (max(1, int(w * scale)), max(1, int(h * scale)))
+    print(f"tour run: a {w}x{h} window does not fit the {screen[0]}x{screen[1]} screen; "
+          f"opening it at {fitted[0]}x{fitted[1]}", file=sys.stderr)
+    return fitted
 
 
 def check_plans(t, tour_path) -> None:
