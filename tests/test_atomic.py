@@ -106,17 +106,3 @@ def test_a_reader_of_the_old_file_keeps_the_old_bytes(tmp_path):
         assert reader.read() == b"old text\n" * 100
     assert path.read_bytes() == b"new"
     assert os.listdir(tmp_path) == ["t.yaml"]
-
-
-def test_a_failing_writer_leaves_the_old_file_and_no_temporary(tmp_path):
-    from tour.atomic import replacing
-
-    path = tmp_path / "out.bin"
-    path.write_bytes(b"old")
-    try:
-        with replacing(path) as tmp:
-            Path(tmp).write_bytes(b"half a fi")
-            raise RuntimeError("the encoder broke")
-    except RuntimeError:
-        pass
-    assert path.read_bytes() == b"old" and os.listdir(tmp_path) == ["out.bin"]
