@@ -67,6 +67,7 @@ class Node:
     naming: str | None = None
     layout: str | None = None
     convention: str | None = None
+    depth: str | Path | list[Path] | None = None
 
     def label(self) -> str:
         return self.title or self.id
@@ -79,6 +80,15 @@ class Node:
             raise TourError(f"node {self.id}: has no faces; add 'faces:' to the node")
         return CubeMap.load(self.faces, naming=self.naming, layout=self.layout,
                             convention=self.convention)
+
+    def load_depth(self):
+        """This node's depth cube (float32 faces, metres along each ray; see
+        ``tour.depth``), or None when the node has no depth."""
+        if self.depth is None:
+            return None
+        from . import depth
+
+        return depth.load(self.depth)
 
 
 @dataclass

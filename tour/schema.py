@@ -500,6 +500,15 @@ FACES_SOURCE = Either(
            FilePath("An image file."), min_items=6, max_items=6, what="a list of six paths"),
     what="a path or a list of six paths")
 
+DEPTH_SOURCE = Either(
+    "Depth faces (metres from the eye along each pixel's ray; inf where nothing is hit), "
+    "single-channel EXR: a folder holding px.depth.exr ..., a pattern with {face} such as "
+    "g1/{face}.depth.exr, or a list of six files px nx py ny pz nz. tour bake writes them.",
+    FilePath("A folder or a pattern containing {face}."),
+    ListOf("Six depth files in the order px nx py ny pz nz.",
+           FilePath("An EXR file."), min_items=6, max_items=6, what="a list of six paths"),
+    what="a path or a list of six paths")
+
 NODE = Record(
     "An eye position and the six faces seen from it.",
     {
@@ -511,6 +520,7 @@ NODE = Record(
         "floor": Field(Id("Id of the floor (under floors:) the node stands on.")),
         "title": Field(Text("A name shown to the viewer, like Living room.")),
         "faces": Field(FACES_SOURCE),
+        "depth": Field(DEPTH_SOURCE),
         "naming": Field(Text("Force a file naming of the faces (default: detected), like px or posx.")),
         "layout": Field(Text("Force the layout of a single face image, like cross or equirect.")),
         "convention": Field(Text("The orientation convention the faces follow (default: ours).")),

@@ -292,6 +292,13 @@ def _absolute(base: Path, text: str) -> Path:
     return Path(os.path.normpath(p if p.is_absolute() else base / p))
 
 
+def _source(base: Path, value):
+    """A ``faces`` or ``depth`` value with its paths made absolute (None stays None)."""
+    if isinstance(value, list):
+        return [_absolute(base, f) for f in value]
+    return None if value is None else _absolute(base, value)
+
+
 def _build(top: YamlMap, doc, path: Path, report: Report, reading: Reading) -> Tour | None:
     base = Path(os.path.abspath(path)).parent
     floors = {}
@@ -386,11 +393,7 @@ def _node(n: YamlMap, base: Path, floors: dict, declared: dict, report: Report) 
             else:
                 seen.add(target)
                 links.append(Link(target, one_way))
-        faces = n.get("faces")
-        if isinstance(faces, list):
-            faces = [_absolute(base, f) for f in faces]
-        elif faces is not None:
-            faces = _absolute(base, faces)
+        faces, depth = _source(base, n.get("faces")), _source(base, n.get("depth"))
         view = View(**n["view"]) if "view" in n else None
         if "position" not in n:
             return None
@@ -399,7 +402,7 @@ def _node(n: YamlMap, base: Path, floors: dict, declared: dict, report: Report) 
                     z=position[2] if len(position) > 2 else None, faces=faces,
                     title=n.get("title", ""), view=view, yaw_offset=n.get("yaw_offset", 0.0),
                     floor=floor, links=links, naming=n.get("naming"), layout=n.get("layout"),
-                    convention=n.get("convention"))
+                    convention=n.get("convention"), depth=depth)
     finally:
         report.node = None
 
@@ -448,8 +451,10 @@ def to_document(tour: Tour, path) -> dict:
             out["floor"] = n.floor
         if n.title:
             out["title"] = n.title
-        if n.faces is not None:
-            out["faces"] = [rel(p) for p in n.faces] if isinstance(n.faces, list) else rel(n.faces)
+        for key in ("faces", "depth"):
+            source = getattr(n, key)
+            if source is not None:
+                out[key] = [rel(p) for p in source] if isinstance(source, list) else rel(source)
         for key in ("naming", "layout", "convention"):
             if getattr(n, key):
                 out[key] = getattr(n, key)

@@ -1,0 +1,91 @@
+"""Depth faces: for each pixel of a node's six faces, the distance in metres
+from the eye to the first surface along that pixel's ray (not a z-buffer value,
+not the distance along the face's axis), ``inf`` where the ray hits nothing.
+
+A depth cube is a ``CubeMap`` of float32 (N, N) faces, N usually a quarter of
+the colour faces' size. On disk each face is a single-channel OpenEXR (channel
+``Z``, the standard name for depth) named like the colour face with ``.depth``
+before the suffix: ``px.depth.exr``. The tour file's ``depth`` key takes the
+same forms as ``faces``: a folder (holding ``{face}.depth.exr``), a pattern with
+``{face}``, or six files in the order px nx py ny pz nz.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from . import geometry as g
+from . import headers
+from .atomic import replacing
+from .errors import TourError
+
+SUFFIX = ".depth.exr"
+CHANNEL = "Z"
+
+
+def face_paths(source) -> list[Path]:
+    """The six depth files a ``depth`` source names, in the order px nx py ny pz nz."""
+    if isinstance(source, (list, tuple)):
+        if len(source) != 6:
+            raise TourError(f"depth: six files are needed (px nx py ny pz nz), not {len(source)}")
+        return [Path(p) for p in source]
+    text = str(source)
+    if "{face}" in text:
+        return [Path(text.replace("{face}", f)) for f in g.FACES]
+    return [Path(source) / f"{f}{SUFFIX}" for f in g.FACES]
+
+
+def read_face(path) -> np.ndarray:
+    """One depth face as an (N, N) float32 array of metres (``inf``: nothing hit)."""
+    from .images import _c_output_silenced, _openexr
+
+    path = Path(path)
+    headers.exr_size(path)
+    exr = _openexr()
+    try:
+        with _c_output_silenced(), exr.File(str(path)) as f:
+            channels = {k: c.pixels for k, c in f.channels().items()}
+    except (RuntimeError, ValueError, TypeError) as e:
+        raise headers.corrupt(path, e) from None
+    for name in (CHANNEL, "Y", "R"):
+        if name in channels:
+            a = channels[name]
+            return np.ascontiguousarray(a if a.ndim == 2 else a[..., 0], dtype=np.float32)
+    raise TourError(f"{path}: a depth EXR with channels {', '.join(sorted(channels))}; "
+                    f"depth is read from the channel {CHANNEL}: write the distance there")
+
+
+def write_face(path, depth: np.ndarray) -> Path:
+    """Write one (N, N) depth face as a single-channel EXR, atomically."""
+    from .images import _openexr
+
+    path = Path(path)
+    exr = _openexr()
+    a = np.ascontiguousarray(np.asarray(depth, np.float32))
+    if a.ndim != 2:
+        raise TourError(f"{path}: a depth face is one channel (N, N), not {a.shape}")
+    header = {"compression": exr.ZIP_COMPRESSION, "type": exr.scanlineimage}
+    try:
+        with replacing(path, SUFFIX) as tmp, exr.File(header, {CHANNEL: a}) as f:
+            f.write(tmp)
+    except OSError as e:
+        raise TourError(f"{path}: could not write ({e.strerror or e}); "
+                        "check the folder exists, is writable and has space") from None
+    return path
+
+
+def load(source):
+    """The depth cube a ``depth`` source names, as a CubeMap of float32 faces."""
+    from .cubemap import CubeMap
+
+    return CubeMap({f: read_face(p) for f, p in zip(g.FACES, face_paths(source))})
+
+
+def save(cube, source) -> list[Path]:
+    """Write a depth CubeMap to the six files ``source`` names; returns them."""
+    paths = face_paths(source)
+    for f, p in zip(g.FACES, paths):
+        write_face(p, cube.faces[f])
+    return paths
