@@ -95,6 +95,10 @@ def parser() -> argparse.ArgumentParser:
                    help="pass an option through to the renderer (repeatable)")
     p.add_argument("--allow-scene-commands", action="store_true",
                    help="let the scene run commands (Radiance ! lines) with your permissions")
+    p.add_argument("--depth-size", type=int, metavar="N",
+                   help="depth face size (default: a quarter of --size)")
+    p.add_argument("--no-depth", action="store_true",
+                   help="bake no depth faces (povray never has them)")
 
     p = sub.add_parser("snapshot", help="export views of a tour, headless")
     p.add_argument("tour")
@@ -198,7 +202,8 @@ def dispatch(a) -> int:
         bake(a.scene, a.output, tour=a.tour, grid=a.grid, eye=a.eye, size=a.size,
              renderer=a.renderer, up=a.up, workers=a.workers, scheduler=a.scheduler,
              force=a.force, options=a.option, tour_file=a.tour_file,
-             allow_scene_commands=a.allow_scene_commands)
+             allow_scene_commands=a.allow_scene_commands, depth=not a.no_depth,
+             depth_size=a.depth_size)
         return 0
     if a.command == "snapshot":
         from .export import snapshot_command

@@ -68,7 +68,9 @@ def write_face(path, depth: np.ndarray) -> Path:
         raise TourError(f"{path}: a depth face is one channel (N, N), not {a.shape}")
     header = {"compression": exr.ZIP_COMPRESSION, "type": exr.scanlineimage}
     try:
-        with replacing(path, SUFFIX) as tmp, exr.File(header, {CHANNEL: a}) as f:
+        # the temporary's suffix is one extension (.exr), as tour.atomic's
+        # is_temporary knows them: a killed bake's leftovers are recognised
+        with replacing(path, ".exr") as tmp, exr.File(header, {CHANNEL: a}) as f:
             f.write(tmp)
     except OSError as e:
         raise TourError(f"{path}: could not write ({e.strerror or e}); "

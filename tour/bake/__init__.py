@@ -17,6 +17,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .. import geometry as g
+from ..depth import SUFFIX as DEPTH_SUFFIX
+from ..depth import write_face
 from ..errors import TourError
 from ..images import write_image
 from ..model import Floor, Link, Node, Tour, View
@@ -35,7 +37,8 @@ def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024
          renderer: str | None = None, up: str = "z", workers: int | None = None,
          scheduler=None, force: bool = False, options=(), tour_file=None,
          quality: int = 90, progress: bool | None = None,
-         allow_scene_commands: bool = False) -> Path:
+         allow_scene_commands: bool = False, depth: bool = True,
+         depth_size: int | None = None) -> Path:
     """Bake ``scene`` into the folder ``output``; returns the tour file written
     (``output/tour.yaml`` unless ``tour_file`` says otherwise).
 
@@ -43,6 +46,9 @@ def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024
     every floor of the model. ``scheduler`` is a Dask address (or Client);
     otherwise ``workers`` local processes render (default all cores).
     ``allow_scene_commands`` lets a scene run commands (Radiance ``!`` lines).
+    With ``depth`` each node also gets six depth faces (``tour.depth``) of
+    ``depth_size`` pixels (default a quarter of ``size``), where the renderer
+    has depth output (vtk, radiance; not povray).
     """
     scene = Path(scene).resolve()
     if not scene.is_file():
@@ -50,6 +56,7 @@ def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024
     if size < 1:
         raise TourError(f"--size must be a positive face size in pixels, not {size}")
     name = renderer_name(scene, renderer)
+    depth_n = _depth_size(name, size, depth, depth_size)
     options = list(options)
     out = Path(output)
     if out.exists() and not out.is_dir():
@@ -77,14 +84,30 @@ def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024
         baked, draw_plans = _grid_tour(scene, name, up, grid, eye, out, writable)
     for node in baked.nodes.values():
         node.faces = inside(out, out / "nodes" / node.id) / "{face}.jpg"
+        node.depth = node.faces.parent / f"{{face}}{DEPTH_SUFFIX}" if depth_n else None
     work = _faces_to_render(baked, scene, name, up, size, options, out, force, quality,
-                            allow_scene_commands)
+                            allow_scene_commands, depth_n)
     if draw_plans:
         draw_plans()
     _render(work, out, workers, scheduler, quality, progress)
     from ..tourfile import save
 
     return save(baked, tour_path)
+
+
+def _depth_size(name: str, size: int, depth: bool, depth_size: int | None) -> int:
+    """The depth faces' size for this bake, 0 for none (``--no-depth``, or a
+    renderer without depth output, which the bake says on stderr)."""
+    if depth_size is not None and depth_size < 1:
+        raise TourError(f"--depth-size must be a positive face size in pixels, not {depth_size}")
+    if not depth:
+        return 0
+    if not renderer_class(name).depth:
+        print(f"bake: the {name} renderer has no depth output (POV-Ray 3.7 writes none): "
+              "the nodes are baked without depth, and the viewer fades between them; "
+              "bake a model with vtk or a Radiance scene for depth", file=sys.stderr)
+        return 0
+    return depth_size or max(1, size // 4)
 
 
 def scene_settings(scene: Path, name: str, up: str, options, size: int) -> dict:
@@ -171,11 +194,13 @@ class Work:
 
 
 def _faces_to_render(t: Tour, scene, name, up, size, options, out, force, quality,
-                     allow_commands: bool = False) -> Work:
+                     allow_commands: bool = False, depth_size: int = 0) -> Work:
     """The faces not done yet (by the manifest, or by the log of a killed
     bake), after removing what an earlier bake left that this one does not
     make; TourError when the disk has clearly no room for them."""
     base = scene_settings(scene, name, up, options, size)
+    if depth_size:  # absent without depth: faces baked before depth keep their keys
+        base["depth"] = depth_size
     manifest = Manifest(out, ignore_damaged=force)
     manifest.forget_nodes(set(t.nodes))
     suffixes = (".jpg", ".hdr") if renderer_class(name).hdr else (".jpg",)
@@ -191,16 +216,20 @@ def _faces_to_render(t: Tour, scene, name, up, size, options, out, force, qualit
             key = settings_key({**base, "eye": list(eye), "face": face, "quality": quality})
             keys[node.id, face] = key
             files = [folder / f"{face}{s}" for s in suffixes]
+            if depth_size:
+                files.append(folder / f"{face}{DEPTH_SUFFIX}")
             if force or not (manifest.done(node.id, face, key, files) or manifest.adopt(
                     node.id, face, key, files, logged.get((node.id, face)))):
                 todo.append(face)
         if todo:
             jobs.append(NodeJob(node.id, eye, todo, size, str(scene), name, up, options,
-                                allow_commands))
+                                allow_commands, depth_size))
     total = sum(len(j.faces) for j in jobs)
     if total:
-        need_space(out, [face_bytes(size, s) for s in suffixes] * total,
-                   f"rendering {total} faces of {size}²")
+        each = [face_bytes(size, s) for s in suffixes]
+        if depth_size:
+            each.append(depth_bytes(depth_size))
+        need_space(out, each * total, f"rendering {total} faces of {size}²")
     return Work(jobs, keys, suffixes, manifest, log)
 
 
@@ -224,6 +253,9 @@ def _render(work: Work, out: Path, workers, scheduler, quality, progress) -> Non
                 folder = out / "nodes" / node
                 files = [write_image(folder / f"{face}{s}", image, quality=quality)
                          for s in work.suffixes]
+                if face in result.get("depth", {}):
+                    files.append(write_face(folder / f"{face}{DEPTH_SUFFIX}",
+                                            result["depth"][face]))
                 digests = {manifest.relative(f): file_digest(f) for f in files}
                 # The log first: a bake killed between the two adopts the face
                 # from the log on its next run instead of rendering it again.
@@ -245,6 +277,12 @@ def face_bytes(size: int, suffix: str) -> int:
     plus its headers; a run-length HDR than 1/8."""
     pixels = size * size
     return 600 + pixels * 3 // 300 if suffix == ".jpg" else 100 + pixels // 8
+
+
+def depth_bytes(size: int) -> int:
+    """A low estimate of one depth face's bytes: ZIP-packed float32 distances
+    of a rendering seldom take less than a quarter of their 4 bytes a pixel."""
+    return 400 + size * size
 
 
 def _quiet(progress) -> bool | None:

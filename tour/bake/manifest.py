@@ -26,7 +26,8 @@ from ..outputs import inside
 from ..schema import id_problem
 
 NAME = "manifest.json"
-_FILE = re.compile(r"nodes/([^/]+)/([a-z]{2})\.[a-z]{3}")
+#: a face's files: its colour (.jpg, .hdr) and its depth (.depth.exr)
+_FILE = re.compile(r"nodes/([^/]+)/([a-z]{2})(?:\.[a-z]{3}|\.depth\.exr)")
 _DIGEST = re.compile(r"[0-9a-f]{64}")
 #: Temporaries of bakes before the mark (``tour.atomic.MARK``): named after
 #: the faces, plans and manifest they were to become.
@@ -85,7 +86,8 @@ def _regular(p: Path) -> bool:
 
 class Manifest:
     """Face records of one output folder: ``"node/face" -> {"settings": key,
-    "files": {relative path: sha256}}`` (a JPEG, and an HDR for HDR back-ends).
+    "files": {relative path: sha256}}`` (a JPEG, an HDR for HDR back-ends, and
+    the depth face when the bake makes depth).
     ``ignore_damaged`` (``--force``) starts afresh from a manifest that cannot
     be used instead of refusing it."""
 
@@ -155,11 +157,13 @@ class Manifest:
         """Note a face as done (after its files are renamed into place);
         ``digests`` by relative path, when the caller has them already."""
         digests = digests or {}
-        self.faces[f"{node}/{face}"] = {
-            "settings": settings,
-            "files": {(rel := self.relative(f)): digests.get(rel) or file_digest(f)
-                      for f in files}}
+        files = {(rel := self.relative(f)): digests.get(rel) or file_digest(f) for f in files}
+        old = self.faces.get(f"{node}/{face}", {}).get("files", {})
+        self.faces[f"{node}/{face}"] = {"settings": settings, "files": files}
         self.save()
+        # a file the face had and has no more (its depth, baked now with
+        # --no-depth) goes, if it still holds what was recorded
+        self._remove({rel: d for rel, d in old.items() if rel not in files})
 
     def forget_nodes(self, keep: set[str]) -> None:
         """Delete the faces of nodes an earlier bake made that are not in
@@ -168,11 +172,7 @@ class Manifest:
         the user's and stays."""
         gone = [k for k in self.faces if k.split("/")[0] not in keep]
         for key in gone:
-            for rel, digest in self.faces.pop(key).get("files", {}).items():
-                path = self.folder / rel
-                inside(self.folder, path)
-                if _regular(path) and file_digest(path) == digest:
-                    path.unlink()
+            self._remove(self.faces.pop(key).get("files", {}))
         for node in {k.split("/")[0] for k in gone}:
             d = self.folder / "nodes" / node
             if d.is_dir() and not d.is_symlink() and not any(d.iterdir()):
@@ -180,6 +180,15 @@ class Manifest:
                 d.rmdir()
         if gone:
             self.save()
+
+    def _remove(self, recorded: dict) -> None:
+        """Delete recorded files (relative path: sha256) that still hold what
+        was recorded; a file changed since is the user's and stays."""
+        for rel, digest in recorded.items():
+            path = self.folder / rel
+            inside(self.folder, path)
+            if _regular(path) and file_digest(path) == digest:
+                path.unlink()
 
     def relative(self, file) -> str:
         """A file's path as the manifest names it: relative to the output, with /."""

@@ -26,10 +26,13 @@ class NodeJob:
     up: str = "z"
     options: list[str] = field(default_factory=list)
     allow_commands: bool = False
+    #: the depth faces' size; 0: no depth
+    depth_size: int = 0
 
 
 def render_node(job: NodeJob) -> dict:
-    """Render ``job.faces``: {"node", "faces": {face: array}, "seconds"}."""
+    """Render ``job.faces``: {"node", "faces": {face: array}, "depth": {face:
+    float32 array of ray distances} (empty without depth), "seconds"}."""
     key = (job.renderer, job.scene, job.up, tuple(job.options), job.allow_commands)
     if key not in _OPEN:
         close_renderers()
@@ -38,7 +41,10 @@ def render_node(job: NodeJob) -> dict:
     renderer = _OPEN[key]
     start = time.perf_counter()
     faces = {face: renderer.face(job.eye, face, job.size) for face in job.faces}
-    return {"node": job.node, "faces": faces, "seconds": time.perf_counter() - start}
+    depth = {face: renderer.face_depth(job.eye, face, job.depth_size)
+             for face in job.faces} if job.depth_size else {}
+    return {"node": job.node, "faces": faces, "depth": depth,
+            "seconds": time.perf_counter() - start}
 
 
 def close_renderers() -> None:

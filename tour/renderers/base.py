@@ -43,6 +43,9 @@ class Renderer:
     #: True when scene files are programs (POV-Ray, Radiance): such back-ends
     #: confine them and take ``allow_commands``.
     scene_code = False
+    #: True when the back-end gives each pixel's ray distance (``view_depth``);
+    #: False (POV-Ray 3.7 has no depth output): its nodes are baked without depth.
+    depth = True
 
     def __init__(self, scene, up: str = "z", options=(), allow_commands: bool = False):
         self.scene = Path(scene)
@@ -64,6 +67,17 @@ class Renderer:
         """Face ``face`` (px..nz) of the cube at ``eye``, n×n, canonical."""
         forward, _, up = g.frame(face)
         return self.view(eye, forward, up, 90.0, (n, n))
+
+    def view_depth(self, eye, forward, up, fov: float, size: tuple[int, int]) -> np.ndarray:
+        """An (h, w) float32 image of the same view as ``view``: for each pixel,
+        the distance in metres from ``eye`` to the first surface along the ray
+        through the pixel's centre, ``inf`` where the ray hits nothing."""
+        raise NotImplementedError
+
+    def face_depth(self, eye, face: str, n: int) -> np.ndarray:
+        """Depth face ``face`` (px..nz) of the cube at ``eye``, n×n, canonical."""
+        forward, _, up = g.frame(face)
+        return self.view_depth(eye, forward, up, 90.0, (n, n))
 
     @classmethod
     def fingerprint(cls) -> dict:

@@ -64,6 +64,7 @@ class PovRayRenderer(Renderer):
 
     name = "povray"
     scene_code = True
+    depth = False  # POV-Ray 3.7 has no depth output: its nodes have none
 
     def __init__(self, scene, up: str = "z", options=(), allow_commands: bool = False):
         super().__init__(scene, up, options, allow_commands)

@@ -42,6 +42,11 @@ ALLOW = ("pass --allow-scene-commands to run scene commands; they run programs t
 #: repeatable by default: no pixel jitter, one sample per pixel, and rpict
 #: told not to change the resolution to fit the view's aspect (-pa 0)
 DEFAULT_ARGS = ["-ps", "1", "-pj", "0", "-pa", "0", "-dj", "0"]
+#: after the user's switches for a depth render: its picture is not kept, so
+#: no indirect light is computed for it
+DEPTH_ARGS = ["-ab", "0"]
+#: a ray that hits nothing: rpict's distance is FHUGE (1e10) or more
+MISSED = 1e9
 
 
 def _tool(name: str) -> str:
@@ -133,12 +138,39 @@ class RadianceRenderer(Renderer):
     def view(self, eye, forward, up, fov: float, size: tuple[int, int]) -> np.ndarray:
         w, h = size
         k = max(1, int(self.config["ssaa"]))
+        out = self._rpict(eye, forward, up, fov, (w, h), k, [])
+        image = read_image(out).astype(np.float32)[..., :3]
+        if image.shape[:2] != (k * h, k * w):
+            raise TourError(f"{self.scene}: rpict wrote {image.shape[1]}x{image.shape[0]}, "
+                            f"not {k * w}x{k * h}; do not pass -x/-y/-pa through --option")
+        if k > 1:
+            image = cv2.resize(image, (w, h), interpolation=cv2.INTER_AREA)
+        return image
+
+    def view_depth(self, eye, forward, up, fov: float, size: tuple[int, int]) -> np.ndarray:
+        """rpict's ``-z`` distances (world units, metres, along each ray from
+        the view point; -pj 0: through the pixel centre) at exactly ``size``;
+        the picture itself is thrown away, so it is rendered with ``-ab 0``.
+        A ray that hits nothing gets rpict's FHUGE (1e10): ``inf`` here."""
+        w, h = size
+        z = self.tmp / "view.z"
+        self._rpict(eye, forward, up, fov, (w, h), 1, [*DEPTH_ARGS, "-z", str(z)])
+        data = np.fromfile(z, dtype=np.float32)
+        if data.size != w * h:
+            raise TourError(f"{self.scene}: rpict wrote {data.size} distances, not {w}x{h}; "
+                            "do not pass -x/-y/-pa through --option")
+        depth = data.reshape(h, w)
+        return np.where(depth < MISSED, depth, np.inf).astype(np.float32)
+
+    def _rpict(self, eye, forward, up, fov, size, k: int, extra: list[str]) -> Path:
+        """Run rpict for the view at ``k`` times ``size``; the picture's path."""
+        w, h = size
         vv = float(fov)
         vh = math.degrees(2 * math.atan(math.tan(math.radians(fov) / 2) * w / h))
         cmd = [self.rpict, "-vtv", "-vp", *map(repr, map(float, eye)),
                "-vd", *map(repr, map(float, forward)), "-vu", *map(repr, map(float, up)),
                "-vh", repr(vh), "-vv", repr(vv), "-x", str(k * w), "-y", str(k * h),
-               *DEFAULT_ARGS, *self.args, str(self.octree)]
+               *DEFAULT_ARGS, *self.args, *extra, str(self.octree)]
         out = self.tmp / "view.hdr"
         with open(out, "wb") as f:
             run = subprocess.run(self._confined(cmd), stdout=f, stderr=subprocess.PIPE,
@@ -148,17 +180,11 @@ class RadianceRenderer(Renderer):
             raise TourError(f"{self.scene}: rpict failed: "
                             f"{_rpict_error(run.stderr.decode(errors='replace'))}; check the "
                             "scene and the rpict switches passed with --option")
-        image = read_image(out).astype(np.float32)[..., :3]
-        if image.shape[:2] != (k * h, k * w):
-            raise TourError(f"{self.scene}: rpict wrote {image.shape[1]}x{image.shape[0]}, "
-                            f"not {k * w}x{k * h}; do not pass -x/-y/-pa through --option")
-        if k > 1:
-            image = cv2.resize(image, (w, h), interpolation=cv2.INTER_AREA)
-        return image
+        return out
 
     @classmethod
     def fingerprint(cls) -> dict:
-        return {"args": DEFAULT_ARGS}
+        return {"args": DEFAULT_ARGS, "depth_args": DEPTH_ARGS}
 
     def close(self) -> None:
         scratch.close(getattr(self, "tmp", None))

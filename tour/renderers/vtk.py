@@ -20,6 +20,8 @@ import math
 
 import cv2
 import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkFloatArray
 from vtkmodules.vtkRenderingCore import vtkLight, vtkMapper, vtkRenderer
 from vtkmodules.vtkRenderingOpenGL2 import (vtkCameraPass, vtkRenderPassCollection,
                                             vtkSequencePass, vtkShadowMapBakerPass,
@@ -137,8 +139,63 @@ class VTKRenderer(Renderer):
             image = image[guard:guard + h, guard:guard + w]
         return np.ascontiguousarray(image)
 
+    def view_depth(self, eye, forward, up, fov: float, size: tuple[int, int]) -> np.ndarray:
+        """The ray distance at each pixel centre, from the z-buffer of a render
+        at exactly ``size`` (no supersampling: averaging depth across an edge
+        would invent a surface), with no depth offsets (they move the z-buffer
+        values, see ``_layer_by_size``) and no SSAO or shadow passes."""
+        w, h = size
+        self._aim(eye, forward, up, fov)
+        self.window.SetSize(w, h)
+        ssao, passes = self.renderer.GetUseSSAO(), self.renderer.GetPass()
+        mode = vtkMapper.GetResolveCoincidentTopology()
+        self.renderer.UseSSAOOff()
+        self.renderer.SetPass(None)
+        vtkMapper.SetResolveCoincidentTopologyToOff()
+        try:
+            self.window.Render()
+            matrix = self.renderer.GetActiveCamera().GetProjectionTransformMatrix(w / h, -1, 1)
+            buffer = vtkFloatArray()
+            self.window.GetZbufferData(0, 0, w - 1, h - 1, buffer)
+        finally:
+            vtkMapper.SetResolveCoincidentTopology(mode)
+            self.renderer.SetUseSSAO(ssao)
+            self.renderer.SetPass(passes)
+        window_z = vtk_to_numpy(buffer).reshape(h, w)[::-1].astype(np.float64)
+        projection = np.array([[matrix.GetElement(i, j) for j in range(4)] for i in range(4)])
+        return ray_distance(window_z, projection)
+
+    def _aim(self, eye, forward, up, fov: float) -> None:
+        """Point the camera (vertical aperture ``fov``) and fit the clipping
+        range to the model around ``eye``, as ``view`` does."""
+        camera = self.renderer.GetActiveCamera()
+        eye = np.asarray(eye, float)
+        camera.SetPosition(*eye)
+        camera.SetFocalPoint(*(eye + np.asarray(forward, float)))
+        camera.SetViewUp(*np.asarray(up, float))
+        camera.SetViewAngle(fov)
+        far = float(np.linalg.norm(self.corners - eye, axis=1).max()) * 1.01 + 0.1
+        camera.SetClippingRange(NEAR, max(far, 2 * NEAR))
+
     def close(self) -> None:
         self.window.Finalize()
+
+
+def ray_distance(window_z: np.ndarray, projection: np.ndarray) -> np.ndarray:
+    """Window depth (0 near .. 1 far, row 0 at the top) to the distance along
+    each pixel centre's ray, float32, ``inf`` where nothing was drawn (1).
+    The perspective ``projection`` (OpenGL, eye looking down -z) gives the
+    distance along the view axis, a = P23 / (z_ndc + P22); the ray through the
+    centre of pixel (i, j) leaves the axis with slopes x_ndc / P00 and
+    y_ndc / P11, so it is sqrt(1 + sx² + sy²) times longer."""
+    h, w = window_z.shape
+    ndc = 2.0 * window_z - 1.0
+    axis = projection[2, 3] / (ndc + projection[2, 2])
+    sx = (2 * (np.arange(w) + 0.5) / w - 1) / projection[0, 0]
+    sy = (1 - 2 * (np.arange(h) + 0.5) / h) / projection[1, 1]
+    out = axis * np.sqrt(1 + sx[None, :] ** 2 + sy[:, None] ** 2)
+    out[~(window_z < 1.0)] = np.inf
+    return out.astype(np.float32)
 
 
 def _default_lights() -> list[vtkLight]:
