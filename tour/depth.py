@@ -42,7 +42,7 @@ def read_face(path) -> np.ndarray:
     from .images import _c_output_silenced, _openexr
 
     path = Path(path)
-    headers.exr_size(path)
+    face_size(path)
     exr = _openexr()
     try:
         with _c_output_silenced(), exr.File(str(path)) as f:
@@ -55,6 +55,35 @@ def read_face(path) -> np.ndarray:
             return np.ascontiguousarray(a if a.ndim == 2 else a[..., 0], dtype=np.float32)
     raise TourError(f"{path}: a depth EXR with channels {', '.join(sorted(channels))}; "
                     f"depth is read from the channel {CHANNEL}: write the distance there")
+
+
+def face_size(path) -> tuple[int, int]:
+    """(width, height) of a depth face from its EXR header alone."""
+    path = Path(path)
+    try:
+        return headers.exr_size(path)
+    except FileNotFoundError:
+        raise TourError(f"{path}: no such depth file; bake the node again, or fix "
+                        "its 'depth:' key") from None
+    except OSError as e:
+        raise TourError(f"{path}: cannot read it ({e.strerror or e}); check the file "
+                        "and its permissions") from None
+
+
+def problems(cube) -> list[str]:
+    """What is wrong with the distances of a depth cube's faces (loading it
+    checked that they are six square faces of one size): each must be
+    positive, and finite or ``inf``. Any size will do: depth is looked up
+    by direction, not by colour pixel."""
+    found = []
+    for f, a in cube.faces.items():
+        bad = ~(a > 0)  # NaN, zero, negative and -inf alike
+        if bad.any():
+            i, j = np.argwhere(bad)[0]
+            found.append(f"depth face {f} has {int(bad.sum())} pixels that are not a "
+                         f"distance (positive, or inf where nothing is hit), the first "
+                         f"{float(a[i, j])} at row {i}, column {j}: bake the node again")
+    return found
 
 
 def write_face(path, depth: np.ndarray) -> Path:

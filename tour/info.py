@@ -3,7 +3,8 @@ scripts alike.
 
 Lines are "KIND [ID] key=value ...", split with ``shlex.split``: the tour's
 name, start and eye height, then one line per floor and per node (title,
-floor, eye position, face size, where its links lead), each node followed by
+floor, eye position, face size, depth face size if it has depth, where its
+links lead), each node followed by
 one ``link`` line per neighbour, numbered as the viewer's keys 1-9 and its
 menu number them. Sizes come from the images' headers alone (quick on any
 tour); ``tour validate`` is the command that decodes the pixels.
@@ -58,14 +59,27 @@ def info(path) -> str:
         x, y, z = tour.eye(nid)
         one_way = [l.target for l in node.links if l.one_way]
         parts = [f"node {q(nid)}", f"title={q(node.title)}", f"floor={q(node.floor or '')}",
-                 f"eye={_num(x)},{_num(y)},{_num(z)}", f"face_size={size}",
-                 "links=" + q(",".join(graph[nid]))]
+                 f"eye={_num(x)},{_num(y)},{_num(z)}", f"face_size={size}"]
+        if node.depth is not None:
+            parts.append(f"depth_size={_depth_size(node, reading)}")
+        parts.append("links=" + q(",".join(graph[nid])))
         if one_way:
             parts.append("one_way=" + q(",".join(one_way)))
         lines.append(" ".join(parts))
         lines += [f"link {q(nid)} number={i} to={q(target)}"
                   for i, target in enumerate(graph[nid], 1)]
     return "\n".join(lines)
+
+
+def _depth_size(node, reading) -> int:
+    """The size of a node's depth faces, from the first face's EXR header."""
+    from .depth import face_paths, face_size
+
+    try:
+        w, _ = face_size(face_paths(node.depth)[0])
+    except TourError as e:
+        raise TourError(f"{reading.where(node=node.id)}depth: {reading.relative(e)}") from None
+    return w
 
 
 def _rel(p, tour) -> str:

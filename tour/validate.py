@@ -3,7 +3,8 @@
 The structure (what ``tour.tourfile`` checks, collected rather than stopping
 at the first), the graph (nodes the start cannot reach), the floors (plan
 images, nodes outside their plan) and every node's faces: readable, square,
-of one size, and meeting along the cube's edges (``tour.seams``).
+of one size, and meeting along the cube's edges (``tour.seams``); and its
+depth faces, if it has them (``tour.depth.problems``).
 """
 
 from __future__ import annotations
@@ -29,7 +30,23 @@ def validate(path, notes: list | None = None) -> list[str]:
     problems += _floors(tour, reading)
     for node in tour.nodes.values():
         problems += _faces(tour, node, reading, notes)
+        problems += _depth(node, reading)
     return problems
+
+
+def _depth(node, reading) -> list[str]:
+    """The node's depth faces: each readable, six square faces of one size,
+    distances positive and finite or inf (``tour.depth.problems``)."""
+    if node.depth is None:
+        return []
+    from . import depth
+
+    where = reading.where(node=node.id)
+    try:
+        cube = depth.load(node.depth)
+    except TourError as e:
+        return [f"{where}depth: {reading.relative(e)}"]
+    return [f"{where}{p}" for p in depth.problems(cube)]
 
 
 def _unreachable(tour: Tour, reading) -> list[str]:

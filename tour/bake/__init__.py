@@ -92,20 +92,22 @@ def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024
     _render(work, out, workers, scheduler, quality, progress)
     from ..tourfile import save
 
-    return save(baked, tour_path)
+    written = save(baked, tour_path)
+    if depth and not depth_n:
+        print(f"bake: the {name} renderer has no depth output (POV-Ray 3.7 writes none): "
+              "the nodes have no depth, and the viewer fades between them; bake a model "
+              "with vtk or a Radiance scene for depth", file=sys.stderr)
+    return written
 
 
 def _depth_size(name: str, size: int, depth: bool, depth_size: int | None) -> int:
     """The depth faces' size for this bake, 0 for none (``--no-depth``, or a
-    renderer without depth output, which the bake says on stderr)."""
+    renderer without depth output)."""
     if depth_size is not None and depth_size < 1:
         raise TourError(f"--depth-size must be a positive face size in pixels, not {depth_size}")
     if not depth:
         return 0
     if not renderer_class(name).depth:
-        print(f"bake: the {name} renderer has no depth output (POV-Ray 3.7 writes none): "
-              "the nodes are baked without depth, and the viewer fades between them; "
-              "bake a model with vtk or a Radiance scene for depth", file=sys.stderr)
         return 0
     return depth_size or max(1, size // 4)
 
