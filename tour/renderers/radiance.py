@@ -154,6 +154,7 @@ class RadianceRenderer(Renderer):
         A ray that hits nothing gets rpict's FHUGE (1e10): ``inf`` here."""
         w, h = size
         z = self.tmp / "view.z"
+        z.unlink(missing_ok=True)  # rpict writes into an existing file, not over it
         self._rpict(eye, forward, up, fov, (w, h), 1, [*DEPTH_ARGS, "-z", str(z)])
         data = np.fromfile(z, dtype=np.float32)
         if data.size != w * h:
