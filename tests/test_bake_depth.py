@@ -159,3 +159,22 @@ def test_validate_names_each_depth_problem(tmp_path, scene):
     (out / "nodes" / "n1" / "px.depth.exr").unlink()   # info reads the first face's header
     with pytest.raises(TourError, match="node n1: depth: .*px.depth.exr: no such depth file"):
         info(written)
+
+
+def test_a_full_disk_while_writing_depth_is_an_os_error_and_leaves_nothing(tmp_path):
+    """OpenEXR reports a full disk as RuntimeError: store_face makes it the
+    OSError (ENOSPC) that the bake turns into its one line for a full disk;
+    write_face makes it a TourError."""
+    import errno
+
+    from test_bake_faults import tmpfs
+
+    big = np.random.default_rng(1).uniform(1, 9, (256, 256)).astype(np.float32)
+    with tmpfs(tmp_path / "disk", "64k") as disk:
+        (disk / "ballast").write_bytes(b"\0" * (60 * 1024))
+        with pytest.raises(OSError) as caught:
+            depth.store_face(disk / "px.depth.exr", big)
+        assert caught.value.errno == errno.ENOSPC
+        with pytest.raises(TourError, match=r"px.depth.exr: could not write \(No space left"):
+            depth.write_face(disk / "px.depth.exr", big)
+        assert sorted(p.name for p in disk.iterdir()) == ["ballast"]

@@ -17,6 +17,7 @@ import pytest
 
 from cli_runs import one_line, tour_cli
 from scene_models import walls_model
+from tour import depth
 from tour.atomic import is_temporary
 
 GRID, SIZE = "1.0", "16"
@@ -66,6 +67,8 @@ def assert_no_partial_files(out: Path) -> None:
     for face in out.rglob("*.jpg"):
         data = face.read_bytes()
         assert data[:2] == b"\xff\xd8" and data[-2:] == b"\xff\xd9", face
+    for face in out.rglob("*.depth.exr"):
+        assert depth.read_face(face).ndim == 2, face
     log = out / "bake.log"
     assert not log.exists() or log.read_bytes().endswith(b"\n") or not log.read_bytes()
 
@@ -86,9 +89,10 @@ def test_a_disk_that_fills_mid_bake_gives_one_line_and_no_partial_file(walls, cl
     with tmpfs(tmp_path / "disk", "4m") as disk:
         ballast = disk / "ballast"
         free = os.statvfs(disk).f_bavail * os.statvfs(disk).f_frsize
-        # Room for the faces (one 4 KB page each: the check before work passes)
-        # and not for the plan, manifest and log as well.
-        ballast.write_bytes(b"\0" * (free - faces * 4096 - 16 * 1024))
+        # Room for the faces and their depth (one 4 KB page each: the check
+        # before work passes) and not for the plan, manifest and log as well.
+        pages = faces + len(list(clean.rglob("*.depth.exr")))
+        ballast.write_bytes(b"\0" * (free - pages * 4096 - 16 * 1024))
         out = disk / "out"
         line = one_line(bake_cli(walls, out))
         assert "could not write (No space left on device)" in line and "run the bake again" in line

@@ -73,8 +73,8 @@ def expected(eye, face, n):
 
 
 def sphere_obj(path, rings=96, segments=192):
-    """ROOM (wound inward, no ceiling) and SPHERES as one OBJ, the spheres
-    fine enough to lie within 0.05 % of their radius of the true ones."""
+    """ROOM (wound inward, no ceiling) and SPHERES as one OBJ (and its MTL),
+    the spheres fine enough to lie within 0.05 % of their radius of the true ones."""
     (x0, x1), (y0, y1), (z0, z1) = ROOM
     v = [(x0, y0, z0), (x1, y0, z0), (x1, y1, z0), (x0, y1, z0),
          (x0, y0, z1), (x1, y0, z1), (x1, y1, z1), (x0, y1, z1)]
@@ -92,8 +92,13 @@ def sphere_obj(path, rings=96, segments=192):
             for j in range(segments):
                 a, b = base + i * segments + j, base + i * segments + (j + 1) % segments
                 f.append((a, b, b + segments, a + segments))
-    path.write_text("".join("v %r %r %r\n" % tuple(map(float, p)) for p in v)
-                    + "".join("f " + " ".join(map(str, q)) + "\n" for q in f))
+    # two materials: the room and the spheres are actors of different sizes,
+    # which the vtk renderer draws with different depth offsets
+    faces = ["f " + " ".join(map(str, q)) + "\n" for q in f]
+    path.with_suffix(".mtl").write_text("newmtl room\nKd 0.7 0.7 0.7\nnewmtl ball\nKd 0.8 0.3 0.2\n")
+    path.write_text(f"mtllib {path.with_suffix('.mtl').name}\n"
+                    + "".join("v %r %r %r\n" % tuple(map(float, p)) for p in v)
+                    + "usemtl room\n" + "".join(faces[:5]) + "usemtl ball\n" + "".join(faces[5:]))
     return path
 
 

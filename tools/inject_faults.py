@@ -208,6 +208,41 @@ FAULTS = [
 ]
 
 
+VTK, RAD, DEPTH_EXACT = "tour/renderers/vtk.py", "tour/renderers/radiance.py", "tests/test_depth_exact.py"
+FAULTS += [  # depth in the bake (issue 11)
+    Fault("z-linear", "vtk depth: the z-buffer value taken as the distance (not linearised)",
+          [(VTK, "    axis = projection[2, 3] / (ndc + projection[2, 2])\n",
+            "    axis = window_z\n")], [DEPTH_EXACT]),
+    Fault("z-axis", "vtk depth: the distance along the view axis, not along the ray",
+          [(VTK, "    out = axis * np.sqrt(1 + sx[None, :] ** 2 + sy[:, None] ** 2)",
+            "    out = axis * np.ones((h, w))")], [DEPTH_EXACT]),
+    Fault("z-half", "vtk depth: rays through the pixels' corners, half a pixel off their centres",
+          [(VTK, "    sx = (2 * (np.arange(w) + 0.5) / w - 1) / projection[0, 0]",
+            "    sx = (2 * np.arange(w) / w - 1) / projection[0, 0]")], [DEPTH_EXACT]),
+    Fault("z-offset", "vtk depth read with the actors' depth offsets on (they move the z-buffer)",
+          [(VTK, "        vtkMapper.SetResolveCoincidentTopologyToOff()\n",
+            "        vtkMapper.SetResolveCoincidentTopologyToPolygonOffset()\n")], [DEPTH_EXACT]),
+    Fault("z-flip", "radiance depth: rpict's -z rows taken bottom first",
+          [(RAD, "        depth = data.reshape(h, w)\n", "        depth = data.reshape(h, w)[::-1]\n")],
+          [DEPTH_EXACT]),
+    Fault("z-jitter", "radiance depth: rpict's default pixel jitter (samples off the centres)",
+          [(RAD, 'DEPTH_ARGS = ["-ab", "0"]', 'DEPTH_ARGS = ["-ab", "0", "-pj", ".67"]')],
+          [DEPTH_EXACT]),
+    Fault("z-miss", "radiance depth: a ray that hits nothing keeps rpict's 1e10",
+          [(RAD, "np.where(depth < MISSED, depth, np.inf)", "depth")], [DEPTH_EXACT]),
+    Fault("z-resume", "bake: the depth face not among a face's files (a lost depth file stays lost)",
+          [("tour/bake/__init__.py", "            if depth_size:\n                files.append(",
+            "            if False:\n                files.append(")],
+          ["tests/test_bake_depth.py"]),
+    Fault("z-nodrop", "bake --no-depth leaves the depth files it had baked",
+          [("tour/bake/manifest.py",
+            "        self._remove({rel: d for rel, d in old.items() if rel not in files})\n", "")],
+          ["tests/test_bake_depth.py"]),
+    Fault("z-values", "validate: a NaN depth taken for a distance",
+          [("tour/depth.py", "        bad = ~(a > 0)  # NaN, zero, negative and -inf alike",
+            "        bad = a <= 0")], ["tests/test_bake_depth.py"]),
+]
+
 def make_copy(into: Path) -> Path:
     """A copy of tour/ and tests/ (what faults patch), the rest linked."""
     ignore = shutil.ignore_patterns("__pycache__", "*.pyc")

@@ -12,6 +12,8 @@ same forms as ``faces``: a folder (holding ``{face}.depth.exr``), a pattern with
 
 from __future__ import annotations
 
+import errno
+import os
 from pathlib import Path
 
 import numpy as np
@@ -88,6 +90,16 @@ def problems(cube) -> list[str]:
 
 def write_face(path, depth: np.ndarray) -> Path:
     """Write one (N, N) depth face as a single-channel EXR, atomically."""
+    try:
+        return store_face(path, depth)
+    except OSError as e:
+        raise TourError(f"{path}: could not write ({e.strerror or e}); "
+                        "check the folder exists, is writable and has space") from None
+
+
+def store_face(path, depth: np.ndarray) -> Path:
+    """``write_face`` for the bake: a failed write raises OSError (a full
+    disk is ENOSPC), which the bake turns into its one line for a full disk."""
     from .images import _openexr
 
     path = Path(path)
@@ -101,9 +113,10 @@ def write_face(path, depth: np.ndarray) -> Path:
         # is_temporary knows them: a killed bake's leftovers are recognised
         with replacing(path, ".exr") as tmp, exr.File(header, {CHANNEL: a}) as f:
             f.write(tmp)
-    except OSError as e:
-        raise TourError(f"{path}: could not write ({e.strerror or e}); "
-                        "check the folder exists, is writable and has space") from None
+    except RuntimeError as e:  # OpenEXR's own: its message names the cause
+        full = "No space left on device" in str(e)
+        raise OSError(errno.ENOSPC if full else errno.EIO,
+                      os.strerror(errno.ENOSPC) if full else str(e), str(path)) from None
     return path
 
 

@@ -18,7 +18,7 @@ from pathlib import Path
 
 from .. import geometry as g
 from ..depth import SUFFIX as DEPTH_SUFFIX
-from ..depth import write_face
+from ..depth import store_face
 from ..errors import TourError
 from ..images import write_image
 from ..model import Floor, Link, Node, Tour, View
@@ -256,7 +256,7 @@ def _render(work: Work, out: Path, workers, scheduler, quality, progress) -> Non
                 files = [write_image(folder / f"{face}{s}", image, quality=quality)
                          for s in work.suffixes]
                 if face in result.get("depth", {}):
-                    files.append(write_face(folder / f"{face}{DEPTH_SUFFIX}",
+                    files.append(store_face(folder / f"{face}{DEPTH_SUFFIX}",
                                             result["depth"][face]))
                 digests = {manifest.relative(f): file_digest(f) for f in files}
                 # The log first: a bake killed between the two adopts the face

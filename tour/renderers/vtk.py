@@ -143,7 +143,8 @@ class VTKRenderer(Renderer):
         """The ray distance at each pixel centre, from the z-buffer of a render
         at exactly ``size`` (no supersampling: averaging depth across an edge
         would invent a surface), with no depth offsets (they move the z-buffer
-        values, see ``_layer_by_size``) and no SSAO or shadow passes."""
+        values, see ``_layer_by_size``), and without the SSAO and shadow
+        passes (the z-buffer is right with them too; they only cost time)."""
         w, h = size
         self._aim(eye, forward, up, fov)
         self.window.SetSize(w, h)
