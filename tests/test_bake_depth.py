@@ -47,6 +47,11 @@ def test_a_bake_writes_exact_depth_beside_the_faces_and_names_it(tmp_path, scene
         assert node.depth == out / "nodes" / f"n{k}" / "{face}.depth.exr"
         cube = node.load_depth()
         assert cube.size == 8   # a quarter of the face size
+        direct = open_renderer(scene)
+        for face in FACES:      # packed to 24-bit floats: 1.5e-5 at most
+            np.testing.assert_allclose(cube.faces[face], direct.face_depth(eye, face, 8),
+                                       rtol=2 ** -16, atol=0)
+        direct.close()
         for face in FACES:
             want, clean = expected(eye, face, 8)
             got = cube.faces[face]

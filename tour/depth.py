@@ -97,9 +97,12 @@ def write_face(path, depth: np.ndarray) -> Path:
                         "check the folder exists, is writable and has space") from None
 
 
-def store_face(path, depth: np.ndarray) -> Path:
+def store_face(path, depth: np.ndarray, compact: bool = False) -> Path:
     """``write_face`` for the bake: a failed write raises OSError (a full
-    disk is ENOSPC), which the bake turns into its one line for a full disk."""
+    disk is ENOSPC), which the bake turns into its one line for a full disk.
+    ``compact`` packs with PXR24: float32 rounded to 24 bits (a relative error
+    below 2^-16, 1.5e-5), a quarter of the lossless ZIP's size on a rendering
+    (ZIP barely packs the low bits of float distances)."""
     from .images import _openexr
 
     path = Path(path)
@@ -107,7 +110,8 @@ def store_face(path, depth: np.ndarray) -> Path:
     a = np.ascontiguousarray(np.asarray(depth, np.float32))
     if a.ndim != 2:
         raise TourError(f"{path}: a depth face is one channel (N, N), not {a.shape}")
-    header = {"compression": exr.ZIP_COMPRESSION, "type": exr.scanlineimage}
+    packing = exr.PXR24_COMPRESSION if compact else exr.ZIP_COMPRESSION
+    header = {"compression": packing, "type": exr.scanlineimage}
     try:
         # the temporary's suffix is one extension (.exr), as tour.atomic's
         # is_temporary knows them: a killed bake's leftovers are recognised

@@ -257,7 +257,7 @@ def _render(work: Work, out: Path, workers, scheduler, quality, progress) -> Non
                          for s in work.suffixes]
                 if face in result.get("depth", {}):
                     files.append(store_face(folder / f"{face}{DEPTH_SUFFIX}",
-                                            result["depth"][face]))
+                                            result["depth"][face], compact=True))
                 digests = {manifest.relative(f): file_digest(f) for f in files}
                 # The log first: a bake killed between the two adopts the face
                 # from the log on its next run instead of rendering it again.
@@ -282,9 +282,10 @@ def face_bytes(size: int, suffix: str) -> int:
 
 
 def depth_bytes(size: int) -> int:
-    """A low estimate of one depth face's bytes: ZIP-packed float32 distances
-    of a rendering seldom take less than a quarter of their 4 bytes a pixel."""
-    return 400 + size * size
+    """A low estimate of one depth face's bytes: PXR24-packed distances of a
+    rendering seldom take less than a quarter of their 4 bytes a pixel (the
+    demo house's 256² depth faces: 55 KB, 0.84 bytes a pixel)."""
+    return 400 + size * size // 2
 
 
 def _quiet(progress) -> bool | None:
