@@ -123,7 +123,9 @@ def renderers(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("depth")
     made = {"vtk": open_renderer(sphere_obj(tmp / "room.obj")),
             "vtk-ssao": open_renderer(tmp / "room.obj", options=["ssao=1", "shadows=1"]),
-            "radiance": open_renderer(sphere_rad(tmp / "room.rad"))}
+            "radiance": open_renderer(sphere_rad(tmp / "room.rad")),
+            # the picture's jitter and sampling between pixels are not the depth's
+            "radiance-user": open_renderer(tmp / "room.rad", options=["-pj", ".9", "-ps", "4"])}
     yield made
     for r in made.values():
         r.close()
@@ -154,7 +156,7 @@ def check_cube(renderer, eye, n=N):
     return compared, worst
 
 
-@pytest.mark.parametrize("name", ["vtk", "vtk-ssao", "radiance"])
+@pytest.mark.parametrize("name", ["vtk", "vtk-ssao", "radiance", "radiance-user"])
 @pytest.mark.parametrize("eye", EYES)
 def test_depth_is_the_distance_along_each_pixel_centres_ray(renderers, name, eye):
     compared, worst = check_cube(renderers[name], eye)

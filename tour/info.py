@@ -3,10 +3,9 @@ scripts alike.
 
 Lines are "KIND [ID] key=value ...", split with ``shlex.split``: the tour's
 name, start and eye height, then one line per floor and per node (title,
-floor, eye position, face size, depth face size if it has depth, where its
-links lead), each node followed by
-one ``link`` line per neighbour, numbered as the viewer's keys 1-9 and its
-menu number them. Sizes come from the images' headers alone (quick on any
+floor, eye position, face size, its depth faces' size if it has depth, where
+its links lead), each node followed by one ``link`` line per neighbour,
+numbered as the viewer's keys 1-9 and its menu number them. Sizes come from the images' headers alone (quick on any
 tour); ``tour validate`` is the command that decodes the pixels.
 """
 

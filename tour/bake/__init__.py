@@ -283,8 +283,8 @@ def face_bytes(size: int, suffix: str) -> int:
 
 def depth_bytes(size: int) -> int:
     """A low estimate of one depth face's bytes: PXR24-packed distances of a
-    rendering seldom take less than a quarter of their 4 bytes a pixel (the
-    demo house's 256² depth faces: 55 KB, 0.84 bytes a pixel)."""
+    rendering seldom take less than half a byte a pixel (the demo house's
+    256² depth faces: 55 KB, 0.84 bytes a pixel)."""
     return 400 + size * size // 2
 
 

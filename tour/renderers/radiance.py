@@ -42,9 +42,10 @@ ALLOW = ("pass --allow-scene-commands to run scene commands; they run programs t
 #: repeatable by default: no pixel jitter, one sample per pixel, and rpict
 #: told not to change the resolution to fit the view's aspect (-pa 0)
 DEFAULT_ARGS = ["-ps", "1", "-pj", "0", "-pa", "0", "-dj", "0"]
-#: after the user's switches for a depth render: its picture is not kept, so
-#: no indirect light is computed for it
-DEPTH_ARGS = ["-ab", "0"]
+#: after the user's switches for a depth render: one ray through each pixel's
+#: centre whatever the user chose for the picture, and no indirect light
+#: (the depth render's picture is not kept)
+DEPTH_ARGS = ["-ps", "1", "-pj", "0", "-ab", "0"]
 #: a ray that hits nothing: rpict's distance is FHUGE (1e10) or more
 MISSED = 1e9
 
@@ -149,8 +150,8 @@ class RadianceRenderer(Renderer):
 
     def view_depth(self, eye, forward, up, fov: float, size: tuple[int, int]) -> np.ndarray:
         """rpict's ``-z`` distances (world units, metres, along each ray from
-        the view point; -pj 0: through the pixel centre) at exactly ``size``;
-        the picture itself is thrown away, so it is rendered with ``-ab 0``.
+        the view point) at exactly ``size``, one ray through each pixel's
+        centre (``DEPTH_ARGS``: no jitter, no sampling between pixels).
         A ray that hits nothing gets rpict's FHUGE (1e10): ``inf`` here."""
         w, h = size
         z = self.tmp / "view.z"
