@@ -186,7 +186,7 @@ class RadianceRenderer(Renderer):
 
     @classmethod
     def fingerprint(cls) -> dict:
-        return {"args": DEFAULT_ARGS, "depth_args": DEPTH_ARGS}
+        return {"args": DEFAULT_ARGS}
 
     def close(self) -> None:
         scratch.close(getattr(self, "tmp", None))
