@@ -23,7 +23,7 @@ import cv2
 import numpy as np
 from PIL import Image
 
-from . import headers
+from . import headers, png
 from .atomic import replacing
 from .errors import TourError
 from .headers import EXR_SUFFIXES, HDR_SUFFIXES, MAX_PIXELS, image_size  # noqa: F401 (ours to offer)
@@ -110,19 +110,24 @@ def _c_output_silenced():
                     os.close(saved)
 
 
-def _short_header(data: bytes) -> bytes:
+def _short_header(data: bytearray) -> memoryview:
     """The file with its header cut to the signature and the FORMAT line.
 
     OpenCV's RGBE reader gives up on a header line of about 128 characters or
     more, and rpict writes its whole command line into the header (long with
     options such as ``-ab 2 -ad 512``); the other lines carry nothing the
-    pixels need (OpenCV ignores EXPOSURE as well)."""
+    pixels need (OpenCV ignores EXPOSURE as well). The short header is
+    written over the end of the long one, so the pixels are not copied."""
     end = data.find(b"\n\n")
     if end < 0:
-        return data
-    lines = data[:end].split(b"\n")
+        return memoryview(data)
+    lines = bytes(data[:end]).split(b"\n")
     keep = [line for line in lines[1:] if line.startswith(b"FORMAT=")]
-    return b"\n".join([b"#?RADIANCE", *keep]) + data[end:]
+    header = b"\n".join([b"#?RADIANCE", *keep])
+    if len(header) > end:  # a "#?RGBE" signature, shorter than ours
+        return memoryview(header + data[end:])
+    data[end - len(header):end] = header
+    return memoryview(data)[end - len(header):]
 
 
 def _read_hdr(path: Path) -> np.ndarray:
@@ -132,12 +137,16 @@ def _read_hdr(path: Path) -> np.ndarray:
     # is not read.
     most = 65536 + height * (4 + (width * 4 * 129 + 127) // 128)
     with open(path, "rb") as f:
-        data = np.frombuffer(_short_header(f.read(most)), np.uint8)
+        data = bytearray(min(most, os.fstat(f.fileno()).st_size))
+        del data[f.readinto(data):]  # a file shortened meanwhile
     with _c_output_silenced():
-        a = cv2.imdecode(data, cv2.IMREAD_UNCHANGED)
+        a = cv2.imdecode(np.frombuffer(_short_header(data), np.uint8), cv2.IMREAD_UNCHANGED)
     if a is None or a.ndim != 3 or a.dtype != np.float32:
         raise headers.corrupt(path, "OpenCV could not decode the RGBE data")
-    return cv2.cvtColor(a, cv2.COLOR_BGR2RGB)  # OpenCV gives BGR; faster than a[..., ::-1]
+    # OpenCV gives BGR. cvtColor is faster than a[..., ::-1] and, into a new
+    # array, than in place: numpy's allocation gets huge pages, OpenCV's
+    # in-place temporary does not (12 000 page faults more a 2048² face).
+    return cv2.cvtColor(a, cv2.COLOR_BGR2RGB)
 
 
 def _openexr():
@@ -304,9 +313,13 @@ def write_image(path, image: np.ndarray, exposure: float = 0.0, quality: int = 9
 
 def _encode(path: Path, tmp: str, image: np.ndarray, suffix: str, quality: int) -> None:
     """Write ``image`` to the file ``tmp`` in the format of ``suffix``."""
-    if suffix in LDR_WRITE:
-        options = {"quality": quality} if LDR_WRITE[suffix] == "JPEG" else {}
-        Image.fromarray(image).save(tmp, LDR_WRITE[suffix], **options)
+    if LDR_WRITE.get(suffix) == "PNG":
+        try:
+            png.write(tmp, image)
+        except ValueError as e:
+            raise TourError(f"{path}: {e}") from None
+    elif suffix in LDR_WRITE:
+        Image.fromarray(image).save(tmp, LDR_WRITE[suffix], quality=quality)
     elif suffix in HDR_SUFFIXES:
         bgr = np.ascontiguousarray(image[..., ::-1], dtype=np.float32)
         ok, data = cv2.imencode(".hdr", bgr)
