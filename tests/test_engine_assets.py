@@ -30,6 +30,14 @@ CASES = {
     # three.js's example sky boxes, loaded by CubeTextureLoader px nx … nz.
     "threejs/SwedishRoyalCastle": "threejs",
     "threejs/Park3Med": "threejs",
+    # LearnOpenGL's sky box, uploaded by its loadCubemap to GL_TEXTURE_CUBE_MAP_POSITIVE_X + i
+    # (files renamed to those slots: see opengl/README.txt).
+    "opengl/learnopengl": "opengl",
+    # Bill Lorensen's VTKExamples sky box, read by its PBR_Skybox.py read_cubemap
+    # (posx … negz into vtkTexture inputs 0-5, each flipped in y) for vtkSkybox.
+    "vtk/lorensen": "vtk",
+    # py360convert's own e2c example output (its README's), split by its cube_dice2h.
+    "py360convert/example_e2c": "py360convert",
 }
 
 MISTAKES = ([(f"{k} turn", lambda a, k=k: np.rot90(a, k)) for k in (1, 2, 3)]
@@ -37,6 +45,10 @@ MISTAKES = ([(f"{k} turn", lambda a, k=k: np.rot90(a, k)) for k in (1, 2, 3)]
 
 
 def sources(folder: str, convention: str | None) -> faceio.Sources:
+    if folder.startswith("py360convert/"):
+        # Its faces F R B L U D match no naming: six files, in its order.
+        return faceio.load_sources([ASSETS / folder / f"{k}.png" for k in "FRBLUD"],
+                                   convention=convention)
     return faceio.load_sources(ASSETS / folder, convention=convention)
 
 
@@ -93,14 +105,14 @@ def test_every_single_mistake_is_reported_and_its_fix_makes_it_clean(folder):
     assert fixed >= 0.95 * len(mistakes), unexplained
 
 
-@pytest.mark.parametrize("folder", ["threejs/SwedishRoyalCastle", "threejs/Park3Med"])
-def test_opengl_and_vtk_read_three_js_files_as_continuous_as_three_js(folder):
-    # No sky box made for bare OpenGL or for VTK was found in a package.
-    # three.js uploads these files unchanged into OpenGL's six slots, and the
-    # three conventions differ only by a turn or mirror of the whole world,
-    # which no seam can see: the same files are continuous in all three, and
-    # only a world-orientation check (not this one) tells them apart.
-    for name in ("opengl", "vtk"):
+@pytest.mark.parametrize("folder", ["threejs/SwedishRoyalCastle", "opengl/learnopengl",
+                                    "vtk/lorensen"])
+def test_opengl_vtk_and_three_js_files_are_alike_to_the_seams(folder):
+    # All three upload the files unchanged into OpenGL's six slots and differ
+    # only by a turn or mirror of the whole world, which no seam can see:
+    # each one's files are continuous in all three, and only a world-
+    # orientation check (not this one) tells them apart. Ours is not alike.
+    for name in ("opengl", "vtk", "threejs"):
         assert not seams.score(sources(folder, name).cube().faces).disagreeing()
     assert seams.score(sources(folder, "ours").cube().faces).disagreeing()
 

@@ -147,11 +147,19 @@ OURS = Convention(
 CONVENTIONS: dict[str, Convention] = {c.name: c for c in [
     OURS,
     # Lookup space y-up, right-handed, our north is -z (the default camera).
+    # As LearnOpenGL's cubemaps_skybox.cpp uploads a sky box: loadCubemap
+    # (line 387) gives file i, unflipped, to GL_TEXTURE_CUBE_MAP_POSITIVE_X + i
+    # (line 399), and 6.1.skybox.vs samples at the position; proved on that
+    # sky box in tests/test_engine_assets.py (assets/engines/opengl).
     _gl("opengl", tuple(GL_SLOTS), tuple(GL_SLOTS),
         [[1, 0, 0], [0, 0, 1], [0, -1, 0]],
         "The OpenGL 4.6 specification, Table 8.19, in a y-up right-handed world "
         "whose -z is our north; array row 0 is t = 0."),
     # vtkSkybox (vtk >= 9.6) negates z before the lookup; our world is z-up.
+    # Files as VTK's examples load them: PBR_Skybox.py read_cubemap() puts
+    # posx … negz in vtkTexture inputs 0-5, each through vtkImageFlip on y
+    # (VTK's readers put the file's last row first), so t = 0 is the file's
+    # first row; proved on Lorensen's VTKExamples sky box (assets/engines/vtk).
     _gl("vtk", tuple(GL_SLOTS), tuple(GL_SLOTS),
         [[1, 0, 0], [0, 1, 0], [0, 0, -1]],
         "OpenGL's table with vtkSkybox's z negation (vtk 9.6) in our z-up "
@@ -165,7 +173,8 @@ CONVENTIONS: dict[str, Convention] = {c.name: c for c in [
         "Pannellum's libpannellum.js: cubeMap order front right back left up "
         "down uploaded to GL slots +Z +X -Z -X +Y -Y, lookup (x, z, y) of ours."),
     # py360convert.utils.xyzcube: F R B L U D at z=+.5, x=+.5, z=-.5, x=-.5,
-    # y=+.5, y=-.5 of a y-up world whose u = atan2(x, z) is our yaw.
+    # y=+.5, y=-.5 of a y-up world whose u = atan2(x, z) is our yaw; proved
+    # on its README's e2c example output (assets/engines/py360convert).
     Convention(
         "py360convert", ("F", "R", "B", "L", "U", "D"),
         {"F": (Z, X, Y), "R": (X, -Z, Y), "B": (-Z, -X, Y),
