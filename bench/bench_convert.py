@@ -85,9 +85,10 @@ def photo_like(w, h):
 
 
 #: `tour convert` of six 2048² .hdr faces: (output, what, previous seconds,
-#: previous peak MB or None), the previous figures from issue 9.
-HDR_CASES = [("out.cross.png", "HDR cube → 8-bit cross", (19, 19), 3400),
-             ("out.png", "HDR cube → 8192×4096 PNG", (27, 36), None)]
+#: previous peak MB or None): the figures issue 9 measured, then those of the
+#: code before tour.png (Pillow's PNG encoder at level 6).
+HDR_CASES = [("out.cross.png", "HDR cube → 8-bit cross", [((19, 19), 3400), ((4.99, 4.99), 758)]),
+             ("out.png", "HDR cube → 8192×4096 PNG", [((27, 36), None), ((9.6, 9.6), 1270)])]
 
 
 def hdr_faces(folder: Path, n: int = 2048) -> str:
@@ -114,18 +115,26 @@ def run_measured(args) -> tuple[float, float, float]:
     return wall, usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1024
 
 
+def _against(wall: float, peak: float, seconds: tuple, mb) -> str:
+    """'19 s: 2.6× faster, 3400 MB: 5.8× less' for one previous figure."""
+    lo, hi = seconds
+    before = f"{lo:g} s" if lo == hi else f"{lo:g}–{hi:g} s"
+    ratio = f"{lo / wall:.1f}×" if lo == hi else f"{lo / wall:.1f}–{hi / wall:.1f}×"
+    memory = f", {mb} MB: {mb / peak:.1f}× less" if mb else ""
+    return f"{before}: {ratio} faster{memory}"
+
+
 def bench_hdr() -> None:
     print(f"load average before: {', '.join(f'{v:.2f}' for v in os.getloadavg())}")
-    print(f"{'tour convert':26} {'wall s':>7} {'cpu s':>6} {'peak MB':>8}   previous (issue 9)")
+    print(f"{'tour convert':26} {'wall s':>7} {'cpu s':>6} {'peak MB':>8}   "
+          "previous: issue 9; before tour.png")
     with tempfile.TemporaryDirectory(prefix="bench-hdr-") as tmp:
         source = hdr_faces(Path(tmp))
-        for out, what, (lo, hi), mb in HDR_CASES:
+        for out, what, previous in HDR_CASES:
             wall, cpu, peak = run_measured([sys.executable, "-m", "tour", "convert", source,
                                             "-o", str(Path(tmp) / out)])
-            before = f"{lo} s" if lo == hi else f"{lo}–{hi} s"
-            ratio = f"{lo / wall:.1f}×" if lo == hi else f"{lo / wall:.1f}–{hi / wall:.1f}×"
-            memory = f", {mb} MB: {mb / peak:.1f}× less" if mb else ""
-            print(f"{what:26} {wall:7.2f} {cpu:6.2f} {peak:8.0f}   {before}: {ratio} faster{memory}")
+            print(f"{what:26} {wall:7.2f} {cpu:6.2f} {peak:8.0f}   "
+                  + "; ".join(_against(wall, peak, *p) for p in previous))
     print(f"load average after: {', '.join(f'{v:.2f}' for v in os.getloadavg())} "
           f"(shared machine: wall time grows with load, CPU time much less)")
 

@@ -195,3 +195,25 @@ def test_a_radiance_header_with_a_long_command_line_reads_like_a_short_one(tmp_p
         long = tmp_path / f"long{n}.hdr"
         long.write_bytes(data[:end] + b"\n" + command + b"\nEXPOSURE=1.0" + data[end:])
         assert np.array_equal(images.read_image(long), expected), n
+
+
+def _read_in_child(path, env_extra):
+    import subprocess
+    import sys
+
+    code = ("import sys; from tour import images; "
+            "a = images.read_image(sys.argv[1]); print(a.shape, a.dtype)")
+    return subprocess.run([sys.executable, "-c", code, str(path)], capture_output=True,
+                          text=True, env={**os.environ, **env_extra})
+
+
+def test_radiance_files_are_read_without_a_temporary_file_of_opencvs(tmp_path):
+    # cv2.imdecode's RGBE reader copies the bytes to a file in OpenCV's
+    # temporary folder first; a folder that does not exist makes that fail.
+    # A plain header is read by cv2.imread from the file itself.
+    a = np.random.default_rng(0).gamma(1.0, 1.0, (8, 12, 3)).astype(np.float32)
+    path = images.write_image(tmp_path / "sky.hdr", a)
+    r = _read_in_child(path, {"OPENCV_TEMP_PATH": str(tmp_path / "missing")})
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip() == "(8, 12, 3) float32"
+    assert not (tmp_path / "missing").exists()

@@ -132,21 +132,51 @@ def _short_header(data: bytearray) -> memoryview:
 
 def _read_hdr(path: Path) -> np.ndarray:
     width, height = headers.hdr_size(path)
-    # Four bytes a pixel, run-length coding adds at most 1/128 and four bytes
-    # a scanline: what lies beyond that (a huge file behind a small header)
-    # is not read.
-    most = 65536 + height * (4 + (width * 4 * 129 + 127) // 128)
-    with open(path, "rb") as f:
-        data = bytearray(min(most, os.fstat(f.fileno()).st_size))
-        del data[f.readinto(data):]  # a file shortened meanwhile
-    with _c_output_silenced():
-        a = cv2.imdecode(np.frombuffer(_short_header(data), np.uint8), cv2.IMREAD_UNCHANGED)
+    name = _opencv_name(path)
+    if name is not None:
+        # OpenCV reads the file itself: its imdecode would copy the bytes to
+        # a file of its own in /tmp first (its RGBE reader reads only files).
+        with _c_output_silenced():
+            a = cv2.imread(name, cv2.IMREAD_UNCHANGED)
+    else:
+        # Four bytes a pixel, run-length coding adds at most 1/128 and four
+        # bytes a scanline: what lies beyond that (a huge file behind a small
+        # header) is not read.
+        most = 65536 + height * (4 + (width * 4 * 129 + 127) // 128)
+        with open(path, "rb") as f:
+            data = bytearray(min(most, os.fstat(f.fileno()).st_size))
+            del data[f.readinto(data):]  # a file shortened meanwhile
+        with _c_output_silenced():
+            a = cv2.imdecode(np.frombuffer(_short_header(data), np.uint8), cv2.IMREAD_UNCHANGED)
     if a is None or a.ndim != 3 or a.dtype != np.float32:
         raise headers.corrupt(path, "OpenCV could not decode the RGBE data")
     # OpenCV gives BGR. cvtColor is faster than a[..., ::-1] and, into a new
     # array, than in place: numpy's allocation gets huge pages, OpenCV's
     # in-place temporary does not (12 000 page faults more a 2048² face).
     return cv2.cvtColor(a, cv2.COLOR_BGR2RGB)
+
+
+def _opencv_name(path: Path) -> str | None:
+    """The name to hand cv2.imread for a Radiance file it reads as it is, or
+    None: a name that is not UTF-8, or a header line too long for OpenCV
+    (see _short_header), which then reads a shortened copy from memory."""
+    try:
+        name = os.fspath(path)
+        name.encode("utf-8")
+    except UnicodeEncodeError:
+        return None
+    with open(path, "rb") as f:
+        head = f.read(65536)
+    end = head.find(b"\n\n")
+    if end < 0 or max(len(line) for line in head[:end].split(b"\n")) >= OPENCV_HEADER_LINE:
+        return None
+    return name
+
+
+#: Header lines at least this long (newline apart) are cut for OpenCV, whose
+#: RGBE reader reads them in 128-byte pieces and may take a piece for the
+#: blank line that ends the header.
+OPENCV_HEADER_LINE = 120
 
 
 def _openexr():
