@@ -198,22 +198,25 @@ def test_a_radiance_header_with_a_long_command_line_reads_like_a_short_one(tmp_p
 
 
 def _read_in_child(path, env_extra):
+    """Write ``path`` (.hdr, .pic or .rgbe) and read it back in a child process."""
     import subprocess
     import sys
 
-    code = ("import sys; from tour import images; "
-            "a = images.read_image(sys.argv[1]); print(a.shape, a.dtype)")
+    code = ("import sys, numpy as np; from tour import images; "
+            "p = images.write_image(sys.argv[1], np.full((8, 12, 3), 0.5, np.float32)); "
+            "a = images.read_image(p); print(a.shape, a.dtype)")
     return subprocess.run([sys.executable, "-c", code, str(path)], capture_output=True,
                           text=True, env={**os.environ, **env_extra})
 
 
-def test_radiance_files_are_read_without_a_temporary_file_of_opencvs(tmp_path):
-    # cv2.imdecode's RGBE reader copies the bytes to a file in OpenCV's
-    # temporary folder first; a folder that does not exist makes that fail.
-    # A plain header is read by cv2.imread from the file itself.
-    a = np.random.default_rng(0).gamma(1.0, 1.0, (8, 12, 3)).astype(np.float32)
-    path = images.write_image(tmp_path / "sky.hdr", a)
-    r = _read_in_child(path, {"OPENCV_TEMP_PATH": str(tmp_path / "missing")})
+@pytest.mark.parametrize("name", ["sky.hdr", "sky.pic", "sky.rgbe"])
+def test_radiance_files_are_written_and_read_without_a_temporary_file_of_opencvs(tmp_path, name):
+    # cv2.imencode's and cv2.imdecode's RGBE code goes through a file in
+    # OpenCV's temporary folder (written outside the output the user named);
+    # a folder that does not exist makes that fail. cv2.imwrite and imread
+    # work on the file itself.
+    r = _read_in_child(tmp_path / name, {"OPENCV_TEMP_PATH": str(tmp_path / "missing")})
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip() == "(8, 12, 3) float32"
     assert not (tmp_path / "missing").exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == [name]

@@ -333,7 +333,8 @@ def write_image(path, image: np.ndarray, exposure: float = 0.0, quality: int = 9
         scale = np.float32(2.0 ** float(np.clip(exposure, -126, 126)))
         image = np.minimum(image.astype(np.float32) * scale, np.finfo(np.float32).max)
     try:
-        with replacing(path, suffix) as tmp:
+        # OpenCV picks its encoder by the name's suffix: .pic and .rgbe are .hdr.
+        with replacing(path, ".hdr" if suffix in HDR_SUFFIXES else suffix) as tmp:
             _encode(path, tmp, image, suffix, quality)
     except OSError as e:
         raise TourError(f"{path}: could not write ({e.strerror or e}); "
@@ -352,10 +353,18 @@ def _encode(path: Path, tmp: str, image: np.ndarray, suffix: str, quality: int) 
         Image.fromarray(image).save(tmp, LDR_WRITE[suffix], quality=quality)
     elif suffix in HDR_SUFFIXES:
         bgr = np.ascontiguousarray(image[..., ::-1], dtype=np.float32)
-        ok, data = cv2.imencode(".hdr", bgr)
+        try:
+            tmp.encode("utf-8")
+        except UnicodeEncodeError:  # a name OpenCV cannot open: through memory
+            ok, data = cv2.imencode(".hdr", bgr)  # (by a temporary file of OpenCV's)
+            if ok:
+                Path(tmp).write_bytes(data.tobytes())
+        else:
+            # Straight to the file: imencode's RGBE writer writes a temporary
+            # file in /tmp and reads it back.
+            ok = cv2.imwrite(tmp, bgr)
         if not ok:
             raise TourError(f"{path}: OpenCV could not encode the HDR image")
-        Path(tmp).write_bytes(data.tobytes())
     else:
         exr = _openexr()
         header = {"compression": exr.ZIP_COMPRESSION, "type": exr.scanlineimage}
