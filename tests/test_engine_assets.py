@@ -191,3 +191,16 @@ def test_any_convention_reads_files_of_any_naming_in_order():
     for folder in ("irrlicht/irrlicht2", "cesium/tycho2t3_80"):
         for name in ("ours", "opengl", "pannellum", "cube2", "cesium", "irrlicht"):
             assert sources(folder, name).cube().size == 64
+
+
+def test_learnopengls_own_file_names_read_continuous_by_default(tmp_path):
+    # right left top bottom front back (LearnOpenGL's names, and VTK's
+    # examples' skybox0) are the "front" naming, Pannellum's faces: Pannellum
+    # uploads front right back left up down to +Z +X -Z -X +Y -Y, the very
+    # slots those names mean in LearnOpenGL's loadCubemap, so the files meet.
+    names = {"px": "right", "nx": "left", "py": "top", "ny": "bottom", "pz": "front", "nz": "back"}
+    for slot, name in names.items():
+        shutil.copy(ASSETS / "opengl" / "learnopengl" / f"{slot}.png", tmp_path / f"{name}.png")
+    s = faceio.load_sources(tmp_path)
+    assert s.convention == "pannellum"
+    assert clean(s)
