@@ -195,3 +195,28 @@ def test_a_radiance_header_with_a_long_command_line_reads_like_a_short_one(tmp_p
         long = tmp_path / f"long{n}.hdr"
         long.write_bytes(data[:end] + b"\n" + command + b"\nEXPOSURE=1.0" + data[end:])
         assert np.array_equal(images.read_image(long), expected), n
+
+
+def _read_in_child(path, env_extra):
+    """Write ``path`` (.hdr, .pic or .rgbe) and read it back in a child process."""
+    import subprocess
+    import sys
+
+    code = ("import sys, numpy as np; from tour import images; "
+            "p = images.write_image(sys.argv[1], np.full((8, 12, 3), 0.5, np.float32)); "
+            "a = images.read_image(p); print(a.shape, a.dtype)")
+    return subprocess.run([sys.executable, "-c", code, str(path)], capture_output=True,
+                          text=True, env={**os.environ, **env_extra})
+
+
+@pytest.mark.parametrize("name", ["sky.hdr", "sky.pic", "sky.rgbe"])
+def test_radiance_files_are_written_and_read_without_a_temporary_file_of_opencvs(tmp_path, name):
+    # cv2.imencode's and cv2.imdecode's RGBE code goes through a file in
+    # OpenCV's temporary folder (written outside the output the user named);
+    # a folder that does not exist makes that fail. cv2.imwrite and imread
+    # work on the file itself.
+    r = _read_in_child(tmp_path / name, {"OPENCV_TEMP_PATH": str(tmp_path / "missing")})
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip() == "(8, 12, 3) float32"
+    assert not (tmp_path / "missing").exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == [name]

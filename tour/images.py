@@ -23,7 +23,7 @@ import cv2
 import numpy as np
 from PIL import Image
 
-from . import headers
+from . import headers, png
 from .atomic import replacing
 from .errors import TourError
 from .headers import EXR_SUFFIXES, HDR_SUFFIXES, MAX_PIXELS, image_size  # noqa: F401 (ours to offer)
@@ -110,34 +110,73 @@ def _c_output_silenced():
                     os.close(saved)
 
 
-def _short_header(data: bytes) -> bytes:
+def _short_header(data: bytearray) -> memoryview:
     """The file with its header cut to the signature and the FORMAT line.
 
     OpenCV's RGBE reader gives up on a header line of about 128 characters or
     more, and rpict writes its whole command line into the header (long with
     options such as ``-ab 2 -ad 512``); the other lines carry nothing the
-    pixels need (OpenCV ignores EXPOSURE as well)."""
+    pixels need (OpenCV ignores EXPOSURE as well). The short header is
+    written over the end of the long one, so the pixels are not copied."""
     end = data.find(b"\n\n")
     if end < 0:
-        return data
-    lines = data[:end].split(b"\n")
+        return memoryview(data)
+    lines = bytes(data[:end]).split(b"\n")
     keep = [line for line in lines[1:] if line.startswith(b"FORMAT=")]
-    return b"\n".join([b"#?RADIANCE", *keep]) + data[end:]
+    header = b"\n".join([b"#?RADIANCE", *keep])
+    if len(header) > end:  # a "#?RGBE" signature, shorter than ours
+        return memoryview(header + data[end:])
+    data[end - len(header):end] = header
+    return memoryview(data)[end - len(header):]
 
 
 def _read_hdr(path: Path) -> np.ndarray:
     width, height = headers.hdr_size(path)
-    # Four bytes a pixel, run-length coding adds at most 1/128 and four bytes
-    # a scanline: what lies beyond that (a huge file behind a small header)
-    # is not read.
-    most = 65536 + height * (4 + (width * 4 * 129 + 127) // 128)
-    with open(path, "rb") as f:
-        data = np.frombuffer(_short_header(f.read(most)), np.uint8)
-    with _c_output_silenced():
-        a = cv2.imdecode(data, cv2.IMREAD_UNCHANGED)
+    name = _opencv_name(path)
+    if name is not None:
+        # OpenCV reads the file itself: its imdecode would copy the bytes to
+        # a file of its own in /tmp first (its RGBE reader reads only files).
+        with _c_output_silenced():
+            a = cv2.imread(name, cv2.IMREAD_UNCHANGED)
+    else:
+        # Four bytes a pixel, run-length coding adds at most 1/128 and four
+        # bytes a scanline: what lies beyond that (a huge file behind a small
+        # header) is not read.
+        most = 65536 + height * (4 + (width * 4 * 129 + 127) // 128)
+        with open(path, "rb") as f:
+            data = bytearray(min(most, os.fstat(f.fileno()).st_size))
+            del data[f.readinto(data):]  # a file shortened meanwhile
+        with _c_output_silenced():
+            a = cv2.imdecode(np.frombuffer(_short_header(data), np.uint8), cv2.IMREAD_UNCHANGED)
     if a is None or a.ndim != 3 or a.dtype != np.float32:
         raise headers.corrupt(path, "OpenCV could not decode the RGBE data")
-    return cv2.cvtColor(a, cv2.COLOR_BGR2RGB)  # OpenCV gives BGR; faster than a[..., ::-1]
+    # OpenCV gives BGR. cvtColor is faster than a[..., ::-1] and, into a new
+    # array, than in place: numpy's allocation gets huge pages, OpenCV's
+    # in-place temporary does not (12 000 page faults more a 2048² face).
+    return cv2.cvtColor(a, cv2.COLOR_BGR2RGB)
+
+
+def _opencv_name(path: Path) -> str | None:
+    """The name to hand cv2.imread for a Radiance file it reads as it is, or
+    None: a name that is not UTF-8, or a header line too long for OpenCV
+    (see _short_header), which then reads a shortened copy from memory."""
+    try:
+        name = os.fspath(path)
+        name.encode("utf-8")
+    except UnicodeEncodeError:
+        return None
+    with open(path, "rb") as f:
+        head = f.read(65536)
+    end = head.find(b"\n\n")
+    if end < 0 or max(len(line) for line in head[:end].split(b"\n")) >= OPENCV_HEADER_LINE:
+        return None
+    return name
+
+
+#: Header lines at least this long (newline apart) are cut for OpenCV, whose
+#: RGBE reader reads them in 128-byte pieces and may take a piece for the
+#: blank line that ends the header.
+OPENCV_HEADER_LINE = 120
 
 
 def _openexr():
@@ -294,7 +333,8 @@ def write_image(path, image: np.ndarray, exposure: float = 0.0, quality: int = 9
         scale = np.float32(2.0 ** float(np.clip(exposure, -126, 126)))
         image = np.minimum(image.astype(np.float32) * scale, np.finfo(np.float32).max)
     try:
-        with replacing(path, suffix) as tmp:
+        # OpenCV picks its encoder by the name's suffix: .pic and .rgbe are .hdr.
+        with replacing(path, ".hdr" if suffix in HDR_SUFFIXES else suffix) as tmp:
             _encode(path, tmp, image, suffix, quality)
     except OSError as e:
         raise TourError(f"{path}: could not write ({e.strerror or e}); "
@@ -304,15 +344,27 @@ def write_image(path, image: np.ndarray, exposure: float = 0.0, quality: int = 9
 
 def _encode(path: Path, tmp: str, image: np.ndarray, suffix: str, quality: int) -> None:
     """Write ``image`` to the file ``tmp`` in the format of ``suffix``."""
-    if suffix in LDR_WRITE:
-        options = {"quality": quality} if LDR_WRITE[suffix] == "JPEG" else {}
-        Image.fromarray(image).save(tmp, LDR_WRITE[suffix], **options)
+    if LDR_WRITE.get(suffix) == "PNG":
+        try:
+            png.write(tmp, image)
+        except ValueError as e:
+            raise TourError(f"{path}: {e}") from None
+    elif suffix in LDR_WRITE:
+        Image.fromarray(image).save(tmp, LDR_WRITE[suffix], quality=quality)
     elif suffix in HDR_SUFFIXES:
         bgr = np.ascontiguousarray(image[..., ::-1], dtype=np.float32)
-        ok, data = cv2.imencode(".hdr", bgr)
+        try:
+            tmp.encode("utf-8")
+        except UnicodeEncodeError:  # a name OpenCV cannot open: through memory
+            ok, data = cv2.imencode(".hdr", bgr)  # (by a temporary file of OpenCV's)
+            if ok:
+                Path(tmp).write_bytes(data.tobytes())
+        else:
+            # Straight to the file: imencode's RGBE writer writes a temporary
+            # file in /tmp and reads it back.
+            ok = cv2.imwrite(tmp, bgr)
         if not ok:
             raise TourError(f"{path}: OpenCV could not encode the HDR image")
-        Path(tmp).write_bytes(data.tobytes())
     else:
         exr = _openexr()
         header = {"compression": exr.ZIP_COMPRESSION, "type": exr.scanlineimage}
