@@ -140,6 +140,18 @@ def parser() -> argparse.ArgumentParser:
         if name == "web":
             p.add_argument("--force", action="store_true",
                            help="write into a folder that holds other files")
+    p = sub.add_parser("import", help="read a Marzipano, Pannellum, krpano or PSV tour as a tour file")
+    p.add_argument("source", help="its config (data.js, tour.json, tour.xml) or the folder holding it")
+    p.add_argument("-o", "--output", required=True, metavar="OUT.yaml",
+                   help="the tour file to write; its faces go in OUT-faces/ beside it")
+    p.add_argument("--from", dest="from_format", metavar="FORMAT",
+                   help="marzipano, pannellum, krpano or psv (default: detected)")
+
+    p = sub.add_parser("export", help="write a tour for another viewer or renderer")
+    p.add_argument("tour")
+    p.add_argument("--to", dest="to_format", required=True, metavar="FORMAT",
+                   help="marzipano, pannellum, krpano or psv")
+    p.add_argument("-o", "--output", required=True, metavar="DIR")
     return top
 
 
@@ -227,6 +239,18 @@ def dispatch(a) -> int:
 
         serve(a.tour, port=a.port, face_size=a.face_size, quality=a.quality, title=a.title,
               exposure=a.exposure, transition=a.transition, ready=ready)
+        return 0
+    if a.command == "import":
+        from .formats import import_tour
+
+        _, report = import_tour(a.source, a.output, a.from_format)
+        for line in report:
+            print(printable(line))
+        return 0
+    if a.command == "export":
+        from .formats import export_tour
+
+        export_tour(a.tour, a.to_format, a.output)
         return 0
     raise AssertionError(a.command)
 

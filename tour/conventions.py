@@ -244,6 +244,31 @@ CONVENTIONS["psv"] = Convention(
 ALIASES["photo-sphere-viewer"] = "psv"
 
 
+# --- Marzipano and krpano (tour import / export) ------------------------------
+
+#: Our world directions to Marzipano's: y-up, yaw 0 along -z (face f), +x to
+#: the right, so our (x, y, z) is its (x, z, -y).
+MARZIPANO_WORLD = np.array([[1, 0, 0], [0, 0, 1], [0, -1, 0]])
+
+# marzipano 0.10.2 src/geometries/Cube.js: a face's tile corners are (x, y,
+# -0.5) with x right and y up, turned by rotateX(faceRotation.x) and then
+# rotateY(faceRotation.y) (f 0 0, b 0 π, l 0 π/2, r 0 -π/2, u π/2 0, d -π/2
+# 0); the image's first row is at +y (WebGl.js uploads with UNPACK_FLIP_Y).
+_CUBE_FACES = {"f": (-Z, X, Y), "r": (X, Z, Y), "b": (Z, -X, Y), "l": (-X, -Z, Y),
+               "u": (Y, X, Z), "d": (-Y, X, -Z)}
+CONVENTIONS["marzipano"] = Convention(
+    "marzipano", ("f", "r", "b", "l", "u", "d"), _CUBE_FACES, MARZIPANO_WORLD,
+    "marzipano 0.10.2 src/geometries/Cube.js faceRotation and CubeTile.vertices, "
+    "renderers/WebGlBase.js texture coordinates with UNPACK_FLIP_Y: y-up, f at -z.")
+# krpano's cube faces are the usual six photographs of a cube from inside, as
+# Marzipano's: the up face's lower edge meets the front face, the down face's
+# upper edge meets it (krpano documentation, <cube url="..%s.."> with l f r b u d).
+CONVENTIONS["krpano"] = Convention(
+    "krpano", ("l", "f", "r", "b", "u", "d"), _CUBE_FACES, MARZIPANO_WORLD,
+    "krpano's documented cube faces l f r b u d (the common cube-face layout: up "
+    "and down meet the front face at their lower and upper edges), as Marzipano's.")
+
+
 def get(name: str | None) -> Convention:
     """The named convention (None means ours)."""
     if name is None:
