@@ -60,6 +60,10 @@ class Source:
     floors: dict[str, Floor] = field(default_factory=dict)
 
 
+# Faces are written as KEY-face.png: no naming's names end so, so a list of
+# them is read in the convention's key order, whatever the keys are.
+
+
 def slug(text: str, index: int) -> str:
     """A file-safe folder name for a node (ids may hold any character)."""
     s = re.sub(r"[^A-Za-z0-9_-]+", "_", text)[:40].strip("_") or "node"
@@ -163,16 +167,16 @@ def write_tour(src: Source, out: Path) -> tuple[Path, list[str]]:
                 kept = []
                 for p in s.files:
                     name = Path(p).name if len(s.files) == 1 else (
-                        f"{_keys(s)[len(kept)]}{Path(p).suffix.lower()}")
+                        f"{_keys(s)[len(kept)]}-face{Path(p).suffix.lower()}")
                     shutil.copyfile(p, folder / name)
                     kept.append(final / folder.name / name)
                 return (kept[0] if len(kept) == 1 else kept), s.convention, s.layout
             from .folder import encode
 
             kept = []
-            for key, a in s.arrays.items():
-                (folder / f"{key}.png").write_bytes(encode(a, ".png"))
-                kept.append(final / folder.name / f"{key}.png")
+            for key in _keys(s):
+                (folder / f"{key}-face.png").write_bytes(encode(s.arrays[key], ".png"))
+                kept.append(final / folder.name / f"{key}-face.png")
             return kept, s.convention, None
 
         tour, report = build(src, faces_of)

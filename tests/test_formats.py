@@ -1,0 +1,213 @@
+"""tour import / tour export (issue 13): each web format out and back in
+gives the same graph, the same faces and the same link bearings; positions
+are recovered where a format keeps none; bad sources are one line, exit 2,
+nothing written."""
+
+from __future__ import annotations
+
+import math
+import shutil
+
+import numpy as np
+import pytest
+
+from scene_models import psnr
+from tour.cli import main
+from tour.formats import export_tour, import_tour
+from tour.formats.hotspots import link_hotspots
+from tour.formats.positions import solve
+from tour.tourfile import load
+from tours import make_tour, write_house
+
+WEB = ("pannellum", "marzipano", "krpano", "psv")
+#: Formats that keep our positions; the others have them solved.
+KEEPS_POSITIONS = ("krpano", "psv")
+
+
+@pytest.fixture(scope="module")
+def tours(tmp_path_factory):
+    """A row of direction-coloured rooms, and a small house with a
+    photographic node turned by yaw_offset 90 and one-way link."""
+    root = tmp_path_factory.mktemp("sources")
+    return {"rooms": make_tour(root / "rooms", count=3, n=32),
+            "house": write_house(root / "house", n=32)}
+
+
+def aligned(a: dict, b: dict) -> float:
+    """Largest distance between two sets of 2D positions after the best
+    rotation and translation of ``b`` onto ``a``."""
+    ids = sorted(a)
+    pa = np.array([a[i] for i in ids], float)
+    pb = np.array([b[i] for i in ids], float)
+    ca, cb = pa - pa.mean(0), pb - pb.mean(0)
+    u, _, vt = np.linalg.svd(cb.T @ ca)
+    r = u @ np.diag([1, np.sign(np.linalg.det(u @ vt))]) @ vt
+    return float(np.linalg.norm(cb @ r - ca, axis=1).max())
+
+
+def frame_bearing(t, i: str, j: str) -> float:
+    """The bearing of link i -> j in node i's own frame (degrees)."""
+    a, b = t.nodes[i], t.nodes[j]
+    return math.degrees(math.atan2(b.x - a.x, b.y - a.y)) - a.yaw_offset
+
+
+def assert_same_tour(original, back, fmt: str, tolerance: float = 0.2):
+    ta, tb = load(original), load(back)
+    assert list(tb.nodes) == list(ta.nodes) and tb.start == ta.start
+    assert tb.adjacency() == ta.adjacency()
+    lossless = fmt != "marzipano"  # its tiles are always JPEG
+    for nid in ta.nodes:
+        ca, cb = ta.nodes[nid].load_cube(), tb.nodes[nid].load_cube()
+        for f in ca.faces:
+            if lossless:
+                assert np.array_equal(ca.faces[f], cb.faces[f]), (fmt, nid, f)
+            else:
+                assert psnr(cb.faces[f], ca.faces[f]) >= 40, (fmt, nid, f)
+        for j in ta.neighbours(nid):
+            d = (frame_bearing(tb, nid, j) - frame_bearing(ta, nid, j) + 180) % 360 - 180
+            assert abs(d) < 0.5, (fmt, nid, j, d)
+    pa = {n: (v.x, v.y) for n, v in ta.nodes.items()}
+    pb = {n: (v.x, v.y) for n, v in tb.nodes.items()}
+    if fmt in KEEPS_POSITIONS:
+        assert pb == pa
+        assert {n: v.yaw_offset for n, v in tb.nodes.items()} == \
+               {n: v.yaw_offset for n, v in ta.nodes.items()}
+    else:
+        assert aligned(pa, pb) < tolerance, fmt
+
+
+@pytest.mark.parametrize("fmt", WEB)
+@pytest.mark.parametrize("which", ["rooms", "house"])
+def test_export_then_import_gives_back_the_tour(tours, tmp_path, fmt, which):
+    site = export_tour(tours[which], fmt, tmp_path / "site")
+    back, report = import_tour(site, tmp_path / "back.yaml")
+    assert_same_tour(tours[which], back, fmt)
+    assert (len(report) == len(load(back).nodes)) == (fmt not in KEEPS_POSITIONS)
+
+
+@pytest.mark.parametrize("fmt", WEB)
+def test_import_then_export_gives_back_the_same_config(tours, tmp_path, fmt):
+    first = import_tour(export_tour(tours["house"], fmt, tmp_path / "a"), tmp_path / "a.yaml")[0]
+    second = import_tour(export_tour(first, fmt, tmp_path / "b"), tmp_path / "b.yaml")[0]
+    assert_same_tour(first, second, fmt, tolerance=1e-3)
+
+
+def test_the_format_is_named_when_detection_is_not_wanted(tours, tmp_path):
+    site = export_tour(tours["rooms"], "pannellum", tmp_path / "site")
+    assert main(["import", str(site / "tour.json"), "-o", str(tmp_path / "t.yaml"),
+                 "--from", "pannellum"]) == 0
+    assert load(tmp_path / "t.yaml").nodes["n1"].convention == "pannellum"
+
+
+def test_positions_of_the_demo_house_are_recovered_from_its_hotspots():
+    # What a Marzipano or Pannellum export of tours/house.yaml holds: each
+    # link's hotspot in its node's frame, no positions, no north.
+    t = load("tours/house.yaml")
+    ids = list(t.nodes)
+    links = [(n, target, yaw, pitch) for n in ids for target, yaw, pitch in link_hotspots(t, n)]
+    sol = solve(ids, links, None, t.eye_height)
+    assert aligned({n: (t.nodes[n].x, t.nodes[n].y) for n in ids}, sol.positions) < 0.2
+    assert np.median(list(sol.residuals.values())) < 1.0
+
+
+def test_a_stair_hotspot_seen_steeply_does_not_shorten_the_link():
+    # floor1-04 looks down the stairs at floor0-11's floor, 4.3 m below its
+    # eye: taken as 1.6 m that would put the two 0.7 m apart, not 2 m.
+    t = load("tours/house.yaml")
+    ids = ["floor0-11", "floor1-04"]
+    links = [(n, target, yaw, pitch) for n in ids for target, yaw, pitch in link_hotspots(t, n)
+             if target in ids]
+    sol = solve(ids, links, None, t.eye_height)
+    (x0, y0), (x1, y1) = sol.positions["floor0-11"], sol.positions["floor1-04"]
+    assert math.hypot(x1 - x0, y1 - y0) == pytest.approx(2.0, abs=0.01)
+
+
+def nothing_written(tmp_path, before: set) -> bool:
+    return {p.name for p in tmp_path.iterdir()} == before
+
+
+def refused(capsys, tmp_path, source, *more) -> str:
+    before = {p.name for p in tmp_path.iterdir()}
+    code = main(["import", str(source), "-o", str(tmp_path / "out.yaml"), *more])
+    err = capsys.readouterr().err
+    assert code == 2 and err.count("\n") == 1 and "Traceback" not in err, err
+    assert nothing_written(tmp_path, before)
+    return err
+
+
+def test_a_marzipano_data_js_with_a_missing_tile_is_refused(tours, tmp_path, capsys):
+    site = export_tour(tours["rooms"], "marzipano", tmp_path / "site")
+    (site / "tiles" / "n1" / "0" / "u" / "0" / "0.jpg").unlink()
+    err = refused(capsys, tmp_path, site)
+    assert "scene n1" in err and "0.jpg is missing" in err
+
+
+def test_a_krpano_hotspot_running_an_action_is_refused(tours, tmp_path, capsys):
+    site = export_tour(tours["rooms"], "krpano", tmp_path / "site")
+    xml = site / "tour.xml"
+    text = xml.read_text().replace('linkedscene="n1" onclick="loadscene(n1, null, MERGE, BLEND(0.4));"',
+                                   'onclick="lookto(90, 0); openurl(\'x.html\');"')
+    xml.write_text(text)
+    err = refused(capsys, tmp_path, xml)
+    assert "scene n0" in err and "lookto" in err
+
+
+def multires(folder, tour_file, drop=None):
+    """A Pannellum multires scene (two levels of 16-pixel tiles) made from a
+    node's faces, as generate.py lays them out."""
+    from tour.conventions import get
+
+    t = load(tour_file)
+    faces = get("pannellum").from_ours(t.nodes["n0"].load_cube().faces)
+    from PIL import Image
+
+    for level, size in ((1, 16), (2, 32)):
+        for key, letter in zip(("front", "right", "back", "left", "up", "down"), "frblud"):
+            a = np.asarray(Image.fromarray(np.ascontiguousarray(faces[key])).resize((size, size)))
+            if size == 32:
+                a = faces[key]
+            for y in range(size // 16):
+                for x in range(size // 16):
+                    p = folder / "tiles" / str(level) / f"{letter}{y}_{x}.png"
+                    p.parent.mkdir(parents=True, exist_ok=True)
+                    if (level, letter, y, x) != drop:
+                        Image.fromarray(np.ascontiguousarray(a[y * 16:(y + 1) * 16, x * 16:(x + 1) * 16])).save(p)
+    doc = {"default": {"firstScene": "n0"}, "scenes": {"n0": {"type": "multires", "multiRes": {
+        "basePath": "tiles", "path": "/%l/%s%y_%x", "extension": "png", "tileResolution": 16,
+        "maxLevel": 2, "cubeResolution": 32}}}}
+    import json
+
+    (folder / "tour.json").write_text(json.dumps(doc))
+    return folder / "tour.json"
+
+
+def test_a_pannellum_multires_scene_is_read_from_its_top_level(tours, tmp_path):
+    source = multires(tmp_path / "site", tours["rooms"])
+    back, _ = import_tour(source, tmp_path / "t.yaml")
+    want = load(tours["rooms"]).nodes["n0"].load_cube()
+    got = load(back).nodes["n0"].load_cube()
+    assert all(np.array_equal(want.faces[f], got.faces[f]) for f in want.faces)
+
+
+def test_a_pannellum_multires_with_a_missing_level_is_refused(tours, tmp_path, capsys):
+    source = multires(tmp_path / "site", tours["rooms"], drop=(2, "u", 1, 0))
+    err = refused(capsys, tmp_path, source)
+    assert "scene n0" in err and "level 2" in err
+
+
+def test_export_refuses_a_folder_of_other_files_and_an_unknown_format(tours, tmp_path, capsys):
+    (tmp_path / "site").mkdir()
+    (tmp_path / "site" / "mine.txt").write_text("keep")
+    assert main(["export", str(tours["rooms"]), "--to", "pannellum", "-o", str(tmp_path / "site")]) == 2
+    assert main(["export", str(tours["rooms"]), "--to", "quicktime", "-o", str(tmp_path / "q")]) == 2
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 2 and "not made by tour export" in err[0] and "pannellum" in err[1]
+    assert [p.name for p in tmp_path.iterdir()] == ["site"]
+    assert [p.name for p in (tmp_path / "site").iterdir()] == ["mine.txt"]
+
+
+def test_import_never_overwrites(tours, tmp_path, capsys):
+    site = export_tour(tours["rooms"], "psv", tmp_path / "site")
+    (tmp_path / "out.yaml").write_text("mine")
+    refused(capsys, tmp_path, site)
+    assert (tmp_path / "out.yaml").read_text() == "mine"
