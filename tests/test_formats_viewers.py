@@ -1,0 +1,112 @@
+"""`tour export` opened in the real viewer it targets, headless Chromium:
+direction-coloured faces, and at each view the pixels show the directions
+they should (issue 13). Marzipano 0.10.2 from npm is vendored in
+tests/vendor/marzipano (Apache-2.0)."""
+
+from __future__ import annotations
+
+import functools
+import http.server
+import math
+import shutil
+import threading
+from contextlib import contextmanager
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from tour.formats import export_tour
+from tours import decode, make_tour
+from web_pages import chromium
+
+VENDOR = Path(__file__).resolve().parent / "vendor"
+SIZE = 320
+FOV = 70.0
+#: north, east, south, up, down and a corner (yaw, pitch), ours.
+VIEWS = [(0, 0), (90, 0), (180, 0), (0, 89), (0, -89), (45, 35.26)]
+
+MARZIPANO_PAGE = """<!DOCTYPE html><html><body style="margin:0">
+<div id="p" style="width:{size}px;height:{size}px"></div>
+<script src="marzipano.js"></script><script src="data.js"></script>
+<script>
+var viewer = new Marzipano.Viewer(document.getElementById('p'));
+var d = APP_DATA.scenes[0];
+var view = new Marzipano.RectilinearView(d.initialViewParameters);
+var scene = viewer.createScene({{
+  source: Marzipano.ImageUrlSource.fromString("tiles/" + d.id + "/{{z}}/{{f}}/{{y}}/{{x}}.jpg"),
+  geometry: new Marzipano.CubeGeometry(d.levels), view: view}});
+scene.switchTo({{transitionDuration: 0}});
+window.stable = false;
+viewer.stage().addEventListener('renderComplete', function (s) {{ window.stable = s; }});
+window.look = function (yaw, pitch, fov) {{
+  window.stable = false; view.setParameters({{yaw: yaw, pitch: pitch, fov: fov}}); }};
+</script></body></html>"""
+
+
+@contextmanager
+def http_folder(folder: Path):
+    """The folder on 127.0.0.1 (WebGL may not take textures from file://)."""
+    handler = functools.partial(_Quiet, directory=str(folder))
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    try:
+        yield f"http://127.0.0.1:{server.server_address[1]}/"
+    finally:
+        server.shutdown()
+        server.server_close()
+
+
+class _Quiet(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, *args):
+        pass
+
+
+def expected(yaw: float, pitch: float, fov: float, size: int, points) -> np.ndarray:
+    """Our world direction of pixels (column, row) of a square rectilinear view."""
+    y, p = math.radians(yaw), math.radians(pitch)
+    f = np.array([math.sin(y) * math.cos(p), math.cos(y) * math.cos(p), math.sin(p)])
+    r = np.array([math.cos(y), -math.sin(y), 0.0])
+    u = np.cross(r, f)
+    t = math.tan(math.radians(fov) / 2)
+    out = []
+    for c, row in points:
+        a = (2 * (c + 0.5) / size - 1) * t
+        b = (1 - 2 * (row + 0.5) / size) * t
+        d = f + a * r + b * u
+        out.append(d / np.linalg.norm(d))
+    return np.array(out)
+
+
+def angles_deg(a, b) -> np.ndarray:
+    return np.degrees(np.arccos(np.clip(np.sum(a * b, axis=-1), -1, 1)))
+
+
+@pytest.mark.slow
+def test_marzipano_shows_every_direction_where_it_should(tmp_path):
+    tour = make_tour(tmp_path / "rooms", count=1, n=128)
+    site = export_tour(tour, "marzipano", tmp_path / "site")
+    shutil.copy(VENDOR / "marzipano" / "marzipano.js", site)
+    (site / "view.html").write_text(MARZIPANO_PAGE.format(size=SIZE))
+    grid = [(c, r) for c in (40, 160, 280) for r in (40, 160, 280)]
+    with http_folder(site) as base, chromium() as browser:
+        page = browser.new_page(viewport={"width": SIZE, "height": SIZE})
+        errors = []
+        page.on("pageerror", lambda e: errors.append(str(e)))
+        page.goto(base + "view.html")
+        for yaw, pitch in VIEWS:
+            # Marzipano: radians, pitch positive downward.
+            page.evaluate(f"look({math.radians(yaw)}, {-math.radians(pitch)}, {math.radians(FOV)})")
+            page.wait_for_function("window.stable === true", timeout=30000)
+            shot = page.screenshot()
+            from io import BytesIO
+
+            from PIL import Image
+
+            image = np.asarray(Image.open(BytesIO(shot)).convert("RGB"))
+            got = np.array([decode(image[r - 2:r + 3, c - 2:c + 3].mean((0, 1)))[0]
+                            for c, r in grid])
+            err = angles_deg(got, expected(yaw, pitch, FOV, SIZE, grid))
+            assert err.max() < 3.0, (yaw, pitch, err.round(1))
+        assert errors == []
