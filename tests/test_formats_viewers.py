@@ -110,3 +110,54 @@ def test_marzipano_shows_every_direction_where_it_should(tmp_path):
             err = angles_deg(got, expected(yaw, pitch, FOV, SIZE, grid))
             assert err.max() < 3.0, (yaw, pitch, err.round(1))
         assert errors == []
+
+
+PANNELLUM_PAGE = """<!DOCTYPE html><html><head><link rel="stylesheet" href="pannellum.css">
+<style>.pnlm-controls-container, .pnlm-load-box, .pnlm-hotspot-base {{display: none !important}}</style>
+</head><body style="margin:0"><div id="p" style="width:{size}px;height:{size}px"></div>
+<script src="pannellum.js"></script><script>
+window.ready = false;
+fetch("tour.json").then(r => r.json()).then(function (config) {{
+  config.default.showControls = false;
+  window.viewer = pannellum.viewer('p', config);
+  viewer.on('load', function () {{ window.ready = true; }});
+}});
+window.look = function (yaw, pitch, hfov) {{
+  viewer.setHfov(hfov, false); viewer.setYaw(yaw, false); viewer.setPitch(pitch, false);
+  return [viewer.getYaw(), viewer.getPitch()]; }};
+</script></body></html>"""
+
+
+def frame(page) -> None:
+    page.evaluate("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
+
+
+@pytest.mark.slow
+def test_pannellum_shows_every_direction_where_it_should(tmp_path):
+    tour = make_tour(tmp_path / "rooms", count=1, n=128)
+    site = export_tour(tour, "pannellum", tmp_path / "site")
+    for name in ("pannellum.js", "pannellum.css"):
+        shutil.copy(VENDOR / "pannellum" / name, site)
+    (site / "view.html").write_text(PANNELLUM_PAGE.format(size=SIZE))
+    grid = [(c, r) for c in (40, 160, 280) for r in (40, 160, 280)]
+    with http_folder(site) as base, chromium() as browser:
+        page = browser.new_page(viewport={"width": SIZE, "height": SIZE})
+        errors = []
+        page.on("pageerror", lambda e: errors.append(str(e)))
+        page.goto(base + "view.html")
+        page.wait_for_function("window.ready === true", timeout=30000)
+        for yaw, pitch in VIEWS:
+            # Pannellum: degrees, pitch up; it keeps the view off the poles,
+            # so the view it took is what is checked.
+            yaw, pitch = page.evaluate(f"look({FOV}, 0, 0), look({yaw}, {pitch}, {FOV})")
+            frame(page)
+            from io import BytesIO
+
+            from PIL import Image
+
+            image = np.asarray(Image.open(BytesIO(page.screenshot())).convert("RGB"))
+            got = np.array([decode(image[r - 2:r + 3, c - 2:c + 3].mean((0, 1)))[0]
+                            for c, r in grid])
+            err = angles_deg(got, expected(yaw, pitch, FOV, SIZE, grid))
+            assert err.max() < 3.0, (yaw, pitch, err.round(1))
+        assert errors == []
