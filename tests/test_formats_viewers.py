@@ -161,3 +161,62 @@ def test_pannellum_shows_every_direction_where_it_should(tmp_path):
             err = angles_deg(got, expected(yaw, pitch, FOV, SIZE, grid))
             assert err.max() < 3.0, (yaw, pitch, err.round(1))
         assert errors == []
+
+
+PSV_PAGE = """<!DOCTYPE html><html><head><link rel="stylesheet" href="psv.css">
+<style>.psv-navbar, .psv-loader-container {{display: none !important}}</style></head>
+<body style="margin:0"><div id="p" style="width:{size}px;height:{size}px"></div>
+<script src="psv.js"></script><script>
+window.ready = false;
+fetch("tour.json").then(r => r.json()).then(function (tour) {{
+  var node = tour.nodes[0];
+  window.viewer = new PhotoSphereViewer.Viewer({{
+    container: document.getElementById('p'), adapter: PhotoSphereViewer.CubemapAdapter,
+    panorama: node.panorama, sphereCorrection: node.sphereCorrection, navbar: false,
+    minFov: {fov}, maxFov: {fov}, defaultZoomLvl: 0}});
+  viewer.addEventListener('ready', function () {{ window.ready = true; }}, {{once: true}});
+}});
+window.look = function (yaw, pitch) {{ viewer.rotate({{yaw: yaw, pitch: pitch}});
+  var p = viewer.getPosition(); return [p.yaw, p.pitch]; }};
+</script></body></html>"""
+
+
+@pytest.mark.slow
+def test_psv_shows_every_direction_where_it_should_with_a_yaw_offset(tmp_path):
+    # A node whose faces' yaw 0 looks 30° east of north: the viewer, given
+    # sphereCorrection, must show world directions where they are.
+    from tour.tourfile import load, save
+
+    path = make_tour(tmp_path / "rooms", count=1, n=128)
+    t = load(path)
+    t.nodes["n0"].yaw_offset = 30.0
+    save(t, path)
+    site = export_tour(path, "psv", tmp_path / "site")
+    for name in ("psv.js", "psv.css"):
+        shutil.copy(Path(__file__).resolve().parents[1] / "tour" / "web" / "vendor" / name, site)
+    (site / "view.html").write_text(PSV_PAGE.format(size=SIZE, fov=FOV))
+    grid = [(c, r) for c in (40, 160, 280) for r in (40, 160, 280)]
+    turn = math.radians(30.0)  # face-frame direction = world direction turned back 30°
+    back = np.array([[math.cos(turn), -math.sin(turn), 0], [math.sin(turn), math.cos(turn), 0],
+                     [0, 0, 1]])  # yaw (clockwise) less 30°: counter-clockwise seen from above
+    assert np.allclose(back @ [0, 1, 0], [-math.sin(turn), math.cos(turn), 0])
+    with http_folder(site) as base, chromium() as browser:
+        page = browser.new_page(viewport={"width": SIZE, "height": SIZE})
+        errors = []
+        page.on("pageerror", lambda e: errors.append(str(e)))
+        page.goto(base + "view.html")
+        page.wait_for_function("window.ready === true", timeout=30000)
+        for yaw, pitch in VIEWS:
+            y, p = page.evaluate(f"look({math.radians(yaw)}, {math.radians(pitch)})")
+            frame(page)
+            from io import BytesIO
+
+            from PIL import Image
+
+            image = np.asarray(Image.open(BytesIO(page.screenshot())).convert("RGB"))
+            got = np.array([decode(image[r - 2:r + 3, c - 2:c + 3].mean((0, 1)))[0]
+                            for c, r in grid])
+            want = expected(math.degrees(y), math.degrees(p), FOV, SIZE, grid) @ back.T
+            err = angles_deg(got, want)
+            assert err.max() < 3.0, (yaw, pitch, err.round(1))
+        assert errors == []

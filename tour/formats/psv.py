@@ -60,7 +60,7 @@ def read(path: Path) -> Source:
             raise TourError(f"{where}: panorama must be one image or the six faces "
                             "left front right back top bottom")
         pan = (raw.get("sphereCorrection") or {}).get("pan")
-        s.yaw_offset = None if pan is None else round(math.degrees(number(pan, where, "pan")), 6)
+        s.yaw_offset = None if pan is None else round(-math.degrees(number(pan, where, "pan")), 6)
         data = raw.get("data") if isinstance(raw.get("data"), dict) else {}
         if isinstance(raw.get("map"), dict) and extent and size:
             x0, y0, x1, y1 = (number(v, where, "map extent") for v in extent)
@@ -134,7 +134,7 @@ def write(t, out) -> None:
             data["z"] = n.z
         nodes.append({
             "id": nid, "name": n.label(), "panorama": panorama,
-            "sphereCorrection": {"pan": math.radians(n.yaw_offset)},
+            "sphereCorrection": {"pan": -math.radians(n.yaw_offset)},
             "map": {"x": x, "y": y}, "data": data,
             "links": [{"nodeId": target, "position": {
                 "yaw": math.radians(yaw + n.yaw_offset), "pitch": math.radians(pitch)}}
