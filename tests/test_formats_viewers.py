@@ -220,3 +220,63 @@ def test_psv_shows_every_direction_where_it_should_with_a_yaw_offset(tmp_path):
             err = angles_deg(got, want)
             assert err.max() < 3.0, (yaw, pitch, err.round(1))
         assert errors == []
+
+
+GLTF_PAGE = """<!DOCTYPE html><html><body style="margin:0">
+<script type="importmap">{{"imports": {{"three": "./three/three.module.min.js",
+  "three/addons/": "./three/addons/"}}}}</script>
+<script type="module">
+import * as THREE from 'three';
+import {{ GLTFLoader }} from 'three/addons/loaders/GLTFLoader.js';
+const renderer = new THREE.WebGLRenderer({{preserveDrawingBuffer: true}});
+renderer.setSize({size}, {size});
+document.body.appendChild(renderer.domElement);
+const scene = new THREE.Scene();
+const camera = new THREE.PerspectiveCamera({fov}, 1, 0.01, 10);
+new GLTFLoader().load("{file}", function (gltf) {{
+  scene.add(gltf.scene);
+  window.look = function (x, y, z) {{  // a direction in glTF's world
+    camera.lookAt(x, y, z); renderer.render(scene, camera); }};
+  window.ready = true;
+}}, undefined, function (e) {{ window.failed = String(e); }});
+</script></body></html>"""
+
+
+@pytest.mark.slow
+def test_gltf_shows_every_direction_where_it_should_in_three_js(tmp_path):
+    from tour.tourfile import load, save
+
+    path = make_tour(tmp_path / "rooms", count=1, n=128)
+    t = load(path)
+    t.nodes["n0"].yaw_offset = 30.0
+    save(t, path)
+    site = export_tour(path, "gltf", tmp_path / "site")
+    shutil.copytree(VENDOR / "three", site / "three")
+    (site / "view.html").write_text(GLTF_PAGE.format(size=SIZE, fov=FOV, file="000-n0.glb"))
+    grid = [(c, r) for c in (40, 160, 280) for r in (40, 160, 280)]
+    turn = math.radians(30.0)
+    back = np.array([[math.cos(turn), -math.sin(turn), 0], [math.sin(turn), math.cos(turn), 0],
+                     [0, 0, 1]])
+    with http_folder(site) as base, chromium() as browser:
+        page = browser.new_page(viewport={"width": SIZE, "height": SIZE})
+        errors = []
+        page.on("pageerror", lambda e: errors.append(str(e)))
+        page.goto(base + "view.html")
+        page.wait_for_function("window.ready === true || window.failed", timeout=30000)
+        assert page.evaluate("window.failed || null") is None
+        for yaw, pitch in VIEWS:
+            pitch = max(-88.0, min(88.0, pitch))  # lookAt with up +y cannot look straight up
+            y, p = math.radians(yaw), math.radians(pitch)
+            d = (math.sin(y) * math.cos(p), math.cos(y) * math.cos(p), math.sin(p))
+            page.evaluate(f"look({d[0]}, {d[2]}, {-d[1]})")
+            from io import BytesIO
+
+            from PIL import Image
+
+            image = np.asarray(Image.open(BytesIO(page.screenshot())).convert("RGB"))
+            got = np.array([decode(image[r - 2:r + 3, c - 2:c + 3].mean((0, 1)))[0]
+                            for c, r in grid])
+            want = expected(yaw, pitch, FOV, SIZE, grid) @ back.T
+            err = angles_deg(got, want)
+            assert err.max() < 3.0, (yaw, pitch, err.round(1))
+        assert errors == []

@@ -19,6 +19,7 @@ FORMATS = {
     "pannellum": ("pannellum", True, True),
     "krpano": ("krpano", True, True),
     "psv": ("psv", True, True),
+    "gltf": ("gltf", False, True),
 }
 ALIASES = {"photo-sphere-viewer": "psv"}
 IMPORTS = tuple(n for n, (_, i, _) in FORMATS.items() if i)
