@@ -26,7 +26,7 @@ def face_quad(face: str) -> tuple[np.ndarray, np.ndarray]:
     forward, right, up = (np.asarray(v, float) for v in g.FRAMES[face])
     corners = [(-1, -1), (1, -1), (1, 1), (-1, 1)]  # bottom-left, bottom-right, top-right, top-left
     pos = np.array([GLTF_WORLD @ (forward + a * right + b * up) for a, b in corners], np.float32)
-    uv = np.array([((a + 1) / 2, (1 + b) / 2) for a, b in corners], np.float32)
+    uv = np.array([((a + 1) / 2, (1 - b) / 2) for a, b in corners], np.float32)
     return pos, uv
 
 
@@ -65,7 +65,7 @@ def glb(node, suffix: str) -> bytes:
         primitives.append({"attributes": {"POSITION": len(accessors) - 2,
                                           "TEXCOORD_0": len(accessors) - 1},
                            "indices": 0, "material": len(materials) - 1})
-    half = math.radians(node.yaw_offset) / 2  # clockwise seen from above: about +y by -offset
+    half = math.radians(-node.yaw_offset) / 2  # clockwise seen from above: about +y by -offset
     doc = {
         "asset": {"version": "2.0", "generator": "tour export"},
         "extensionsUsed": ["KHR_materials_unlit"],
