@@ -268,6 +268,18 @@ CONVENTIONS["krpano"] = Convention(
     "krpano's documented cube faces l f r b u d (the common cube-face layout: up "
     "and down meet the front face at their lower and upper edges), as Marzipano's.")
 
+# VRML97 (ISO/IEC 14772-1, 6.5 Background): the side images as seen facing
+# each face with +y up, topUrl looking along +y with +z up, bottomUrl looking
+# along -y with -z up; front is -z, the default view. The frames are
+# Marzipano's, in the same y-up world.
+CONVENTIONS["vrml"] = Convention(
+    "vrml", ("front", "right", "back", "left", "top", "bottom"),
+    {"front": _CUBE_FACES["f"], "right": _CUBE_FACES["r"], "back": _CUBE_FACES["b"],
+     "left": _CUBE_FACES["l"], "top": _CUBE_FACES["u"], "bottom": _CUBE_FACES["d"]},
+    MARZIPANO_WORLD,
+    "ISO/IEC 14772-1:1997 (VRML97) 6.5 Background: the panorama's faces as seen from "
+    "the origin, front at -z, top seen with +z up, bottom with -z up; checked in view3dscene.")
+
 
 def get(name: str | None) -> Convention:
     """The named convention (None means ours)."""

@@ -20,6 +20,7 @@ FORMATS = {
     "krpano": ("krpano", True, True),
     "psv": ("psv", True, True),
     "gltf": ("gltf", False, True),
+    "vrml": ("vrml", False, True),
 }
 ALIASES = {"photo-sphere-viewer": "psv"}
 IMPORTS = tuple(n for n, (_, i, _) in FORMATS.items() if i)

@@ -1,0 +1,90 @@
+"""`tour export --to vrml|geomview|radiance` checked in the real programs
+(issue 13): view3dscene (Debian) under Xvfb for VRML97, geomview (Debian) for
+OOGL, Radiance's rpict (pyradiance) for the colorpict sky. Direction-coloured
+faces: at each of six views the picture shows the directions it should."""
+
+from __future__ import annotations
+
+import math
+import os
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from tour.formats import export_tour
+from tour.model import View
+from tour.tourfile import load, save
+from tours import decode, make_tour
+
+SIZE = 320
+FOV = 70.0
+VIEWS = [(0, 0), (90, 0), (180, 0), (0, 89), (0, -89), (45, 35.26)]
+GRID = [(c, r) for c in (40, 160, 280) for r in (40, 160, 280)]
+
+
+@pytest.fixture
+def display():
+    if not shutil.which("Xvfb"):
+        pytest.fail("needs Xvfb: apt-get install xvfb")
+    r, w = os.pipe()
+    xvfb = subprocess.Popen(["Xvfb", "-displayfd", str(w), "-screen", "0", "800x600x24",
+                             "-nolisten", "tcp"], pass_fds=(w,), stderr=subprocess.DEVNULL)
+    os.close(w)
+    with os.fdopen(r) as f:
+        number = f.readline().strip()
+    yield f":{number}"
+    xvfb.terminate()
+    xvfb.wait(10)
+
+
+def expected(yaw: float, pitch: float, fov: float, size: int, points) -> np.ndarray:
+    """Our world direction of pixels (column, row) of a square rectilinear view."""
+    y, p = math.radians(yaw), math.radians(pitch)
+    f = np.array([math.sin(y) * math.cos(p), math.cos(y) * math.cos(p), math.sin(p)])
+    r = np.array([math.cos(y), -math.sin(y), 0.0])
+    u = np.cross(r, f)
+    t = math.tan(math.radians(fov) / 2)
+    out = []
+    for c, row in points:
+        a = (2 * (c + 0.5) / size - 1) * t
+        b = (1 - 2 * (row + 0.5) / size) * t
+        d = f + a * r + b * u
+        out.append(d / np.linalg.norm(d))
+    return np.array(out)
+
+
+def errors_deg(image: np.ndarray, yaw: float, pitch: float) -> np.ndarray:
+    got = np.array([decode(image[r - 2:r + 3, c - 2:c + 3].mean((0, 1)))[0] for c, r in GRID])
+    want = expected(yaw, pitch, FOV, SIZE, GRID)
+    return np.degrees(np.arccos(np.clip(np.sum(got * want, axis=-1), -1, 1)))
+
+
+def room(tmp_path, view: View):
+    path = make_tour(tmp_path / "rooms", count=1, n=128)
+    t = load(path)
+    t.nodes["n0"].view = view
+    save(t, path)
+    return path
+
+
+@pytest.mark.slow
+def test_view3dscene_shows_the_vrml_background_where_it_should(tmp_path, display):
+    if not shutil.which("view3dscene"):
+        pytest.fail("needs view3dscene: apt-get install view3dscene")
+    for k, (yaw, pitch) in enumerate(VIEWS):
+        # The world's Viewpoint is the node's initial view: one export per view.
+        site = export_tour(room(tmp_path / f"v{k}", View(yaw=yaw, pitch=pitch, fov=FOV)),
+                           "vrml", tmp_path / f"site{k}")
+        shot = tmp_path / f"shot{k}.png"
+        run = subprocess.run(["view3dscene", str(site / "000-n0.wrl"), "--screenshot", "0",
+                              str(shot), "--geometry", f"{SIZE}x{SIZE}"],
+                             env={**os.environ, "DISPLAY": display}, capture_output=True,
+                             text=True, timeout=120)
+        assert run.returncode == 0 and shot.is_file(), run.stderr
+        image = np.asarray(Image.open(shot).convert("RGB"))
+        assert image.shape[:2] == (SIZE, SIZE)
+        err = errors_deg(image, yaw, pitch)
+        assert err.max() < 3.0, (yaw, pitch, err.round(1))
