@@ -88,3 +88,55 @@ def test_view3dscene_shows_the_vrml_background_where_it_should(tmp_path, display
         assert image.shape[:2] == (SIZE, SIZE)
         err = errors_deg(image, yaw, pitch)
         assert err.max() < 3.0, (yaw, pitch, err.round(1))
+
+
+GEOMVIEW_COMMANDS = """(progn
+ (new-camera shot)
+ (normalization allgeoms none)
+ (bbox-draw allgeoms no)
+ (merge camera shot {{ perspective 1 fov {fov} near 0.01 far 100 }})
+ (merge window shot {{ size {size} {size} }})
+{shots}
+ (exit))
+"""
+
+
+def camera_transform(yaw: float, pitch: float) -> str:
+    """Geomview's camera-to-world transform (row vectors: the camera's x, y,
+    z and origin) for a camera looking at (yaw, pitch) of ours; a Geomview
+    camera looks along its -z with +y up."""
+    y, p = math.radians(yaw), math.radians(pitch)
+    f = np.array([math.sin(y) * math.cos(p), math.cos(y) * math.cos(p), math.sin(p)])
+    r = np.array([math.cos(y), -math.sin(y), 0.0])
+    u = np.cross(r, f)
+    rows = [*r, 0, *u, 0, *(-f), 0, 0, 0, 0, 1]
+    return "{ " + " ".join(f"{v:.9f}" for v in rows) + " }"
+
+
+@pytest.mark.slow
+def test_geomview_shows_the_cube_where_it_should(tmp_path, display):
+    if not shutil.which("geomview"):
+        pytest.fail("needs geomview: apt-get install geomview")
+    path = make_tour(tmp_path / "rooms", count=1, n=128)
+    t = load(path)
+    t.nodes["n0"].yaw_offset = 30.0  # the OOGL cube is turned into world directions
+    save(t, path)
+    site = export_tour(path, "geomview", tmp_path / "site")
+    shots = "\n".join(f" (xform-set shot {camera_transform(yaw, pitch)})\n"
+                      f" (redraw shot)\n (snapshot shot {tmp_path / f'shot{k}.ppm'} ppmscreen)"
+                      for k, (yaw, pitch) in enumerate(VIEWS))
+    (tmp_path / "shots.gcl").write_text(GEOMVIEW_COMMANDS.format(fov=FOV, size=SIZE, shots=shots))
+    run = subprocess.run(["geomview", "-nopanels", "000-n0.oogl", "-c", str(tmp_path / "shots.gcl")],
+                         cwd=site, env={**os.environ, "DISPLAY": display}, capture_output=True,
+                         text=True, timeout=120)
+    assert run.returncode == 0, run.stderr
+    turn = math.radians(30.0)  # what the faces show: world directions turned back 30°
+    back = np.array([[math.cos(turn), -math.sin(turn), 0], [math.sin(turn), math.cos(turn), 0],
+                     [0, 0, 1]])
+    for k, (yaw, pitch) in enumerate(VIEWS):
+        image = np.asarray(Image.open(tmp_path / f"shot{k}.ppm").convert("RGB"))
+        assert image.shape[:2] == (SIZE, SIZE)
+        got = np.array([decode(image[r - 2:r + 3, c - 2:c + 3].mean((0, 1)))[0] for c, r in GRID])
+        want = expected(yaw, pitch, FOV, SIZE, GRID) @ back.T
+        err = np.degrees(np.arccos(np.clip(np.sum(got * want, axis=-1), -1, 1)))
+        assert err.max() < 3.0, (yaw, pitch, err.round(1))

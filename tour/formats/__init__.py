@@ -21,6 +21,7 @@ FORMATS = {
     "psv": ("psv", True, True),
     "gltf": ("gltf", False, True),
     "vrml": ("vrml", False, True),
+    "geomview": ("geomview", False, True),
 }
 ALIASES = {"photo-sphere-viewer": "psv"}
 IMPORTS = tuple(n for n, (_, i, _) in FORMATS.items() if i)

@@ -83,6 +83,8 @@ def encode(array: np.ndarray, suffix: str, quality: int = 95) -> bytes:
     image = Image.fromarray(np.ascontiguousarray(array))
     if suffix in (".jpg", ".jpeg"):
         image.save(buf, "JPEG", quality=quality, subsampling=0)
+    elif suffix == ".ppm":
+        image.save(buf, "PPM")
     else:
         image.save(buf, "PNG")
     return buf.getvalue()
