@@ -140,3 +140,40 @@ def test_geomview_shows_the_cube_where_it_should(tmp_path, display):
         want = expected(yaw, pitch, FOV, SIZE, GRID) @ back.T
         err = np.degrees(np.arccos(np.clip(np.sum(got * want, axis=-1), -1, 1)))
         assert err.max() < 3.0, (yaw, pitch, err.round(1))
+
+
+@pytest.mark.slow
+def test_rpict_sees_the_colorpict_sky_where_it_should(tmp_path):
+    from tour.images import read_image, srgb_encode
+    from tour.renderers.radiance import _env, _tool
+
+    path = make_tour(tmp_path / "rooms", count=1, n=128)
+    t = load(path)
+    t.nodes["n0"].yaw_offset = 30.0  # passed to cube.cal: the sky is in world directions
+    save(t, path)
+    site = export_tour(path, "radiance", tmp_path / "site")
+    with open(tmp_path / "sky.oct", "wb") as f:
+        subprocess.run([_tool("oconv"), "000-n0.rad"], cwd=site, stdout=f, check=True,
+                       env=_env(), timeout=60)
+    turn = math.radians(30.0)
+    back = np.array([[math.cos(turn), -math.sin(turn), 0], [math.sin(turn), math.cos(turn), 0],
+                     [0, 0, 1]])
+    for k, (yaw, pitch) in enumerate(VIEWS):
+        y, p = math.radians(yaw), math.radians(pitch)
+        d = (math.sin(y) * math.cos(p), math.cos(y) * math.cos(p), math.sin(p))
+        up = (0, 0, 1) if abs(pitch) < 80 else (math.sin(y), math.cos(y), 0)
+        if pitch > 80:
+            up = tuple(-v for v in up)  # looking up, the top of the picture is behind
+        shot = tmp_path / f"view{k}.hdr"
+        with open(shot, "wb") as f:
+            run = subprocess.run([_tool("rpict"), "-vtv", "-vp", "0", "0", "0", "-vd", *map(str, d),
+                                  "-vu", *map(str, up), "-vh", str(FOV), "-vv", str(FOV),
+                                  "-x", str(SIZE), "-y", str(SIZE), "-ps", "1", "-pj", "0",
+                                  "-pa", "0", "-dj", "0", str(tmp_path / "sky.oct")],
+                                 cwd=site, stdout=f, stderr=subprocess.PIPE, env=_env(), timeout=120)
+        assert run.returncode == 0, run.stderr
+        image = srgb_encode(np.clip(read_image(shot)[..., :3], 0, 1)) * 255
+        got = np.array([decode(image[r - 2:r + 3, c - 2:c + 3].mean((0, 1)))[0] for c, r in GRID])
+        want = expected(yaw, pitch, FOV, SIZE, GRID) @ back.T
+        err = np.degrees(np.arccos(np.clip(np.sum(got * want, axis=-1), -1, 1)))
+        assert err.max() < 3.0, (yaw, pitch, err.round(1))

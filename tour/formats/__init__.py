@@ -22,6 +22,7 @@ FORMATS = {
     "gltf": ("gltf", False, True),
     "vrml": ("vrml", False, True),
     "geomview": ("geomview", False, True),
+    "radiance": ("radiance", False, True),
 }
 ALIASES = {"photo-sphere-viewer": "psv"}
 IMPORTS = tuple(n for n, (_, i, _) in FORMATS.items() if i)

@@ -76,9 +76,22 @@ class Folder:
                 pass
 
 
+def _radiance_picture(array: np.ndarray) -> bytes:
+    """A float RGB image as a Radiance picture (RGBE, -Y N +X N)."""
+    import cv2
+
+    bgr = np.ascontiguousarray(np.asarray(array, np.float32)[..., 2::-1])
+    ok, data = cv2.imencode(".hdr", bgr)
+    if not ok:
+        raise TourError("OpenCV could not encode a Radiance picture")
+    return data.tobytes()
+
+
 def encode(array: np.ndarray, suffix: str, quality: int = 95) -> bytes:
     from PIL import Image
 
+    if suffix == ".hdr":
+        return _radiance_picture(array)
     buf = io.BytesIO()
     image = Image.fromarray(np.ascontiguousarray(array))
     if suffix in (".jpg", ".jpeg"):
