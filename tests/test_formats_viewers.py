@@ -37,6 +37,12 @@ var scene = viewer.createScene({{
   source: Marzipano.ImageUrlSource.fromString("tiles/" + d.id + "/{{z}}/{{f}}/{{y}}/{{x}}.jpg"),
   geometry: new Marzipano.CubeGeometry(d.levels), view: view}});
 scene.switchTo({{transitionDuration: 0}});
+d.linkHotspots.forEach(function (h, k) {{
+  var el = document.createElement('div');
+  el.className = 'link'; el.dataset.target = h.target;
+  el.style.cssText = 'width:6px;height:6px;margin:-3px 0 0 -3px;background:transparent';
+  scene.hotspotContainer().createHotspot(el, {{yaw: h.yaw, pitch: h.pitch}});
+}});
 window.stable = false;
 viewer.stage().addEventListener('renderComplete', function (s) {{ window.stable = s; }});
 window.look = function (yaw, pitch, fov) {{
@@ -280,3 +286,74 @@ def test_gltf_shows_every_direction_where_it_should_in_three_js(tmp_path):
             err = angles_deg(got, want)
             assert err.max() < 3.0, (yaw, pitch, err.round(1))
         assert errors == []
+
+
+def hotspot_centres(page, selector: str) -> list[tuple[float, float]]:
+    """Screen centres of the hotspot elements the viewer shows (it hides
+    those behind the view)."""
+    return page.evaluate(f"""Array.from(document.querySelectorAll({selector!r})).filter(e =>
+        getComputedStyle(e).visibility !== 'hidden' && getComputedStyle(e).display !== 'none'
+        ).map(e => {{
+        var r = e.getBoundingClientRect(); return [r.left + r.width / 2, r.top + r.height / 2]; }})""")
+
+
+def target_direction(tour_file, node: str, target: str) -> np.ndarray:
+    """Where the link's marker stands, seen from the eye: the centre of the
+    target's disc on its floor (as the desktop viewer and tour web put it)."""
+    from tour.tourfile import load
+
+    t = load(tour_file)
+    eye = np.array(t.eye(node))
+    other = t.nodes[target]
+    d = np.array([other.x, other.y, 0.0]) - eye
+    return d / np.linalg.norm(d)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("viewer", ["marzipano", "pannellum"])
+def test_the_pixel_under_each_link_hotspot_points_at_its_target(tmp_path, viewer):
+    # Three rooms in a row along +x: from the middle one, one link east, one west.
+    tour = make_tour(tmp_path / "rooms", count=3, n=128)
+    from tour.tourfile import load, save
+
+    t = load(tour)
+    t.start = "n1"
+    save(t, tour)
+    site = export_tour(tour, viewer, tmp_path / "site")
+    if viewer == "marzipano":
+        shutil.copy(VENDOR / "marzipano" / "marzipano.js", site)
+        text = MARZIPANO_PAGE.format(size=SIZE).replace("APP_DATA.scenes[0]", "APP_DATA.scenes[1]")
+        selector, hide = ".link", ".link"
+    else:
+        for name in ("pannellum.js", "pannellum.css"):
+            shutil.copy(VENDOR / "pannellum" / name, site)
+        text = PANNELLUM_PAGE.format(size=SIZE).replace(", .pnlm-hotspot-base", "")
+        selector, hide = ".pnlm-hotspot-base", ".pnlm-hotspot-base"
+    (site / "view.html").write_text(text)
+    with http_folder(site) as base, chromium() as browser:
+        page = browser.new_page(viewport={"width": SIZE, "height": SIZE})
+        page.goto(base + "view.html")
+        for yaw in (90, -90):  # look down toward each link in turn
+            if viewer == "marzipano":
+                page.evaluate(f"look({math.radians(yaw)}, {math.radians(25)}, {math.radians(FOV)})")
+                page.wait_for_function("window.stable === true", timeout=30000)
+            else:
+                page.wait_for_function("window.ready === true", timeout=30000)
+                page.evaluate(f"look({FOV}, 0, 0), look({yaw}, -25, {FOV})")
+                frame(page)
+            centres = hotspot_centres(page, selector)
+            page.add_style_tag(content=f"{hide} {{visibility: hidden !important}}")
+            frame(page)
+            from io import BytesIO
+
+            from PIL import Image
+
+            image = np.asarray(Image.open(BytesIO(page.screenshot())).convert("RGB"))
+            page.add_style_tag(content=f"{hide} {{visibility: visible !important}}")
+            target = "n2" if yaw == 90 else "n0"
+            seen = [(x, y) for x, y in centres if 8 <= x < SIZE - 8 and 8 <= y < SIZE - 8]
+            assert len(seen) == 1, centres
+            x, y = (int(round(v)) for v in seen[0])
+            got = decode(image[y - 2:y + 3, x - 2:x + 3].mean((0, 1)))[0]
+            err = angles_deg(got, target_direction(tour, "n1", target))
+            assert err < 2.0, (viewer, target, err)
