@@ -150,7 +150,7 @@ def parser() -> argparse.ArgumentParser:
     p = sub.add_parser("export", help="write a tour for another viewer or renderer")
     p.add_argument("tour")
     p.add_argument("--to", dest="to_format", required=True, metavar="FORMAT",
-                   help="marzipano, pannellum, krpano or psv")
+                   help="marzipano, pannellum, krpano, psv, vrml, geomview, gltf or radiance")
     p.add_argument("-o", "--output", required=True, metavar="DIR")
     return top
 
