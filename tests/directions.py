@@ -46,3 +46,31 @@ def dome_directions(size: int) -> tuple[np.ndarray, np.ndarray]:
     theta = rho * np.pi / 2
     s = np.sin(theta) / np.maximum(rho, 1e-12)
     return np.stack([s * x, -s * y, np.cos(theta)], -1), rho <= 1
+
+
+def view_directions(yaw: float, pitch: float, fov: float, size: int, points) -> np.ndarray:
+    """Our world directions of pixels (column, row) of a square rectilinear
+    view at (yaw, pitch) with vertical field of view ``fov``, horizon level."""
+    import math
+
+    y, p = math.radians(yaw), math.radians(pitch)
+    f = np.array([math.sin(y) * math.cos(p), math.cos(y) * math.cos(p), math.sin(p)])
+    r = np.array([math.cos(y), -math.sin(y), 0.0])
+    u = np.cross(r, f)
+    t = math.tan(math.radians(fov) / 2)
+    out = []
+    for c, row in points:
+        a = (2 * (c + 0.5) / size - 1) * t
+        b = (1 - 2 * (row + 0.5) / size) * t
+        d = f + a * r + b * u
+        out.append(d / np.linalg.norm(d))
+    return np.array(out)
+
+
+def turned_back(degrees: float) -> np.ndarray:
+    """The matrix taking world directions to those of faces whose yaw 0 looks
+    ``degrees`` clockwise of north (a yaw_offset): yaw less ``degrees``."""
+    import math
+
+    a = math.radians(degrees)
+    return np.array([[math.cos(a), -math.sin(a), 0], [math.sin(a), math.cos(a), 0], [0, 0, 1]])

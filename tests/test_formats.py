@@ -6,7 +6,7 @@ nothing written."""
 from __future__ import annotations
 
 import math
-import shutil
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -211,3 +211,57 @@ def test_import_never_overwrites(tours, tmp_path, capsys):
     (tmp_path / "out.yaml").write_text("mine")
     refused(capsys, tmp_path, site)
     assert (tmp_path / "out.yaml").read_text() == "mine"
+
+
+@pytest.mark.parametrize("fmt", ["marzipano", "pannellum"])
+def test_positions_of_the_demo_house_come_back_from_its_export(tmp_path, fmt):
+    # tours/house.yaml as it is (read only), its faces swapped for small
+    # direction rooms so that the export is quick: through the real files.
+    from tour.tourfile import save
+    from tours import direction_room
+
+    t = load("tours/house.yaml")
+    room = tmp_path / "room"
+    room.mkdir()
+    direction_room(16).save(room / "{face}.png")
+    for n in t.nodes.values():
+        n.faces = room / "{face}.png"
+    for f in t.floors.values():
+        f.plan = None
+    house = save(t, tmp_path / "house.yaml")
+    back, report = import_tour(export_tour(house, fmt, tmp_path / "site"), tmp_path / "back.yaml")
+    got = load(back)
+    assert aligned({n: (v.x, v.y) for n, v in t.nodes.items()},
+                   {n: (v.x, v.y) for n, v in got.nodes.items()}) < 0.2
+    residuals = [float(line.split("within ")[1].split("°")[0]) for line in report]
+    assert len(residuals) == len(t.nodes) and np.median(residuals) < 1.0
+
+
+def test_a_failed_export_leaves_nothing_behind(tours, tmp_path, capsys):
+    from tour.tourfile import save
+
+    t = load(tours["rooms"])
+    t.nodes["n2"].faces = tmp_path / "gone" / "{face}.png"  # the last node's faces are missing
+    broken = save(t, tmp_path / "broken.yaml")
+    assert main(["export", str(broken), "--to", "krpano", "-o", str(tmp_path / "site")]) == 2
+    assert capsys.readouterr().err.count("\n") == 1
+    assert not (tmp_path / "site").exists()
+
+
+def test_a_pannellum_equirectangular_scene_is_copied_as_it_is(tours, tmp_path):
+    import json
+
+    cube = load(tours["rooms"]).nodes["n0"].load_cube()
+    (tmp_path / "site").mkdir()
+    from PIL import Image
+
+    Image.fromarray(cube.to_equirect(128)).save(tmp_path / "site" / "pano.png")
+    (tmp_path / "site" / "tour.json").write_text(json.dumps(
+        {"default": {"firstScene": "a"}, "scenes": {"a": {"type": "equirectangular",
+                                                          "panorama": "pano.png"}}}))
+    back, _ = import_tour(tmp_path / "site", tmp_path / "t.yaml")
+    node = load(back).nodes["a"]
+    assert node.layout == "equirect"
+    assert (Path(node.faces).read_bytes() == (tmp_path / "site" / "pano.png").read_bytes())
+    got = node.load_cube()
+    assert psnr(got.resized(32).faces["py"], cube.faces["py"]) > 25

@@ -17,12 +17,9 @@ from PIL import Image
 from tour.formats import export_tour
 from tour.model import View
 from tour.tourfile import load, save
-from tours import decode, make_tour
+from format_views import FOV, SIZE, VIEWS, shown_errors
+from tours import make_tour
 
-SIZE = 320
-FOV = 70.0
-VIEWS = [(0, 0), (90, 0), (180, 0), (0, 89), (0, -89), (45, 35.26)]
-GRID = [(c, r) for c in (40, 160, 280) for r in (40, 160, 280)]
 
 
 @pytest.fixture
@@ -38,28 +35,6 @@ def display():
     yield f":{number}"
     xvfb.terminate()
     xvfb.wait(10)
-
-
-def expected(yaw: float, pitch: float, fov: float, size: int, points) -> np.ndarray:
-    """Our world direction of pixels (column, row) of a square rectilinear view."""
-    y, p = math.radians(yaw), math.radians(pitch)
-    f = np.array([math.sin(y) * math.cos(p), math.cos(y) * math.cos(p), math.sin(p)])
-    r = np.array([math.cos(y), -math.sin(y), 0.0])
-    u = np.cross(r, f)
-    t = math.tan(math.radians(fov) / 2)
-    out = []
-    for c, row in points:
-        a = (2 * (c + 0.5) / size - 1) * t
-        b = (1 - 2 * (row + 0.5) / size) * t
-        d = f + a * r + b * u
-        out.append(d / np.linalg.norm(d))
-    return np.array(out)
-
-
-def errors_deg(image: np.ndarray, yaw: float, pitch: float) -> np.ndarray:
-    got = np.array([decode(image[r - 2:r + 3, c - 2:c + 3].mean((0, 1)))[0] for c, r in GRID])
-    want = expected(yaw, pitch, FOV, SIZE, GRID)
-    return np.degrees(np.arccos(np.clip(np.sum(got * want, axis=-1), -1, 1)))
 
 
 def room(tmp_path, view: View):
@@ -86,7 +61,7 @@ def test_view3dscene_shows_the_vrml_background_where_it_should(tmp_path, display
         assert run.returncode == 0 and shot.is_file(), run.stderr
         image = np.asarray(Image.open(shot).convert("RGB"))
         assert image.shape[:2] == (SIZE, SIZE)
-        err = errors_deg(image, yaw, pitch)
+        err = shown_errors(image, yaw, pitch)
         assert err.max() < 3.0, (yaw, pitch, err.round(1))
 
 
@@ -130,15 +105,10 @@ def test_geomview_shows_the_cube_where_it_should(tmp_path, display):
                          cwd=site, env={**os.environ, "DISPLAY": display}, capture_output=True,
                          text=True, timeout=120)
     assert run.returncode == 0, run.stderr
-    turn = math.radians(30.0)  # what the faces show: world directions turned back 30°
-    back = np.array([[math.cos(turn), -math.sin(turn), 0], [math.sin(turn), math.cos(turn), 0],
-                     [0, 0, 1]])
     for k, (yaw, pitch) in enumerate(VIEWS):
         image = np.asarray(Image.open(tmp_path / f"shot{k}.ppm").convert("RGB"))
         assert image.shape[:2] == (SIZE, SIZE)
-        got = np.array([decode(image[r - 2:r + 3, c - 2:c + 3].mean((0, 1)))[0] for c, r in GRID])
-        want = expected(yaw, pitch, FOV, SIZE, GRID) @ back.T
-        err = np.degrees(np.arccos(np.clip(np.sum(got * want, axis=-1), -1, 1)))
+        err = shown_errors(image, yaw, pitch, yaw_offset=30.0)
         assert err.max() < 3.0, (yaw, pitch, err.round(1))
 
 
@@ -155,9 +125,6 @@ def test_rpict_sees_the_colorpict_sky_where_it_should(tmp_path):
     with open(tmp_path / "sky.oct", "wb") as f:
         subprocess.run([_tool("oconv"), "000-n0.rad"], cwd=site, stdout=f, check=True,
                        env=_env(), timeout=60)
-    turn = math.radians(30.0)
-    back = np.array([[math.cos(turn), -math.sin(turn), 0], [math.sin(turn), math.cos(turn), 0],
-                     [0, 0, 1]])
     for k, (yaw, pitch) in enumerate(VIEWS):
         y, p = math.radians(yaw), math.radians(pitch)
         d = (math.sin(y) * math.cos(p), math.cos(y) * math.cos(p), math.sin(p))
@@ -173,7 +140,5 @@ def test_rpict_sees_the_colorpict_sky_where_it_should(tmp_path):
                                  cwd=site, stdout=f, stderr=subprocess.PIPE, env=_env(), timeout=120)
         assert run.returncode == 0, run.stderr
         image = srgb_encode(np.clip(read_image(shot)[..., :3], 0, 1)) * 255
-        got = np.array([decode(image[r - 2:r + 3, c - 2:c + 3].mean((0, 1)))[0] for c, r in GRID])
-        want = expected(yaw, pitch, FOV, SIZE, GRID) @ back.T
-        err = np.degrees(np.arccos(np.clip(np.sum(got * want, axis=-1), -1, 1)))
+        err = shown_errors(image, yaw, pitch, yaw_offset=30.0)
         assert err.max() < 3.0, (yaw, pitch, err.round(1))

@@ -17,14 +17,11 @@ import numpy as np
 import pytest
 
 from tour.formats import export_tour
+from format_views import FOV, SIZE, VIEWS, angles_deg, shown_errors
 from tours import decode, make_tour
 from web_pages import chromium
 
 VENDOR = Path(__file__).resolve().parent / "vendor"
-SIZE = 320
-FOV = 70.0
-#: north, east, south, up, down and a corner (yaw, pitch), ours.
-VIEWS = [(0, 0), (90, 0), (180, 0), (0, 89), (0, -89), (45, 35.26)]
 
 MARZIPANO_PAGE = """<!DOCTYPE html><html><body style="margin:0">
 <div id="p" style="width:{size}px;height:{size}px"></div>
@@ -69,24 +66,18 @@ class _Quiet(http.server.SimpleHTTPRequestHandler):
         pass
 
 
-def expected(yaw: float, pitch: float, fov: float, size: int, points) -> np.ndarray:
-    """Our world direction of pixels (column, row) of a square rectilinear view."""
-    y, p = math.radians(yaw), math.radians(pitch)
-    f = np.array([math.sin(y) * math.cos(p), math.cos(y) * math.cos(p), math.sin(p)])
-    r = np.array([math.cos(y), -math.sin(y), 0.0])
-    u = np.cross(r, f)
-    t = math.tan(math.radians(fov) / 2)
-    out = []
-    for c, row in points:
-        a = (2 * (c + 0.5) / size - 1) * t
-        b = (1 - 2 * (row + 0.5) / size) * t
-        d = f + a * r + b * u
-        out.append(d / np.linalg.norm(d))
-    return np.array(out)
+
+def picture(page) -> np.ndarray:
+    """The page as it shows now, RGB."""
+    from io import BytesIO
+
+    from PIL import Image
+
+    return np.asarray(Image.open(BytesIO(page.screenshot())).convert("RGB"))
 
 
-def angles_deg(a, b) -> np.ndarray:
-    return np.degrees(np.arccos(np.clip(np.sum(a * b, axis=-1), -1, 1)))
+def frame(page) -> None:
+    page.evaluate("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
 
 
 @pytest.mark.slow
@@ -95,7 +86,6 @@ def test_marzipano_shows_every_direction_where_it_should(tmp_path):
     site = export_tour(tour, "marzipano", tmp_path / "site")
     shutil.copy(VENDOR / "marzipano" / "marzipano.js", site)
     (site / "view.html").write_text(MARZIPANO_PAGE.format(size=SIZE))
-    grid = [(c, r) for c in (40, 160, 280) for r in (40, 160, 280)]
     with http_folder(site) as base, chromium() as browser:
         page = browser.new_page(viewport={"width": SIZE, "height": SIZE})
         errors = []
@@ -105,15 +95,8 @@ def test_marzipano_shows_every_direction_where_it_should(tmp_path):
             # Marzipano: radians, pitch positive downward.
             page.evaluate(f"look({math.radians(yaw)}, {-math.radians(pitch)}, {math.radians(FOV)})")
             page.wait_for_function("window.stable === true", timeout=30000)
-            shot = page.screenshot()
-            from io import BytesIO
-
-            from PIL import Image
-
-            image = np.asarray(Image.open(BytesIO(shot)).convert("RGB"))
-            got = np.array([decode(image[r - 2:r + 3, c - 2:c + 3].mean((0, 1)))[0]
-                            for c, r in grid])
-            err = angles_deg(got, expected(yaw, pitch, FOV, SIZE, grid))
+            image = picture(page)
+            err = shown_errors(image, yaw, pitch)
             assert err.max() < 3.0, (yaw, pitch, err.round(1))
         assert errors == []
 
@@ -134,10 +117,6 @@ window.look = function (yaw, pitch, hfov) {{
 </script></body></html>"""
 
 
-def frame(page) -> None:
-    page.evaluate("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
-
-
 @pytest.mark.slow
 def test_pannellum_shows_every_direction_where_it_should(tmp_path):
     tour = make_tour(tmp_path / "rooms", count=1, n=128)
@@ -145,7 +124,6 @@ def test_pannellum_shows_every_direction_where_it_should(tmp_path):
     for name in ("pannellum.js", "pannellum.css"):
         shutil.copy(VENDOR / "pannellum" / name, site)
     (site / "view.html").write_text(PANNELLUM_PAGE.format(size=SIZE))
-    grid = [(c, r) for c in (40, 160, 280) for r in (40, 160, 280)]
     with http_folder(site) as base, chromium() as browser:
         page = browser.new_page(viewport={"width": SIZE, "height": SIZE})
         errors = []
@@ -157,14 +135,8 @@ def test_pannellum_shows_every_direction_where_it_should(tmp_path):
             # so the view it took is what is checked.
             yaw, pitch = page.evaluate(f"look({FOV}, 0, 0), look({yaw}, {pitch}, {FOV})")
             frame(page)
-            from io import BytesIO
-
-            from PIL import Image
-
-            image = np.asarray(Image.open(BytesIO(page.screenshot())).convert("RGB"))
-            got = np.array([decode(image[r - 2:r + 3, c - 2:c + 3].mean((0, 1)))[0]
-                            for c, r in grid])
-            err = angles_deg(got, expected(yaw, pitch, FOV, SIZE, grid))
+            image = picture(page)
+            err = shown_errors(image, yaw, pitch)
             assert err.max() < 3.0, (yaw, pitch, err.round(1))
         assert errors == []
 
@@ -201,11 +173,6 @@ def test_psv_shows_every_direction_where_it_should_with_a_yaw_offset(tmp_path):
     for name in ("psv.js", "psv.css"):
         shutil.copy(Path(__file__).resolve().parents[1] / "tour" / "web" / "vendor" / name, site)
     (site / "view.html").write_text(PSV_PAGE.format(size=SIZE, fov=FOV))
-    grid = [(c, r) for c in (40, 160, 280) for r in (40, 160, 280)]
-    turn = math.radians(30.0)  # face-frame direction = world direction turned back 30°
-    back = np.array([[math.cos(turn), -math.sin(turn), 0], [math.sin(turn), math.cos(turn), 0],
-                     [0, 0, 1]])  # yaw (clockwise) less 30°: counter-clockwise seen from above
-    assert np.allclose(back @ [0, 1, 0], [-math.sin(turn), math.cos(turn), 0])
     with http_folder(site) as base, chromium() as browser:
         page = browser.new_page(viewport={"width": SIZE, "height": SIZE})
         errors = []
@@ -215,15 +182,8 @@ def test_psv_shows_every_direction_where_it_should_with_a_yaw_offset(tmp_path):
         for yaw, pitch in VIEWS:
             y, p = page.evaluate(f"look({math.radians(yaw)}, {math.radians(pitch)})")
             frame(page)
-            from io import BytesIO
-
-            from PIL import Image
-
-            image = np.asarray(Image.open(BytesIO(page.screenshot())).convert("RGB"))
-            got = np.array([decode(image[r - 2:r + 3, c - 2:c + 3].mean((0, 1)))[0]
-                            for c, r in grid])
-            want = expected(math.degrees(y), math.degrees(p), FOV, SIZE, grid) @ back.T
-            err = angles_deg(got, want)
+            image = picture(page)
+            err = shown_errors(image, math.degrees(y), math.degrees(p), yaw_offset=30.0)
             assert err.max() < 3.0, (yaw, pitch, err.round(1))
         assert errors == []
 
@@ -259,10 +219,6 @@ def test_gltf_shows_every_direction_where_it_should_in_three_js(tmp_path):
     site = export_tour(path, "gltf", tmp_path / "site")
     shutil.copytree(VENDOR / "three", site / "three")
     (site / "view.html").write_text(GLTF_PAGE.format(size=SIZE, fov=FOV, file="000-n0.glb"))
-    grid = [(c, r) for c in (40, 160, 280) for r in (40, 160, 280)]
-    turn = math.radians(30.0)
-    back = np.array([[math.cos(turn), -math.sin(turn), 0], [math.sin(turn), math.cos(turn), 0],
-                     [0, 0, 1]])
     with http_folder(site) as base, chromium() as browser:
         page = browser.new_page(viewport={"width": SIZE, "height": SIZE})
         errors = []
@@ -275,15 +231,8 @@ def test_gltf_shows_every_direction_where_it_should_in_three_js(tmp_path):
             y, p = math.radians(yaw), math.radians(pitch)
             d = (math.sin(y) * math.cos(p), math.cos(y) * math.cos(p), math.sin(p))
             page.evaluate(f"look({d[0]}, {d[2]}, {-d[1]})")
-            from io import BytesIO
-
-            from PIL import Image
-
-            image = np.asarray(Image.open(BytesIO(page.screenshot())).convert("RGB"))
-            got = np.array([decode(image[r - 2:r + 3, c - 2:c + 3].mean((0, 1)))[0]
-                            for c, r in grid])
-            want = expected(yaw, pitch, FOV, SIZE, grid) @ back.T
-            err = angles_deg(got, want)
+            image = picture(page)
+            err = shown_errors(image, yaw, pitch, yaw_offset=30.0)
             assert err.max() < 3.0, (yaw, pitch, err.round(1))
         assert errors == []
 
@@ -344,11 +293,7 @@ def test_the_pixel_under_each_link_hotspot_points_at_its_target(tmp_path, viewer
             centres = hotspot_centres(page, selector)
             page.add_style_tag(content=f"{hide} {{visibility: hidden !important}}")
             frame(page)
-            from io import BytesIO
-
-            from PIL import Image
-
-            image = np.asarray(Image.open(BytesIO(page.screenshot())).convert("RGB"))
+            image = picture(page)
             page.add_style_tag(content=f"{hide} {{visibility: visible !important}}")
             target = "n2" if yaw == 90 else "n0"
             seen = [(x, y) for x, y in centres if 8 <= x < SIZE - 8 and 8 <= y < SIZE - 8]
