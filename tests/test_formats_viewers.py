@@ -66,7 +66,6 @@ class _Quiet(http.server.SimpleHTTPRequestHandler):
         pass
 
 
-
 def picture(page) -> np.ndarray:
     """The page as it shows now, RGB."""
     from io import BytesIO

@@ -21,11 +21,25 @@ def vfov(hfov_deg: float) -> float:
     return math.degrees(2 * math.atan(math.tan(math.radians(hfov_deg) / 2) / ASPECT))
 
 
-def read_json(path: Path, what: str):
+#: Configs larger than this are refused unread (a tour of 10 000 scenes is a few MB).
+MAX_BYTES = 64 * 2**20
+
+
+def read_text(path: Path, what: str) -> str:
+    """A config's text: UTF-8, of a sane size, or one line saying what is wrong."""
+    path = Path(path)
+    if path.is_dir():
+        raise TourError(f"{path}: is a folder; name the {what} file")
+    if path.stat().st_size > MAX_BYTES:
+        raise TourError(f"{path}: is over {MAX_BYTES >> 20} MB; that is no {what}")
     try:
-        text = Path(path).read_text("utf-8")
+        return path.read_text("utf-8")
     except UnicodeDecodeError:
-        raise TourError(f"{path}: is not UTF-8 text; a {what} is JSON") from None
+        raise TourError(f"{path}: is not UTF-8 text; a {what} is") from None
+
+
+def read_json(path: Path, what: str):
+    text = read_text(path, what)
     try:
         return json.loads(text)
     except ValueError as e:

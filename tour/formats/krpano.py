@@ -39,10 +39,9 @@ def detect(path: Path) -> bool:
 
 
 def _parse(path: Path):
-    try:
-        text = path.read_text("utf-8")
-    except UnicodeDecodeError:
-        raise TourError(f"{path}: is not UTF-8 text; a krpano tour.xml is") from None
+    from .common import read_text
+
+    text = read_text(path, "krpano tour.xml")
     if re.search(r"<!(DOCTYPE|ENTITY)", text):
         raise TourError(f"{path}: declares a DOCTYPE or entities, which are not read; "
                         "remove them")

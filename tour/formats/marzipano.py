@@ -41,10 +41,9 @@ def detect(path: Path) -> bool:
 
 def read(path: Path) -> Source:
     path = _data_path(Path(path))
-    try:
-        text = path.read_text("utf-8")
-    except UnicodeDecodeError:
-        raise TourError(f"{path}: is not UTF-8 text; a Marzipano data.js is") from None
+    from .common import read_text
+
+    text = read_text(path, "Marzipano data.js")
     m = PREFIX.match(text)
     if not m:
         raise TourError(f"{path}: does not start with 'var APP_DATA =': not a Marzipano "
@@ -67,6 +66,9 @@ def _scene(path: Path, sc) -> Scene:
         raise TourError(f"{path}: a scene has no id; every scene needs one")
     sid = sc["id"]
     where = f"{path}: scene {sid}"
+    if not sid or "/" in sid or "\\" in sid or sid in (".", ".."):
+        raise TourError(f"{where}: the id is not a plain name, so its tiles folder cannot be "
+                        "found; give the scene an id without / or \\")
     levels = sc.get("levels")
     if not isinstance(levels, list) or not levels:
         raise TourError(f"{where}: has no levels; the tiles cannot be found")
