@@ -265,3 +265,41 @@ def test_a_pannellum_equirectangular_scene_is_copied_as_it_is(tours, tmp_path):
     assert (Path(node.faces).read_bytes() == (tmp_path / "site" / "pano.png").read_bytes())
     got = node.load_cube()
     assert psnr(got.resized(32).faces["py"], cube.faces["py"]) > 25
+
+
+def test_krpano_xml_follows_its_documented_form(tours, tmp_path):
+    # No krpano viewer can be had (it is commercial; nothing on PyPI, Debian
+    # or npm): the XML is checked against krpano's documentation instead.
+    # <scene name> with <view hlookat vlookat fovtype fov>, <image><cube
+    # url="…%s…"> whose %s is l f r b u d, <hotspot ath atv linkedscene>.
+    import xml.etree.ElementTree as ET
+
+    from PIL import Image
+
+    from tours import decode
+
+    site = export_tour(tours["rooms"], "krpano", tmp_path / "site")
+    root = ET.parse(site / "tour.xml").getroot()
+    assert root.tag == "krpano"
+    names = [s.get("name") for s in root.iter("scene")]
+    assert names == ["n0", "n1", "n2"]
+    for scene in root.iter("scene"):
+        view = scene.find("view")
+        assert view.get("fovtype") == "VFOV" and float(view.get("hlookat")) == 90.0
+        url = scene.find("image/cube").get("url")
+        assert url.count("%s") == 1
+        faces = {k: np.asarray(Image.open(site / url.replace("%s", k))) for k in "lfrbud"}
+        n = faces["f"].shape[0]
+        centre = lambda a: decode(a[n // 2 - 1:n // 2 + 1, n // 2 - 1:n // 2 + 1].mean((0, 1)))[0]
+        # Each side face looks where its letter says (front: north, the view at
+        # hlookat 0), up and down look up and down.
+        for k, want in zip("lfrbud", [(-1, 0, 0), (0, 1, 0), (1, 0, 0), (0, -1, 0), (0, 0, 1), (0, 0, -1)]):
+            assert np.allclose(centre(faces[k]), want, atol=0.05), k
+        # The up face's lower edge and the down face's upper edge meet the front face.
+        edge = lambda a, row: decode(a[row, n // 2 - 1:n // 2 + 1].mean(0))[0]
+        assert edge(faces["u"], -1)[1] > 0.6 and edge(faces["d"], 0)[1] > 0.6
+        for h in scene.iter("hotspot"):
+            assert h.get("linkedscene") in names
+            ath, atv = float(h.get("ath")), float(h.get("atv"))
+            assert atv > 0  # below the horizon, krpano's atv positive downward
+            assert abs(ath) == 90.0  # the rooms are in a row along +x: east and west
