@@ -290,13 +290,18 @@ def test_krpano_xml_follows_its_documented_form(tours, tmp_path):
         assert url.count("%s") == 1
         faces = {k: np.asarray(Image.open(site / url.replace("%s", k))) for k in "lfrbud"}
         n = faces["f"].shape[0]
-        centre = lambda a: decode(a[n // 2 - 1:n // 2 + 1, n // 2 - 1:n // 2 + 1].mean((0, 1)))[0]
+
+        def centre(a):
+            return decode(a[n // 2 - 1:n // 2 + 1, n // 2 - 1:n // 2 + 1].mean((0, 1)))[0]
+
+        def edge(a, row):
+            return decode(a[row, n // 2 - 1:n // 2 + 1].mean(0))[0]
+
         # Each side face looks where its letter says (front: north, the view at
         # hlookat 0), up and down look up and down.
         for k, want in zip("lfrbud", [(-1, 0, 0), (0, 1, 0), (1, 0, 0), (0, -1, 0), (0, 0, 1), (0, 0, -1)]):
             assert np.allclose(centre(faces[k]), want, atol=0.05), k
         # The up face's lower edge and the down face's upper edge meet the front face.
-        edge = lambda a, row: decode(a[row, n // 2 - 1:n // 2 + 1].mean(0))[0]
         assert edge(faces["u"], -1)[1] > 0.6 and edge(faces["d"], 0)[1] > 0.6
         for h in scene.iter("hotspot"):
             assert h.get("linkedscene") in names
