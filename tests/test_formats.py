@@ -308,3 +308,12 @@ def test_krpano_xml_follows_its_documented_form(tours, tmp_path):
             ath, atv = float(h.get("ath")), float(h.get("atv"))
             assert atv > 0  # below the horizon, krpano's atv positive downward
             assert abs(ath) == 90.0  # the rooms are in a row along +x: east and west
+
+
+def test_a_marzipano_tile_of_the_wrong_size_is_refused(tours, tmp_path, capsys):
+    from PIL import Image
+
+    site = export_tour(tours["rooms"], "marzipano", tmp_path / "site")
+    Image.new("RGB", (20, 20)).save(site / "tiles" / "n0" / "0" / "b" / "0" / "0.jpg")
+    err = refused(capsys, tmp_path, site)
+    assert "scene n0" in err and "20×20, not 32×32" in err

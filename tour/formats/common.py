@@ -55,3 +55,29 @@ def number(value, where: str, key: str) -> float:
 
 def finite_json(value) -> str:
     return json.dumps(value, indent=1, ensure_ascii=False, allow_nan=False)
+
+
+def assemble(size: int, tile: int, tile_path, missing: str):
+    """One face of ``size`` pixels from its tiles of ``tile`` pixels (the last
+    row and column may be smaller); ``tile_path(y, x)`` names each file and
+    ``missing`` says, after the file's name, what to do when one is absent."""
+    import numpy as np
+
+    from ..images import read_image
+
+    count = math.ceil(size / tile)
+    face = None
+    for y in range(count):
+        for x in range(count):
+            p = tile_path(y, x)
+            if not Path(p).is_file():
+                raise TourError(f"tile {p} is missing; {missing}")
+            a = read_image(p)
+            h, w = min(tile, size - y * tile), min(tile, size - x * tile)
+            if a.shape[:2] != (h, w) or (face is not None and a.shape[2:] != face.shape[2:]):
+                raise TourError(f"tile {p} is {a.shape[1]}×{a.shape[0]}, not {w}×{h} like "
+                                f"the others of its face; {missing}")
+            if face is None:
+                face = np.zeros((size, size) + a.shape[2:], a.dtype)
+            face[y * tile:y * tile + h, x * tile:x * tile + w] = a
+    return face

@@ -12,8 +12,6 @@ import math
 import re
 from pathlib import Path
 
-import numpy as np
-
 from ..errors import TourError
 from ..model import View
 from .common import number
@@ -78,25 +76,19 @@ def _scene(path: Path, sc) -> Scene:
         raise TourError(f"{where}: a level lacks size or tileSize") from None
     z = max(range(len(sizes)), key=lambda k: sizes[k][0])
     size, tile = sizes[z]
-    if not 0 < tile and 0 < size <= 16384:
+    if not (0 < tile and 0 < size <= 16384):
         raise TourError(f"{where}: level {z} has size {size}, tileSize {tile}")
-    arrays = {}
-    count = math.ceil(size / tile)
-    from ..images import read_image
+    from .common import assemble
 
+    arrays = {}
     for f in CONVENTION_KEYS:
-        face = None
-        for y in range(count):
-            for x in range(count):
-                p = path.parent / "tiles" / sid / str(z) / f / str(y) / f"{x}.jpg"
-                if not p.is_file():
-                    raise TourError(f"{where}: tile {p} is missing; export the tour again "
-                                    "from the Marzipano Tool with its tiles folder")
-                a = read_image(p)
-                if face is None:
-                    face = np.zeros((size, size) + a.shape[2:], a.dtype)
-                face[y * tile:(y + 1) * tile, x * tile:(x + 1) * tile] = a[:tile, :tile]
-        arrays[f] = face
+        def tile_path(y, x, f=f):
+            return path.parent / "tiles" / sid / str(z) / f / str(y) / f"{x}.jpg"
+        try:
+            arrays[f] = assemble(size, tile, tile_path, "export the tour again from the "
+                                 "Marzipano Tool with its tiles folder")
+        except TourError as e:
+            raise TourError(f"{where}: {e}") from None
     v = sc.get("initialViewParameters") or {}
     view = View(yaw=math.degrees(number(v.get("yaw", 0), where, "initial yaw")),
                 pitch=-math.degrees(number(v.get("pitch", 0), where, "initial pitch")),

@@ -6,7 +6,6 @@ node's position: import recovers it (positions.py)."""
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
 import numpy as np
@@ -98,7 +97,7 @@ def _scene(path: Path, sid: str, sc: dict) -> Scene:
 
 def _multires(path: Path, where: str, base: Path, m) -> dict[str, np.ndarray]:
     """The six faces of a multires scene from the tiles of its top level."""
-    from ..images import read_image
+    from .common import assemble
 
     if not isinstance(m, dict):
         raise TourError(f"{where}: a multires scene needs multiRes: {{basePath, path, ...}}")
@@ -112,23 +111,16 @@ def _multires(path: Path, where: str, base: Path, m) -> dict[str, np.ndarray]:
         raise TourError(f"{where}: multiRes sizes make no sense (cubeResolution {size}, "
                         f"tileResolution {tile}, maxLevel {top})")
     root = base / str(m.get("basePath", ""))
-    count = math.ceil(size / tile)
     faces = {}
     for key, letter in zip(("front", "right", "back", "left", "up", "down"), MULTIRES_FACES):
-        face = None
-        for y in range(count):
-            for x in range(count):
-                rel = (pattern.replace("%l", str(top)).replace("%s", letter)
-                       .replace("%y", str(y)).replace("%x", str(x)) + "." + ext).lstrip("/")
-                p = root / rel
-                if not p.is_file():
-                    raise TourError(f"{where}: multires level {top} misses tile {p}; "
-                                    "generate the tiles again (pannellum's generate.py)")
-                a = read_image(p)
-                if face is None:
-                    face = np.zeros((size, size) + a.shape[2:], a.dtype)
-                face[y * tile:y * tile + a.shape[0], x * tile:x * tile + a.shape[1]] = a
-        faces[key] = face
+        def tile_path(y, x, letter=letter):
+            return root / (pattern.replace("%l", str(top)).replace("%s", letter)
+                           .replace("%y", str(y)).replace("%x", str(x)) + "." + ext).lstrip("/")
+        try:
+            faces[key] = assemble(size, tile, tile_path, f"multires level {top} is incomplete: "
+                                  "generate the tiles again (pannellum's generate.py)")
+        except TourError as e:
+            raise TourError(f"{where}: {e}") from None
     return faces
 
 
