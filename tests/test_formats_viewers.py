@@ -79,25 +79,49 @@ def frame(page) -> None:
     page.evaluate("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
 
 
-@pytest.mark.slow
-def test_marzipano_shows_every_direction_where_it_should(tmp_path):
-    tour = make_tour(tmp_path / "rooms", count=1, n=128)
-    site = export_tour(tour, "marzipano", tmp_path / "site")
-    shutil.copy(VENDOR / "marzipano" / "marzipano.js", site)
-    (site / "view.html").write_text(MARZIPANO_PAGE.format(size=SIZE))
+def check_views(site, page_html: str, look, ready: str | None = None,
+                yaw_offset: float = 0.0) -> None:
+    """Open ``page_html`` (written into the export) on 127.0.0.1 and, at each
+    of the six VIEWS, check that the picture shows the directions it should;
+    ``look(page, yaw, pitch)`` turns the viewer and gives back the view it took."""
+    (site / "view.html").write_text(page_html)
     with http_folder(site) as base, chromium() as browser:
         page = browser.new_page(viewport={"width": SIZE, "height": SIZE})
         errors = []
         page.on("pageerror", lambda e: errors.append(str(e)))
         page.goto(base + "view.html")
+        if ready:
+            page.wait_for_function(ready, timeout=30000)
         for yaw, pitch in VIEWS:
-            # Marzipano: radians, pitch positive downward.
-            page.evaluate(f"look({math.radians(yaw)}, {-math.radians(pitch)}, {math.radians(FOV)})")
-            page.wait_for_function("window.stable === true", timeout=30000)
-            image = picture(page)
-            err = shown_errors(image, yaw, pitch)
-            assert err.max() < 3.0, (yaw, pitch, err.round(1))
+            taken = look(page, yaw, pitch)
+            err = shown_errors(picture(page), *taken, yaw_offset=yaw_offset)
+            assert err.max() < 3.0, (yaw, pitch, taken, err.round(1))
         assert errors == []
+
+
+def turned_room(tmp_path, yaw_offset: float):
+    """One direction-coloured room whose faces' yaw 0 looks ``yaw_offset``
+    east of north."""
+    from tour.tourfile import load, save
+
+    path = make_tour(tmp_path / "rooms", count=1, n=128)
+    t = load(path)
+    t.nodes["n0"].yaw_offset = yaw_offset
+    save(t, path)
+    return path
+
+
+@pytest.mark.slow
+def test_marzipano_shows_every_direction_where_it_should(tmp_path):
+    site = export_tour(make_tour(tmp_path / "rooms", count=1, n=128), "marzipano", tmp_path / "site")
+    shutil.copy(VENDOR / "marzipano" / "marzipano.js", site)
+
+    def look(page, yaw, pitch):  # Marzipano: radians, pitch positive downward
+        page.evaluate(f"look({math.radians(yaw)}, {-math.radians(pitch)}, {math.radians(FOV)})")
+        page.wait_for_function("window.stable === true", timeout=30000)
+        return yaw, pitch
+
+    check_views(site, MARZIPANO_PAGE.format(size=SIZE), look)
 
 
 PANNELLUM_PAGE = """<!DOCTYPE html><html><head><link rel="stylesheet" href="pannellum.css">
@@ -118,26 +142,18 @@ window.look = function (yaw, pitch, hfov) {{
 
 @pytest.mark.slow
 def test_pannellum_shows_every_direction_where_it_should(tmp_path):
-    tour = make_tour(tmp_path / "rooms", count=1, n=128)
-    site = export_tour(tour, "pannellum", tmp_path / "site")
+    site = export_tour(make_tour(tmp_path / "rooms", count=1, n=128), "pannellum", tmp_path / "site")
     for name in ("pannellum.js", "pannellum.css"):
         shutil.copy(VENDOR / "pannellum" / name, site)
-    (site / "view.html").write_text(PANNELLUM_PAGE.format(size=SIZE))
-    with http_folder(site) as base, chromium() as browser:
-        page = browser.new_page(viewport={"width": SIZE, "height": SIZE})
-        errors = []
-        page.on("pageerror", lambda e: errors.append(str(e)))
-        page.goto(base + "view.html")
-        page.wait_for_function("window.ready === true", timeout=30000)
-        for yaw, pitch in VIEWS:
-            # Pannellum: degrees, pitch up; it keeps the view off the poles,
-            # so the view it took is what is checked.
-            yaw, pitch = page.evaluate(f"look({FOV}, 0, 0), look({yaw}, {pitch}, {FOV})")
-            frame(page)
-            image = picture(page)
-            err = shown_errors(image, yaw, pitch)
-            assert err.max() < 3.0, (yaw, pitch, err.round(1))
-        assert errors == []
+
+    def look(page, yaw, pitch):
+        # Pannellum: degrees, pitch up; it keeps the view off the poles, so
+        # the view it took is the one checked.
+        taken = page.evaluate(f"look({FOV}, 0, 0), look({yaw}, {pitch}, {FOV})")
+        frame(page)
+        return taken
+
+    check_views(site, PANNELLUM_PAGE.format(size=SIZE), look, ready="window.ready === true")
 
 
 PSV_PAGE = """<!DOCTYPE html><html><head><link rel="stylesheet" href="psv.css">
@@ -160,31 +176,19 @@ window.look = function (yaw, pitch) {{ viewer.rotate({{yaw: yaw, pitch: pitch}})
 
 @pytest.mark.slow
 def test_psv_shows_every_direction_where_it_should_with_a_yaw_offset(tmp_path):
-    # A node whose faces' yaw 0 looks 30° east of north: the viewer, given
+    # Faces whose yaw 0 looks 30° east of north: the viewer, given
     # sphereCorrection, must show world directions where they are.
-    from tour.tourfile import load, save
-
-    path = make_tour(tmp_path / "rooms", count=1, n=128)
-    t = load(path)
-    t.nodes["n0"].yaw_offset = 30.0
-    save(t, path)
-    site = export_tour(path, "psv", tmp_path / "site")
+    site = export_tour(turned_room(tmp_path, 30.0), "psv", tmp_path / "site")
     for name in ("psv.js", "psv.css"):
         shutil.copy(Path(__file__).resolve().parents[1] / "tour" / "web" / "vendor" / name, site)
-    (site / "view.html").write_text(PSV_PAGE.format(size=SIZE, fov=FOV))
-    with http_folder(site) as base, chromium() as browser:
-        page = browser.new_page(viewport={"width": SIZE, "height": SIZE})
-        errors = []
-        page.on("pageerror", lambda e: errors.append(str(e)))
-        page.goto(base + "view.html")
-        page.wait_for_function("window.ready === true", timeout=30000)
-        for yaw, pitch in VIEWS:
-            y, p = page.evaluate(f"look({math.radians(yaw)}, {math.radians(pitch)})")
-            frame(page)
-            image = picture(page)
-            err = shown_errors(image, math.degrees(y), math.degrees(p), yaw_offset=30.0)
-            assert err.max() < 3.0, (yaw, pitch, err.round(1))
-        assert errors == []
+
+    def look(page, yaw, pitch):
+        y, p = page.evaluate(f"look({math.radians(yaw)}, {math.radians(pitch)})")
+        frame(page)
+        return math.degrees(y), math.degrees(p)
+
+    check_views(site, PSV_PAGE.format(size=SIZE, fov=FOV), look, ready="window.ready === true",
+                yaw_offset=30.0)
 
 
 GLTF_PAGE = """<!DOCTYPE html><html><body style="margin:0">
@@ -209,31 +213,19 @@ new GLTFLoader().load("{file}", function (gltf) {{
 
 @pytest.mark.slow
 def test_gltf_shows_every_direction_where_it_should_in_three_js(tmp_path):
-    from tour.tourfile import load, save
-
-    path = make_tour(tmp_path / "rooms", count=1, n=128)
-    t = load(path)
-    t.nodes["n0"].yaw_offset = 30.0
-    save(t, path)
-    site = export_tour(path, "gltf", tmp_path / "site")
+    site = export_tour(turned_room(tmp_path, 30.0), "gltf", tmp_path / "site")
     shutil.copytree(VENDOR / "three", site / "three")
-    (site / "view.html").write_text(GLTF_PAGE.format(size=SIZE, fov=FOV, file="000-n0.glb"))
-    with http_folder(site) as base, chromium() as browser:
-        page = browser.new_page(viewport={"width": SIZE, "height": SIZE})
-        errors = []
-        page.on("pageerror", lambda e: errors.append(str(e)))
-        page.goto(base + "view.html")
-        page.wait_for_function("window.ready === true || window.failed", timeout=30000)
+
+    def look(page, yaw, pitch):
         assert page.evaluate("window.failed || null") is None
-        for yaw, pitch in VIEWS:
-            pitch = max(-88.0, min(88.0, pitch))  # lookAt with up +y cannot look straight up
-            y, p = math.radians(yaw), math.radians(pitch)
-            d = (math.sin(y) * math.cos(p), math.cos(y) * math.cos(p), math.sin(p))
-            page.evaluate(f"look({d[0]}, {d[2]}, {-d[1]})")
-            image = picture(page)
-            err = shown_errors(image, yaw, pitch, yaw_offset=30.0)
-            assert err.max() < 3.0, (yaw, pitch, err.round(1))
-        assert errors == []
+        pitch = max(-88.0, min(88.0, pitch))  # lookAt with up +y cannot look straight up
+        y, p = math.radians(yaw), math.radians(pitch)
+        d = (math.sin(y) * math.cos(p), math.cos(y) * math.cos(p), math.sin(p))
+        page.evaluate(f"look({d[0]}, {d[2]}, {-d[1]})")  # glTF: our (x, y, z) is (x, z, -y)
+        return yaw, pitch
+
+    check_views(site, GLTF_PAGE.format(size=SIZE, fov=FOV, file="000-n0.glb"), look,
+                ready="window.ready === true || window.failed", yaw_offset=30.0)
 
 
 def hotspot_centres(page, selector: str) -> list[tuple[float, float]]:
