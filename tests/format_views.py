@@ -27,3 +27,17 @@ def shown_errors(image, yaw: float, pitch: float, yaw_offset: float = 0.0) -> np
     got = np.array([decode(image[r - 2:r + 3, c - 2:c + 3].mean((0, 1)))[0] for c, r in GRID])
     want = view_directions(yaw, pitch, FOV, SIZE, GRID) @ turned_back(yaw_offset).T
     return angles_deg(got, want)
+
+
+def one_room(folder, **node):
+    """A tour of one direction-coloured room (128-pixel faces) with the given
+    node fields set (``view``, ``yaw_offset``); its tour file."""
+    from tour.tourfile import load, save
+    from tours import make_tour
+
+    path = make_tour(folder / "rooms", count=1, n=128)
+    t = load(path)
+    for key, value in node.items():
+        setattr(t.nodes["n0"], key, value)
+    save(t, path)
+    return path

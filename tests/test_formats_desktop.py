@@ -16,9 +16,7 @@ from PIL import Image
 
 from tour.formats import export_tour
 from tour.model import View
-from tour.tourfile import load, save
-from format_views import FOV, SIZE, VIEWS, shown_errors
-from tours import make_tour
+from format_views import FOV, SIZE, VIEWS, one_room, shown_errors
 
 
 
@@ -37,21 +35,13 @@ def display():
     xvfb.wait(10)
 
 
-def room(tmp_path, view: View):
-    path = make_tour(tmp_path / "rooms", count=1, n=128)
-    t = load(path)
-    t.nodes["n0"].view = view
-    save(t, path)
-    return path
-
-
 @pytest.mark.slow
 def test_view3dscene_shows_the_vrml_background_where_it_should(tmp_path, display):
     if not shutil.which("view3dscene"):
         pytest.fail("needs view3dscene: apt-get install view3dscene")
     for k, (yaw, pitch) in enumerate(VIEWS):
         # The world's Viewpoint is the node's initial view: one export per view.
-        site = export_tour(room(tmp_path / f"v{k}", View(yaw=yaw, pitch=pitch, fov=FOV)),
+        site = export_tour(one_room(tmp_path / f"v{k}", view=View(yaw=yaw, pitch=pitch, fov=FOV)),
                            "vrml", tmp_path / f"site{k}")
         shot = tmp_path / f"shot{k}.png"
         run = subprocess.run(["view3dscene", str(site / "000-n0.wrl"), "--screenshot", "0",
@@ -92,10 +82,7 @@ def camera_transform(yaw: float, pitch: float) -> str:
 def test_geomview_shows_the_cube_where_it_should(tmp_path, display):
     if not shutil.which("geomview"):
         pytest.fail("needs geomview: apt-get install geomview")
-    path = make_tour(tmp_path / "rooms", count=1, n=128)
-    t = load(path)
-    t.nodes["n0"].yaw_offset = 30.0  # the OOGL cube is turned into world directions
-    save(t, path)
+    path = one_room(tmp_path, yaw_offset=30.0)  # the OOGL cube is turned into world directions
     site = export_tour(path, "geomview", tmp_path / "site")
     shots = "\n".join(f" (xform-set shot {camera_transform(yaw, pitch)})\n"
                       f" (redraw shot)\n (snapshot shot {tmp_path / f'shot{k}.ppm'} ppmscreen)"
@@ -117,10 +104,7 @@ def test_rpict_sees_the_colorpict_sky_where_it_should(tmp_path):
     from tour.images import read_image, srgb_encode
     from tour.renderers.radiance import _env, _tool
 
-    path = make_tour(tmp_path / "rooms", count=1, n=128)
-    t = load(path)
-    t.nodes["n0"].yaw_offset = 30.0  # passed to cube.cal: the sky is in world directions
-    save(t, path)
+    path = one_room(tmp_path, yaw_offset=30.0)  # passed to cube.cal: the sky is in world directions
     site = export_tour(path, "radiance", tmp_path / "site")
     with open(tmp_path / "sky.oct", "wb") as f:
         subprocess.run([_tool("oconv"), "000-n0.rad"], cwd=site, stdout=f, check=True,

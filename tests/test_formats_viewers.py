@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 from tour.formats import export_tour
-from format_views import FOV, SIZE, VIEWS, angles_deg, shown_errors
+from format_views import FOV, SIZE, VIEWS, angles_deg, one_room, shown_errors
 from tours import decode, make_tour
 from web_pages import chromium
 
@@ -99,21 +99,9 @@ def check_views(site, page_html: str, look, ready: str | None = None,
         assert errors == []
 
 
-def turned_room(tmp_path, yaw_offset: float):
-    """One direction-coloured room whose faces' yaw 0 looks ``yaw_offset``
-    east of north."""
-    from tour.tourfile import load, save
-
-    path = make_tour(tmp_path / "rooms", count=1, n=128)
-    t = load(path)
-    t.nodes["n0"].yaw_offset = yaw_offset
-    save(t, path)
-    return path
-
-
 @pytest.mark.slow
 def test_marzipano_shows_every_direction_where_it_should(tmp_path):
-    site = export_tour(make_tour(tmp_path / "rooms", count=1, n=128), "marzipano", tmp_path / "site")
+    site = export_tour(one_room(tmp_path), "marzipano", tmp_path / "site")
     shutil.copy(VENDOR / "marzipano" / "marzipano.js", site)
 
     def look(page, yaw, pitch):  # Marzipano: radians, pitch positive downward
@@ -142,7 +130,7 @@ window.look = function (yaw, pitch, hfov) {{
 
 @pytest.mark.slow
 def test_pannellum_shows_every_direction_where_it_should(tmp_path):
-    site = export_tour(make_tour(tmp_path / "rooms", count=1, n=128), "pannellum", tmp_path / "site")
+    site = export_tour(one_room(tmp_path), "pannellum", tmp_path / "site")
     for name in ("pannellum.js", "pannellum.css"):
         shutil.copy(VENDOR / "pannellum" / name, site)
 
@@ -178,7 +166,7 @@ window.look = function (yaw, pitch) {{ viewer.rotate({{yaw: yaw, pitch: pitch}})
 def test_psv_shows_every_direction_where_it_should_with_a_yaw_offset(tmp_path):
     # Faces whose yaw 0 looks 30° east of north: the viewer, given
     # sphereCorrection, must show world directions where they are.
-    site = export_tour(turned_room(tmp_path, 30.0), "psv", tmp_path / "site")
+    site = export_tour(one_room(tmp_path, yaw_offset=30.0), "psv", tmp_path / "site")
     for name in ("psv.js", "psv.css"):
         shutil.copy(Path(__file__).resolve().parents[1] / "tour" / "web" / "vendor" / name, site)
 
@@ -213,7 +201,7 @@ new GLTFLoader().load("{file}", function (gltf) {{
 
 @pytest.mark.slow
 def test_gltf_shows_every_direction_where_it_should_in_three_js(tmp_path):
-    site = export_tour(turned_room(tmp_path, 30.0), "gltf", tmp_path / "site")
+    site = export_tour(one_room(tmp_path, yaw_offset=30.0), "gltf", tmp_path / "site")
     shutil.copytree(VENDOR / "three", site / "three")
 
     def look(page, yaw, pitch):
