@@ -317,3 +317,19 @@ def test_a_marzipano_tile_of_the_wrong_size_is_refused(tours, tmp_path, capsys):
     Image.new("RGB", (20, 20)).save(site / "tiles" / "n0" / "0" / "b" / "0" / "0.jpg")
     err = refused(capsys, tmp_path, site)
     assert "scene n0" in err and "20×20, not 32×32" in err
+
+
+def test_krpano_lat_lng_give_positions(tours, tmp_path):
+    # A krpano tour made elsewhere: scenes with lat/lng (the maps plugin's
+    # attributes) and no tour_x: positions from the coordinates, in metres.
+    site = export_tour(tours["rooms"], "krpano", tmp_path / "site")
+    xml = site / "tour.xml"
+    text = xml.read_text()
+    for k, lng in enumerate((10.0, 10.0 + 2 / 111319.49, 10.0 + 4 / 111319.49)):
+        text = text.replace(f'tour_x="{2.0 * k}" tour_y="0.0"', f'lat="0.0" lng="{lng!r}"')
+    xml.write_text(text)
+    assert "tour_x" not in text
+    back, report = import_tour(xml, tmp_path / "t.yaml")
+    got = load(back)
+    assert report == []
+    assert [round(n.x - got.nodes["n0"].x, 3) for n in got.nodes.values()] == [0, 2, 4]

@@ -113,13 +113,14 @@ def build(src: Source, faces_of) -> tuple[Tour, list[str]]:
                           f"bearings agree within {sol.residuals[nid]:.2f}° RMS{how}")
     nodes = {}
     targets = {s.id: {h.target for h in s.hotspots} for s in src.scenes}
+    order = {nid: k for k, nid in enumerate(ids)}
     for s in src.scenes:
         links = []
         for h in s.hotspots:
             back = s.id in targets.get(h.target, ())
-            if back and ids.index(h.target) < ids.index(s.id):
+            if back and order[h.target] < order[s.id]:
                 continue  # the two-way link is already written at the target
-            if h.target not in [l.target for l in links]:
+            if all(link.target != h.target for link in links):
                 links.append(Link(h.target, one_way=not back))
         p = positions[s.id]
         offset = float(offsets.get(s.id, 0.0))
