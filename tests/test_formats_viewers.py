@@ -1,0 +1,283 @@
+"""`tour export` opened in the real viewer it targets, headless Chromium:
+direction-coloured faces, and at each view the pixels show the directions
+they should (issue 13). Marzipano 0.10.2 from npm is vendored in
+tests/vendor/marzipano (Apache-2.0)."""
+
+from __future__ import annotations
+
+import functools
+import http.server
+import math
+import shutil
+import threading
+from contextlib import contextmanager
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from tour.formats import export_tour
+from format_views import FOV, SIZE, VIEWS, angles_deg, one_room, shown_errors
+from tours import decode, make_tour
+from web_pages import chromium
+
+VENDOR = Path(__file__).resolve().parent / "vendor"
+
+MARZIPANO_PAGE = """<!DOCTYPE html><html><body style="margin:0">
+<div id="p" style="width:{size}px;height:{size}px"></div>
+<script src="marzipano.js"></script><script src="data.js"></script>
+<script>
+var viewer = new Marzipano.Viewer(document.getElementById('p'));
+var d = APP_DATA.scenes[0];
+var view = new Marzipano.RectilinearView(d.initialViewParameters);
+var scene = viewer.createScene({{
+  source: Marzipano.ImageUrlSource.fromString("tiles/" + d.id + "/{{z}}/{{f}}/{{y}}/{{x}}.jpg"),
+  geometry: new Marzipano.CubeGeometry(d.levels), view: view}});
+scene.switchTo({{transitionDuration: 0}});
+d.linkHotspots.forEach(function (h, k) {{
+  var el = document.createElement('div');
+  el.className = 'link'; el.dataset.target = h.target;
+  el.style.cssText = 'width:6px;height:6px;margin:-3px 0 0 -3px;background:transparent';
+  scene.hotspotContainer().createHotspot(el, {{yaw: h.yaw, pitch: h.pitch}});
+}});
+window.stable = false;
+viewer.stage().addEventListener('renderComplete', function (s) {{ window.stable = s; }});
+window.look = function (yaw, pitch, fov) {{
+  window.stable = false; view.setParameters({{yaw: yaw, pitch: pitch, fov: fov}}); }};
+</script></body></html>"""
+
+
+@contextmanager
+def http_folder(folder: Path):
+    """The folder on 127.0.0.1 (WebGL may not take textures from file://)."""
+    handler = functools.partial(_Quiet, directory=str(folder))
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    try:
+        yield f"http://127.0.0.1:{server.server_address[1]}/"
+    finally:
+        server.shutdown()
+        server.server_close()
+
+
+class _Quiet(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, *args):
+        pass
+
+
+def picture(page) -> np.ndarray:
+    """The page as it shows now, RGB."""
+    from io import BytesIO
+
+    from PIL import Image
+
+    return np.asarray(Image.open(BytesIO(page.screenshot())).convert("RGB"))
+
+
+def frame(page) -> None:
+    page.evaluate("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
+
+
+def check_views(site, page_html: str, look, ready: str | None = None,
+                yaw_offset: float = 0.0) -> None:
+    """Open ``page_html`` (written into the export) on 127.0.0.1 and, at each
+    of the six VIEWS, check that the picture shows the directions it should;
+    ``look(page, yaw, pitch)`` turns the viewer and gives back the view it took."""
+    (site / "view.html").write_text(page_html)
+    with http_folder(site) as base, chromium() as browser:
+        page = browser.new_page(viewport={"width": SIZE, "height": SIZE})
+        errors = []
+        page.on("pageerror", lambda e: errors.append(str(e)))
+        page.goto(base + "view.html")
+        if ready:
+            page.wait_for_function(ready, timeout=30000)
+        for yaw, pitch in VIEWS:
+            taken = look(page, yaw, pitch)
+            err = shown_errors(picture(page), *taken, yaw_offset=yaw_offset)
+            assert err.max() < 3.0, (yaw, pitch, taken, err.round(1))
+        assert errors == []
+
+
+@pytest.mark.slow
+def test_marzipano_shows_every_direction_where_it_should(tmp_path):
+    site = export_tour(one_room(tmp_path), "marzipano", tmp_path / "site")
+    shutil.copy(VENDOR / "marzipano" / "marzipano.js", site)
+
+    def look(page, yaw, pitch):  # Marzipano: radians, pitch positive downward
+        page.evaluate(f"look({math.radians(yaw)}, {-math.radians(pitch)}, {math.radians(FOV)})")
+        page.wait_for_function("window.stable === true", timeout=30000)
+        return yaw, pitch
+
+    check_views(site, MARZIPANO_PAGE.format(size=SIZE), look)
+
+
+PANNELLUM_PAGE = """<!DOCTYPE html><html><head><link rel="stylesheet" href="pannellum.css">
+<style>.pnlm-controls-container, .pnlm-load-box, .pnlm-hotspot-base {{display: none !important}}</style>
+</head><body style="margin:0"><div id="p" style="width:{size}px;height:{size}px"></div>
+<script src="pannellum.js"></script><script>
+window.ready = false;
+fetch("tour.json").then(r => r.json()).then(function (config) {{
+  config.default.showControls = false;
+  window.viewer = pannellum.viewer('p', config);
+  viewer.on('load', function () {{ window.ready = true; }});
+}});
+window.look = function (yaw, pitch, hfov) {{
+  viewer.setHfov(hfov, false); viewer.setYaw(yaw, false); viewer.setPitch(pitch, false);
+  return [viewer.getYaw(), viewer.getPitch()]; }};
+</script></body></html>"""
+
+
+@pytest.mark.slow
+def test_pannellum_shows_every_direction_where_it_should(tmp_path):
+    site = export_tour(one_room(tmp_path), "pannellum", tmp_path / "site")
+    for name in ("pannellum.js", "pannellum.css"):
+        shutil.copy(VENDOR / "pannellum" / name, site)
+
+    def look(page, yaw, pitch):
+        # Pannellum: degrees, pitch up; it keeps the view off the poles, so
+        # the view it took is the one checked.
+        taken = page.evaluate(f"look({FOV}, 0, 0), look({yaw}, {pitch}, {FOV})")
+        frame(page)
+        return taken
+
+    check_views(site, PANNELLUM_PAGE.format(size=SIZE), look, ready="window.ready === true")
+
+
+PSV_PAGE = """<!DOCTYPE html><html><head><link rel="stylesheet" href="psv.css">
+<style>.psv-navbar, .psv-loader-container {{display: none !important}}</style></head>
+<body style="margin:0"><div id="p" style="width:{size}px;height:{size}px"></div>
+<script src="psv.js"></script><script>
+window.ready = false;
+fetch("tour.json").then(r => r.json()).then(function (tour) {{
+  var node = tour.nodes[0];
+  window.viewer = new PhotoSphereViewer.Viewer({{
+    container: document.getElementById('p'), adapter: PhotoSphereViewer.CubemapAdapter,
+    panorama: node.panorama, sphereCorrection: node.sphereCorrection, navbar: false,
+    minFov: {fov}, maxFov: {fov}, defaultZoomLvl: 0}});
+  viewer.addEventListener('ready', function () {{ window.ready = true; }}, {{once: true}});
+}});
+window.look = function (yaw, pitch) {{ viewer.rotate({{yaw: yaw, pitch: pitch}});
+  var p = viewer.getPosition(); return [p.yaw, p.pitch]; }};
+</script></body></html>"""
+
+
+@pytest.mark.slow
+def test_psv_shows_every_direction_where_it_should_with_a_yaw_offset(tmp_path):
+    # Faces whose yaw 0 looks 30° east of north: the viewer, given
+    # sphereCorrection, must show world directions where they are.
+    site = export_tour(one_room(tmp_path, yaw_offset=30.0), "psv", tmp_path / "site")
+    for name in ("psv.js", "psv.css"):
+        shutil.copy(Path(__file__).resolve().parents[1] / "tour" / "web" / "vendor" / name, site)
+
+    def look(page, yaw, pitch):
+        y, p = page.evaluate(f"look({math.radians(yaw)}, {math.radians(pitch)})")
+        frame(page)
+        return math.degrees(y), math.degrees(p)
+
+    check_views(site, PSV_PAGE.format(size=SIZE, fov=FOV), look, ready="window.ready === true",
+                yaw_offset=30.0)
+
+
+GLTF_PAGE = """<!DOCTYPE html><html><body style="margin:0">
+<script type="importmap">{{"imports": {{"three": "./three/three.module.min.js",
+  "three/addons/": "./three/addons/"}}}}</script>
+<script type="module">
+import * as THREE from 'three';
+import {{ GLTFLoader }} from 'three/addons/loaders/GLTFLoader.js';
+const renderer = new THREE.WebGLRenderer({{preserveDrawingBuffer: true}});
+renderer.setSize({size}, {size});
+document.body.appendChild(renderer.domElement);
+const scene = new THREE.Scene();
+const camera = new THREE.PerspectiveCamera({fov}, 1, 0.01, 10);
+new GLTFLoader().load("{file}", function (gltf) {{
+  scene.add(gltf.scene);
+  window.look = function (x, y, z) {{  // a direction in glTF's world
+    camera.lookAt(x, y, z); renderer.render(scene, camera); }};
+  window.ready = true;
+}}, undefined, function (e) {{ window.failed = String(e); }});
+</script></body></html>"""
+
+
+@pytest.mark.slow
+def test_gltf_shows_every_direction_where_it_should_in_three_js(tmp_path):
+    site = export_tour(one_room(tmp_path, yaw_offset=30.0), "gltf", tmp_path / "site")
+    shutil.copytree(VENDOR / "three", site / "three")
+
+    def look(page, yaw, pitch):
+        assert page.evaluate("window.failed || null") is None
+        pitch = max(-88.0, min(88.0, pitch))  # lookAt with up +y cannot look straight up
+        y, p = math.radians(yaw), math.radians(pitch)
+        d = (math.sin(y) * math.cos(p), math.cos(y) * math.cos(p), math.sin(p))
+        page.evaluate(f"look({d[0]}, {d[2]}, {-d[1]})")  # glTF: our (x, y, z) is (x, z, -y)
+        return yaw, pitch
+
+    check_views(site, GLTF_PAGE.format(size=SIZE, fov=FOV, file="000-n0.glb"), look,
+                ready="window.ready === true || window.failed", yaw_offset=30.0)
+
+
+def hotspot_centres(page, selector: str) -> list[tuple[float, float]]:
+    """Screen centres of the hotspot elements the viewer shows (it hides
+    those behind the view)."""
+    return page.evaluate(f"""Array.from(document.querySelectorAll({selector!r})).filter(e =>
+        getComputedStyle(e).visibility !== 'hidden' && getComputedStyle(e).display !== 'none'
+        ).map(e => {{
+        var r = e.getBoundingClientRect(); return [r.left + r.width / 2, r.top + r.height / 2]; }})""")
+
+
+def target_direction(tour_file, node: str, target: str) -> np.ndarray:
+    """Where the link's marker stands, seen from the eye: the centre of the
+    target's disc on its floor (as the desktop viewer and tour web put it)."""
+    from tour.tourfile import load
+
+    t = load(tour_file)
+    eye = np.array(t.eye(node))
+    other = t.nodes[target]
+    d = np.array([other.x, other.y, 0.0]) - eye
+    return d / np.linalg.norm(d)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("viewer", ["marzipano", "pannellum"])
+def test_the_pixel_under_each_link_hotspot_points_at_its_target(tmp_path, viewer):
+    # Three rooms in a row along +x: from the middle one, one link east, one west.
+    tour = make_tour(tmp_path / "rooms", count=3, n=128)
+    from tour.tourfile import load, save
+
+    t = load(tour)
+    t.start = "n1"
+    save(t, tour)
+    site = export_tour(tour, viewer, tmp_path / "site")
+    if viewer == "marzipano":
+        shutil.copy(VENDOR / "marzipano" / "marzipano.js", site)
+        text = MARZIPANO_PAGE.format(size=SIZE).replace("APP_DATA.scenes[0]", "APP_DATA.scenes[1]")
+        selector, hide = ".link", ".link"
+    else:
+        for name in ("pannellum.js", "pannellum.css"):
+            shutil.copy(VENDOR / "pannellum" / name, site)
+        text = PANNELLUM_PAGE.format(size=SIZE).replace(", .pnlm-hotspot-base", "")
+        selector, hide = ".pnlm-hotspot-base", ".pnlm-hotspot-base"
+    (site / "view.html").write_text(text)
+    with http_folder(site) as base, chromium() as browser:
+        page = browser.new_page(viewport={"width": SIZE, "height": SIZE})
+        page.goto(base + "view.html")
+        for yaw in (90, -90):  # look down toward each link in turn
+            if viewer == "marzipano":
+                page.evaluate(f"look({math.radians(yaw)}, {math.radians(25)}, {math.radians(FOV)})")
+                page.wait_for_function("window.stable === true", timeout=30000)
+            else:
+                page.wait_for_function("window.ready === true", timeout=30000)
+                page.evaluate(f"look({FOV}, 0, 0), look({yaw}, -25, {FOV})")
+                frame(page)
+            centres = hotspot_centres(page, selector)
+            page.add_style_tag(content=f"{hide} {{visibility: hidden !important}}")
+            frame(page)
+            image = picture(page)
+            page.add_style_tag(content=f"{hide} {{visibility: visible !important}}")
+            target = "n2" if yaw == 90 else "n0"
+            seen = [(x, y) for x, y in centres if 8 <= x < SIZE - 8 and 8 <= y < SIZE - 8]
+            assert len(seen) == 1, centres
+            x, y = (int(round(v)) for v in seen[0])
+            got = decode(image[y - 2:y + 3, x - 2:x + 3].mean((0, 1)))[0]
+            err = angles_deg(got, target_direction(tour, "n1", target))
+            assert err < 2.0, (viewer, target, err)
