@@ -38,6 +38,21 @@ MIN_LEVEL = 32
 #: of llvmpipe time, so a jump or a landed decode never stalls a frame.
 UPLOAD_BYTES = 4 * 2**20
 
+#: The face actors' fragment shader: the texel and the actor's opacity, no
+#: more. VTK's default one (colour terms, lighting branches, a discard)
+#: draws the same pixels but costs llvmpipe a fifth of a turning frame more
+#: (measured at 1280×720: 17.6 → 13.7 ms of CPU for the cube).
+FACE_SHADER = """//VTK::System::Dec
+in vec2 tcoordVCVSOutput;
+uniform sampler2D actortexture;
+uniform float opacityUniform;
+//VTK::Output::Dec
+void main()
+{
+  gl_FragData[0] = vec4(texture(actortexture, tcoordVCVSOutput).rgb, opacityUniform);
+}
+"""
+
 
 class Pyramid:
     """Padded faces of one cube at sizes N, N/2, … down to MIN_LEVEL.
@@ -238,6 +253,7 @@ class Skybox:
             prop.LightingOff()
             prop.SetAmbient(1.0)
             prop.SetDiffuse(0.0)
+            actor.GetShaderProperty().SetFragmentShaderCode(FACE_SHADER)
             actor.SetScale(scale)
             self.actors.append(actor)
         self.pyramid: Pyramid | None = None
