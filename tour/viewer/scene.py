@@ -68,8 +68,9 @@ class Scene:
         # The cube is opaque except while a fade runs: drawn without blending,
         # a frame costs llvmpipe ~7% less (measured single-threaded, same pixels).
         state = self.window.GetState()
+        self._blend = False             # whether the incoming cube is drawn translucent now
         self.sky_renderer.AddObserver(
-            "StartEvent", lambda *_: None if self.fade.active else state.vtkglDisable(GL_BLEND))
+            "StartEvent", lambda *_: None if self._blend else state.vtkglDisable(GL_BLEND))
         self.sky_renderer.AddObserver("EndEvent", lambda *_: state.vtkglEnable(GL_BLEND))
         self.look = Look()
         self.node: str | None = None
@@ -100,7 +101,7 @@ class Scene:
         apply(self.sky_renderer.GetActiveCamera(), look)
         w, h = self.size
         for s in self.skies:
-            if s.visible:
+            if s.visible or s is self.sky:
                 s.relevel(look.fov, h)
         if self.node is not None:
             self.plan.set_cone(self.node, look.yaw, g.horizontal_fov(look.fov, w, h))
@@ -169,14 +170,20 @@ class Scene:
         if opacity >= 1.0:
             self.finish_fade()
             return False
+        # At opacity 0 (the fade's first frame) the incoming cube would change
+        # no pixel: not drawing it makes that frame a plain one.
+        self.sky.set_visible(opacity > 0.0)
         self.sky.set_opacity(opacity)
+        self._blend = opacity > 0.0
         return True
 
     def finish_fade(self) -> None:
         """End a running fade now: the outgoing cube hidden, the new one opaque."""
         self.fade.finish()
         self.skies[1 - self.current_sky].set_visible(False)
+        self.sky.set_visible(True)
         self.sky.set_opacity(1.0)
+        self._blend = False
 
     # --- toggles ------------------------------------------------------------
 

@@ -69,6 +69,7 @@ class Viewer:
         self.offscreen = offscreen
         self.history: list[str] = []
         self._refining = None
+        self._jumped = False     # no face is uploaded in the frame after a jump
         self._frame_times: list[float] = []
         self._toggles = dict(construction=construction, plan=True, help=False, fps=False,
                              fullscreen=False)
@@ -176,6 +177,7 @@ class Viewer:
             # it more than they gain: they wait for it (see FaceCache.hold).
             self.cache.hold()
         self._refining = refining
+        self._jumped = True
         self.node = node_id
         self.floor = self.tour.nodes[node_id].floor
         self.scene.show_node(node_id, pyramid, fade=not strict)
@@ -208,8 +210,9 @@ class Viewer:
         self.scene.upgrade(complete=True)
         self.scene.finish_fade()
 
-    def _poll(self) -> bool:
-        """Swap in a full decode that has landed; True if the picture changed."""
+    def _poll(self, upload: bool = True) -> bool:
+        """Swap in a full decode that has landed, and upload the next faces
+        of the level needed (if ``upload``); True if the picture changed."""
         changed = self.scene.hud.tick()
         if self._refining is not None and self._refining[1].done():
             node_id, future = self._refining
@@ -221,7 +224,7 @@ class Viewer:
             elif node_id == self.node:
                 self.scene.hud.say(self.cache.error(node_id) or "faces could not be decoded")
                 changed = True
-        return self.scene.upgrade() or changed
+        return (upload and self.scene.upgrade()) or changed
 
     # --- input --------------------------------------------------------------
 
@@ -293,8 +296,12 @@ class Viewer:
     # --- frames -------------------------------------------------------------
 
     def render(self) -> None:
-        """Draw a frame (swapping in a landed full decode first)."""
-        self._poll()
+        """Draw a frame (swapping in a landed full decode first). The first
+        frame after a jump uploads nothing: it shows what is on the GPU
+        already (a preloaded level, stand-ins), the faces of the level
+        needed come a few a frame from the next one on."""
+        self._poll(upload=not self._jumped)
+        self._jumped = False
         t = time.perf_counter()
         self.scene.render()
         self._frame_times = (self._frame_times + [time.perf_counter() - t])[-30:]
