@@ -5,9 +5,11 @@ key ``1``-``9`` that takes it, in ``tour.neighbours`` order) and its title.
 Markers are placed at the neighbour's floor position relative to the eye
 (the camera sits at the origin, so world − eye); their size grows with the
 distance, so a far one stays readable. One whose centre is behind the
-viewer is hidden. Nothing is hidden as occluded: there is no depth data,
-and links are lines of sight (``tour bake`` links only eyes with a clear
-segment between them, at eye and at knee height).
+viewer is hidden, and so is one whose floor point is occluded: where the
+node has depth faces (``Node.load_depth``), the surface along the ray to it
+is nearer than the point by more than OCCLUDED_BY (a wall between). Without
+depth nothing is hidden as occluded: links are lines of sight (``tour bake``
+links only eyes with a clear segment between them, at eye and knee height).
 Labels are laid out in the window on every change of view (labels.py): clear
 of the HUD and the plan inset, inside the window, apart from each other.
 Picking is an exact ray test against the marker's outer circle, so a click
@@ -34,6 +36,10 @@ SIZE, MIN_RADIUS, MAX_RADIUS = 0.1, 0.32, 1.5
 OUTER = 1.1
 LIFT = 0.01        # metres the light parts sit above their dark outline
 FONT = 19
+#: A marker is occluded when the depth along its ray is short of its floor
+#: point by more than this fraction of the distance, and at least OCCLUDED_M
+#: metres: depth faces are coarse, and the floor is seen at a grazing angle.
+OCCLUDED_BY, OCCLUDED_M = 0.1, 0.25
 
 
 def radius_for(distance: float) -> float:
@@ -99,7 +105,8 @@ class Hotspot:
         vtk.vtkTextRenderer.GetInstance().GetBoundingBox(tp, self.text.GetInput(), b, 72)
         self.extent = b                   # label pixels relative to its display position
         self.rim = centre + OUTER * radius * _RIM   # points of the outer circle
-        self.shown = True                 # the marker is in front of the viewer
+        self.occluded = False             # a surface lies between the eye and it
+        self.shown = True                 # the marker is in front of the viewer, not occluded
         self.label_box: tuple | None = None  # x0, y0, x1, y1 (top-left origin) if shown
         self.highlight(False)
 
@@ -158,6 +165,7 @@ class Hotspots:
 
     def _build(self, tour, node_id: str):
         eye = np.array(tour.eye(node_id))
+        depth = node_depth(tour.nodes[node_id])
         items = []
         for i, target in enumerate(tour.neighbours(node_id), 1):
             other = tour.nodes[target]
@@ -166,6 +174,8 @@ class Hotspots:
                 centre[2] = -tour.eye_height
             distance = float(np.hypot(centre[0], centre[1]))
             h = Hotspot(target, i if i <= 9 else None, other.label(), centre, radius_for(distance))
+            if depth is not None:
+                h.occluded = occluded(depth, centre, tour.nodes[node_id].yaw_offset)
             for a in h.actors:
                 a.SetVisibility(False)
                 self.renderer.AddViewProp(a)
@@ -197,7 +207,7 @@ class Hotspots:
         self._built.move_to_end(node_id)
         self.items, self._points = built
         for h in self.items:
-            h.shown, h.label_box = True, None
+            h.shown, h.label_box = not h.occluded, None
         self._apply_visibility()
 
     def place(self, look, size, keepouts) -> None:
@@ -213,7 +223,7 @@ class Hotspots:
         points = _project(basis, w, h, self._points)       # centre, then rim, per marker
         for k, hs in enumerate(self.items):
             p, rim = points[k * 17], points[k * 17 + 1:(k + 1) * 17]
-            hs.shown = not np.isnan(p[0])
+            hs.shown = not np.isnan(p[0]) and not hs.occluded
             hs.label_box = None
             rim = rim[~np.isnan(rim[:, 0])]
             box = (*rim.min(0), *rim.max(0)) if hs.shown and len(rim) else None
@@ -278,6 +288,41 @@ class Hotspots:
             h.highlight(True)
         self.hovered = h
         return True
+
+
+def node_depth(node):
+    """The node's depth cube, or None without one (or when its files cannot
+    be read: then no marker is hidden as occluded; ``tour validate`` names
+    the bad file)."""
+    from ..errors import TourError
+
+    try:
+        return node.load_depth()
+    except (TourError, OSError, ValueError):
+        return None
+
+
+def occluded(depth, centre, yaw_offset: float = 0.0) -> bool:
+    """Whether the depth cube (faces turned by ``yaw_offset``, as the colour
+    faces are) holds a surface nearer than the floor point ``centre`` (world,
+    relative to the eye) along its ray, by more than the tolerance. The
+    farthest of the four texels around the ray counts: a coarse depth face
+    must not hide a marker on the open floor."""
+    distance = float(np.linalg.norm(centre))
+    if distance < 1e-9:
+        return False
+    d = g.turn_yaw(np.asarray(centre, float) / distance, -yaw_offset)
+    k, a, b = g.face_of(d)
+    face = depth.faces[g.FACES[int(k)]]
+    n = face.shape[0]
+    col, row = g.face_pixel(a, b, n)
+    c0, r0 = int(np.floor(col)), int(np.floor(row))
+    cols = np.clip([c0, c0 + 1], 0, n - 1)
+    rows = np.clip([r0, r0 + 1], 0, n - 1)
+    near = face[np.ix_(rows, cols)]
+    if np.isnan(near).all():
+        return False
+    return bool(np.nanmax(near) < distance - max(OCCLUDED_M, OCCLUDED_BY * distance))
 
 
 def floor_z(tour, node_id: str) -> float:

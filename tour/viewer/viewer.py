@@ -276,10 +276,10 @@ class Viewer:
 
     def hotspot_pixel(self, target: str) -> tuple[float, float] | None:
         """Window pixel of the centre of the hotspot toward ``target`` (None if
-        there is none or it is out of view)."""
+        there is none, it is occluded or out of view)."""
         w, h = self.size
         for hs in self.scene.hotspots.items:
-            if hs.target == target:
+            if hs.target == target and not hs.occluded:
                 p = project(self.scene.look, w, h, hs.centre)
                 if p is not None and 0 <= p[0] < w and 0 <= p[1] < h:
                     return p
