@@ -142,12 +142,41 @@ def _construct_list(loader: _Loader, node: yaml.SequenceNode) -> YamlList:
 _Loader.add_constructor("tag:yaml.org,2002:map", _construct_map)
 _Loader.add_constructor("tag:yaml.org,2002:seq", _construct_list)
 
+#: Tour files up to this size are scanned by libyaml when PyYAML has it
+#: (ten times quicker: most of `tour info`'s time on the demo went to
+#: PyYAML's pure-Python scanner). Larger ones, and any file libyaml refuses,
+#: go through the pure-Python loader, whose messages are the ones we word
+#: (and whose recursion stops at Python's limit, where libyaml's C recursion
+#: is bounded only by the file's size).
+C_LOADER_BYTES = 64 * 2**10
+
+if getattr(yaml, "__with_libyaml__", False):
+    class _CLoader(yaml.CSafeLoader):
+        """libyaml's scanner and parser, with _Loader's constructors."""
+
+    _CLoader.add_constructor("tag:yaml.org,2002:map", _construct_map)
+    _CLoader.add_constructor("tag:yaml.org,2002:seq", _construct_list)
+else:  # pragma: no cover - PyYAML built without libyaml
+    _CLoader = None
+
 
 def parse(path):
     """The YAML document of a tour file, as plain values (YamlMap, YamlList,
     str, int, float, bool, None); TourError for a file that is not one."""
     shown = str(path)
     text = _read_text(Path(path), shown)
+    if _CLoader is not None and len(text) <= C_LOADER_BYTES:
+        loader = _CLoader(text)
+        loader.shown = shown
+        try:
+            root = loader.get_single_node()
+            if root is not None:
+                _check_size(root, shown)
+                return loader.construct_document(root)
+        except (yaml.YAMLError, RecursionError):
+            pass                 # worded below, as the pure-Python loader finds it
+        finally:
+            loader.dispose()
     loader = _Loader(text)  # the text is checked: YAML's reader accepts every character
     loader.shown = shown
     try:
@@ -252,13 +281,14 @@ _SURROGATE = re.compile("[\ud800-\udfff]")
 def _check_scalar(node: yaml.ScalarNode, shown: str, line: int) -> None:
     """A lone surrogate (from an escape such as "\\udc80") is no character: it
     cannot be printed, saved as UTF-8 or name a file. A number longer than
-    MAX_DIGITS is refused before Python turns it into an integer."""
+    MAX_DIGITS is refused before Python turns it into an integer (a plain
+    scalar's style is None from PyYAML, "" from libyaml)."""
     bad = _SURROGATE.search(node.value)
     if bad is not None:
         raise TourError(f"{shown}:{line}: the text holds \\u{ord(bad.group()):04x}, half of "
                         "a UTF-16 surrogate pair and no character: write the character "
                         "itself (the file is UTF-8) or remove the escape")
-    if node.style is None and len(node.value) > MAX_DIGITS \
+    if not node.style and len(node.value) > MAX_DIGITS \
             and node.tag == "tag:yaml.org,2002:int" or (
             node.tag == "tag:yaml.org,2002:float" and len(node.value) > 4 * MAX_DIGITS):
         digits = sum(c.isalnum() for c in node.value)
