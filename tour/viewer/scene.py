@@ -73,6 +73,7 @@ class Scene:
             "StartEvent", lambda *_: None if self._blend else state.vtkglDisable(GL_BLEND))
         self.sky_renderer.AddObserver("EndEvent", lambda *_: state.vtkglEnable(GL_BLEND))
         self.look = Look()
+        self.moving = False             # turning by hand: see set_moving
         self.node: str | None = None
         self.yaw_offset = 0.0
 
@@ -91,7 +92,7 @@ class Scene:
         preview) at the pyramid level the current fov needs."""
         sky = self.sky
         return (sky.pyramid is not None and not sky.pyramid.preview and not sky.pending
-                and sky.level == sky.pyramid.level_for(self.look.fov, self.size[1]))
+                and not sky.drafted and sky.level == sky.pyramid.level_for(self.look.fov, self.size[1]))
 
     # --- state --------------------------------------------------------------
 
@@ -113,6 +114,8 @@ class Scene:
         drawn from a smaller level at first (see Skybox; ``upgrade``)."""
         node = self.tour.nodes[node_id]
         old, new = self.sky, self.skies[1 - self.current_sky]
+        self.moving = False        # the new cube starts at the level needed
+        old.draft(False)
         fading = fade and self.fade.mode == "fade" and old.pyramid is not None
         new.show(pyramid, self.look.fov, self.size[1], node.yaw_offset, uploads=0)
         new.set_visible(True)
@@ -144,8 +147,23 @@ class Scene:
 
     def upgrade(self, complete: bool = False) -> bool:
         """Upload the next faces of the level needed (all of them if
-        ``complete``); True if the picture changed."""
+        ``complete``, which also ends a turn's draft); True if the picture
+        changed. Nothing is uploaded while turning by hand."""
+        if complete:
+            self.set_moving(False)
+        elif self.moving:
+            return False
         return self.sky.upgrade(None if complete else UPLOAD_BYTES)
+
+    def set_moving(self, on: bool) -> bool:
+        """Whether the view is being turned by hand (a held key, a drag):
+        meanwhile the cube is drawn from the level below where it is on the
+        GPU and nothing is uploaded, so every frame is quick; the first frame
+        after is the level needed again. True if the picture changed."""
+        if on == self.moving:
+            return False
+        self.moving = on
+        return self.sky.draft(on)
 
     def preload(self, pyramid: Pyramid) -> bool:
         """Upload one face of a node's pyramid, at the level below the one the

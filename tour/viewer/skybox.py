@@ -261,6 +261,9 @@ class Skybox:
         self.yaw_offset = 0.0
         # What each face draws: (pyramid, level), or None.
         self.drawn: list = [None] * 6
+        # Faces drawn from the level below while turning: face -> the full
+        # level's texture, kept in the pool (see ``draft``).
+        self._drafted: dict = {}
 
     # --- the actors as one ------------------------------------------------
 
@@ -285,9 +288,50 @@ class Skybox:
             a.GetProperty().SetOpacity(opacity)
 
     def clear(self) -> None:
+        self._undraft()
         for a in self.actors:
             a.SetTexture(None)
         self.pyramid, self.level, self.drawn = None, None, [None] * 6
+
+    # --- turning ------------------------------------------------------------
+
+    def draft(self, on: bool) -> bool:
+        """While turning (``on``): each face drawn at the level needed is drawn
+        from the level below where that is on the GPU already (a quarter of
+        the texels: llvmpipe samples it ~4 ms quicker a 1280×720 frame), its
+        full texture kept; off: the full level again, uploading nothing.
+        Still frames are the level needed, exactly. True if a face changed."""
+        pyramid, level = self.pyramid, self.level
+        if not on:
+            changed = bool(self._drafted)
+            for face in list(self._drafted):
+                if self.drawn[face] == (pyramid, level + 1):
+                    self._draw(face, level)
+            self._undraft()
+            return changed
+        if pyramid is None or level + 1 >= len(pyramid.levels):
+            return False
+        changed = False
+        for face in range(6):
+            d = self.drawn[face]
+            if d is None or d[0] is not pyramid or d[1] != level or face in self._drafted \
+                    or not self.pool.has_face(pyramid, level + 1, face):
+                continue
+            full = self.actors[face].GetTexture()
+            self._drafted[face] = full
+            self.pool.in_use.add(full)
+            self._draw(face, level + 1)
+            changed = True
+        return changed
+
+    @property
+    def drafted(self) -> bool:
+        return bool(self._drafted)
+
+    def _undraft(self) -> None:
+        for t in self._drafted.values():
+            self.pool.in_use.discard(t)
+        self._drafted = {}
 
     # --- what is drawn ----------------------------------------------------
 
@@ -304,6 +348,7 @@ class Skybox:
         self.yaw_offset = yaw_offset
         if pyramid is not self.pyramid:
             keep = keep and self.pyramid is not None
+        self._undraft()
         self.pyramid, self.level = pyramid, level
         return self._fill(uploads, keep)
 
@@ -320,7 +365,11 @@ class Skybox:
 
     @property
     def pending(self) -> bool:
-        """Whether some face still draws something else than the level needed."""
+        """Whether some face still draws something else than the level needed
+        (not counting faces drafted while turning)."""
+        if self._drafted:
+            return any(d is None or d[0] is not self.pyramid or d[1] != self.level
+                       for i, d in enumerate(self.drawn) if i not in self._drafted)
         return self.pyramid is not None and any(
             d is None or d[0] is not self.pyramid or d[1] != self.level for d in self.drawn)
 
@@ -335,7 +384,7 @@ class Skybox:
         spent, changed = 0, False
         for face in range(6):
             d = self.drawn[face]
-            if d is not None and d[0] is pyramid and d[1] == level:
+            if d is not None and d[0] is pyramid and d[1] == level or face in self._drafted:
                 continue
             made = pool.has_face(pyramid, level, face)
             cost = 0 if made else pyramid.face_bytes(level)

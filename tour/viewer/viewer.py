@@ -185,11 +185,15 @@ class Viewer:
         return True
 
     def idle(self) -> bool:
-        """Work to do while nobody is turning: upload one decoded neighbour's
-        texture so that jumping there is a swap; True if it did. With no
+        """Work to do while nobody is turning: upload one face of the level
+        below of the node shown (turning draws it), else of a decoded
+        neighbour so that jumping there is a swap; True if it did. With no
         upload left, one neighbour's hotspots are built instead (a few ms),
         so that a jump there builds nothing either."""
         self.cache.release()
+        here = self.scene.sky.pyramid      # the level below, which turning draws
+        if here is not None and not here.preview and self.scene.preload(here):
+            return True
         near = self.tour.neighbours(self.node)
         for node_id in near:
             pyramid = self.cache.get(node_id)
