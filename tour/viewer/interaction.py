@@ -9,7 +9,10 @@ repeating timer (about one display frame) draws at most one frame per tick,
 turns by the time a key is held (held.py), drives a fade to its end, swaps
 in full decodes as they land and expires HUD messages. So a jump, however
 started, finishes with no further input, and a release or ``q`` acts on the
-next tick however many key repeats were sent.
+next tick however many key repeats were sent. Each tick also asks the X
+server whether a held key is still down (keyboard.py): a release stuck in
+the queue behind frames stops the turn all the same, and the auto-repeat
+presses queued before it are dropped.
 Every callback goes through a Guard (guard.py): nothing raised in one reaches
 the terminal as a traceback. ``close`` takes the loop down in an order that
 is safe with events still queued: timer, observers, then the window.
@@ -24,11 +27,14 @@ import vtk
 from .actions import TURNS, click, quit_viewer, turn
 from .guard import Guard
 from .held import RATE, Held
+from .keyboard import Keyboard
 from .keys import action_of
 
 CLICK_SLOP = 3     # pixels a press may move and still be a click
 TIMER_MS = 15      # a tick: about one display frame
 BREATH = 0.004     # seconds at least between frames, for pending events
+STALE = 0.5        # seconds after the X server said a held key was up in which
+                   # a press of it still waiting in the queue is a stale repeat
 
 
 def relayout(v) -> None:
@@ -53,6 +59,8 @@ class Interaction:
         self.guard = Guard(viewer.scene.hud.say, lambda: quit_viewer(viewer))
         self.timer: int | None = None
         self.held = Held()
+        self.keyboard = Keyboard(viewer.scene.window)
+        self.lifted: dict[str, float] = {}    # keysym -> when the keymap said it was up
         self.dirty = True              # a frame is owed
         self.frame_end = self.frame_cost = 0.0
         self._observed: list[tuple[object, int]] = []
@@ -99,18 +107,37 @@ class Interaction:
         v = self.v
         action = None if v._prompt is not None or v.scene.menu.open else action_of(keysym, shift)
         if action in TURNS:
+            now = time.perf_counter()
+            if self.keyboard.down(keysym) is False:
+                # Up already: a stale auto-repeat is dropped, a tap is one step.
+                stale = keysym in self.held.keys or now - self.lifted.get(keysym, -STALE) < STALE
+                if not stale:
+                    self.held.press(keysym, shift, now)
+                    self.held.release(keysym, now)
+                    v.press(keysym, shift=shift)
             # The step at once on a new press; a repeat only keeps the key down.
-            if self.held.press(keysym, shift, time.perf_counter()):
+            elif self.held.press(keysym, shift, now):
                 v.press(keysym, shift=shift)
         else:
             v.press(keysym, shift=shift)
         self.dirty = True
 
     def on_key_release(self, *_):
-        self.held.release(self.iren.GetKeySym() or "", time.perf_counter())
+        keysym = self.iren.GetKeySym() or ""
+        if self.keyboard.down(keysym) is True:
+            return          # half of an auto-repeat pair: the key is still down
+        self.held.release(keysym, time.perf_counter())
+
+    def moving(self) -> bool:
+        """Whether the view is being turned by hand: a turning key not let go, a drag."""
+        return self.dragging or any(k.released is None for k in self.held.keys.values())
 
     def turn_held(self, now: float) -> bool:
-        """Turn by the time each held key has been down; True if it turned."""
+        """Turn by the time each held key has been down; True if it turned.
+        A key the X server says is up is released now, whatever the queue holds."""
+        for keysym, k in self.held.keys.items():
+            if k.released is None and self.keyboard.down(keysym) is False:
+                k.released = self.lifted[keysym] = now
         turned = False
         for keysym, shift, seconds in self.held.advance(now):
             action = action_of(keysym, shift)
@@ -155,7 +182,7 @@ class Interaction:
         therefore waits a breath after the last one (a quarter of its cost)
         during which the loop reads every pending event."""
         now = time.perf_counter()
-        if self.turn_held(now) or self.v._poll():
+        if self.turn_held(now) | self.v.scene.set_moving(self.moving()) or self.v._poll():
             self.dirty = True
         if not (self.dirty or self.v.scene.fade.active or self.v.state.fps):
             if self.pressed is None and not self.held.busy:
