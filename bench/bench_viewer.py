@@ -67,15 +67,19 @@ def procedural_cube(n: int, seed: int) -> CubeMap:
     return CubeMap(faces)
 
 
-def turning(render, frames: int, budget_s: float) -> float:
-    """Median fps over up to ``frames`` frames of ``render(i)``."""
-    times, t_end = [], time.perf_counter() + budget_s
+def turning(render, frames: int, budget_s: float, cpu: list | None = None) -> float:
+    """Median fps over up to ``frames`` frames of ``render(i)`` (and the
+    median process CPU ms of a frame appended to ``cpu``)."""
+    times, cpus, t_end = [], [], time.perf_counter() + budget_s
     for i in range(frames):
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         render(i)
         times.append(time.perf_counter() - t)
+        cpus.append(time.process_time() - c)
         if time.perf_counter() > t_end and len(times) >= 3:
             break
+    if cpu is not None:
+        cpu.append(1000 * statistics.median(cpus[1:] if len(cpus) > 2 else cpus))
     return 1.0 / statistics.median(times[1:] if len(times) > 2 else times)
 
 
@@ -123,10 +127,14 @@ def house_viewer(cache_mb=None):
     return Viewer(tour.load(HOUSE), size=WINDOW, offscreen=True, transition="fade", **kw)
 
 
-def house_turning(v):
+def house_turning(v, by_hand: bool = False):
+    """Turning frames through the API (the level the fov needs), or as a
+    held key or a drag turns in the window (``by_hand``: Scene.set_moving,
+    the level below)."""
     win = v.scene.window
 
     def frame(i):
+        v.scene.set_moving(by_hand)
         v.look(yaw=i * 1.5, pitch=10 * np.sin(i / 20))
         v.render()
         win.WaitForCompletion()
@@ -143,26 +151,32 @@ def quiet_decoders(v, timeout=60.0) -> None:
 
 def jumps(v, rounds: int) -> tuple[float, ...]:
     """Median ms from goto() to the first frame drawn: to a neighbour decoded
-    and preloaded (what the window's idle ticks leave), and to a node not
+    and preloaded (what the window's idle ticks leave; and to its second
+    frame, the fade's first blend, where the neighbour starts to show), and to a node not
     decoded (its 1/8 JPEG preview); the median ms of the full decode that
     a cold jump would wait for without the preview; and the process CPU ms
     of each jump and of a turning frame (all threads: decoders, llvmpipe),
     which a shared machine's load does not inflate as it does the wall time."""
     t = v.tour
-    warm, cold, full, warm_cpu, cold_cpu, turn_cpu = [], [], [], [], [], []
+    warm, warm2, cold, full, warm_cpu, cold_cpu, turn_cpu = [], [], [], [], [], [], []
     far = sorted(t.nodes)
     for i in range(rounds):
         v.settle()
         near = t.neighbours(v.state.node)
         v.cache.load_now(near[0])
+        quiet_decoders(v)                # as for the cold jump: no decoder running
         while v.idle():
             pass
+        v.render()
         s, c = time.perf_counter(), time.process_time()
         v.goto(near[0])
         v.render()
         v.scene.window.WaitForCompletion()
         warm.append(time.perf_counter() - s)
         warm_cpu.append(time.process_time() - c)
+        v.render()
+        v.scene.window.WaitForCompletion()
+        warm2.append(time.perf_counter() - s)
         v.settle()
         quiet_decoders(v)
         v.render()
@@ -183,7 +197,8 @@ def jumps(v, rounds: int) -> tuple[float, ...]:
         s = time.perf_counter()
         Pyramid(t.nodes[target].load_cube())
         full.append(time.perf_counter() - s)
-    return tuple(1000 * statistics.median(x) for x in (warm, cold, full, warm_cpu, cold_cpu, turn_cpu))
+    return tuple(1000 * statistics.median(x)
+                 for x in (warm, warm2, cold, full, warm_cpu, cold_cpu, turn_cpu))
 
 
 def rest_memory(cache_mb: int, walk: bool) -> None:
@@ -238,39 +253,49 @@ def main(argv=None) -> int:
           f"offscreen (EGL); machine: {machine(v.scene.window)}")
     v.render()
     v.settle()
-    ours = house_turning(v)
+    while v.idle():                  # the level below, for turning by hand
+        pass
+    ours, hand = house_turning(v), house_turning(v, by_hand=True)
     bare_frame, bare_window = bare_skybox(v.tour.nodes[v.state.node].load_cube())
     rows = {}
     for label, burning in (("quiet", 0), ("burners on both cores", 2)):
         with cpu_burners(burning) if burning else _nothing():
             time.sleep(0.5 if burning else 0)
             before = load()
-            a, b = [], []
-            for _ in range(4):               # interleaved, so both see the same load
+            a, b, c, hand_cpu = [], [], [], []
+            for _ in range(4):               # interleaved, so all see the same load
                 a.append(turning(ours, frames // 4, 15))
+                c.append(turning(hand, frames // 4, 15, hand_cpu))
                 b.append(turning(bare_frame, frames // 4, 15))
-            warm, cold, full, warm_cpu, cold_cpu, turn_cpu = jumps(v, rounds)
-            rows[label] = dict(fps=statistics.median(a), bare=statistics.median(b), warm=warm,
+            v.scene.set_moving(False)
+            turned = load()
+            warm, warm2, cold, full, warm_cpu, cold_cpu, turn_cpu = jumps(v, rounds)
+            rows[label] = dict(fps=statistics.median(a), hand=statistics.median(c),
+                               bare=statistics.median(b), warm=warm, warm2=warm2,
                                cold=cold, full=full, warm_cpu=warm_cpu, cold_cpu=cold_cpu,
-                               turn_cpu=turn_cpu, load=f"{before} → {load()}")
+                               turn_cpu=turn_cpu, hand_cpu=statistics.median(hand_cpu), load=f"{before} → {turned} → {load()}")
     v.close()
     bare_window.Finalize()
     q, l = rows["quiet"], rows["burners on both cores"]
     print(f"{'':44s}{'quiet':>12s}{'burners':>12s}  burners/quiet")
-    for key, name, unit in (("fps", "fps turning (plan inset, hotspots)", "fps"),
+    for key, name, unit in (("hand", "fps turning by hand (held key, drag)", "fps"),
+                            ("fps", "fps turning by the API (level needed)", "fps"),
                             ("bare", "fps turning, bare vtkSkybox (alternative)", "fps"),
                             ("warm", "jump to a preloaded neighbour, first frame", "ms"),
+                            ("warm2", "  and its second frame (first blend)", "ms"),
                             ("cold", "jump to a node not decoded, first frame", "ms"),
                             ("full", "its full decode (what the preview saves)", "ms"),
                             ("turn_cpu", "CPU of a turning frame (all threads)", "ms"),
+                            ("hand_cpu", "  of one turning by hand", "ms"),
                             ("warm_cpu", "CPU of the preloaded jump + first frame", "ms"),
                             ("cold_cpu", "CPU of the cold jump + first frame", "ms")):
         print(f"  {name:42s}{q[key]:9.1f} {unit:3s}{l[key]:9.1f} {unit:3s} {l[key] / q[key]:6.2f}")
     print(f"  ours/bare: quiet {q['fps'] / q['bare']:.2f}, burners {l['fps'] / l['bare']:.2f}; "
           f"cold first frame / full decode: quiet {q['cold'] / q['full']:.2f}, "
           f"burners {l['cold'] / l['full']:.2f}")
-    print(f"  targets under burners: ≥ 30 fps, cold first frame ≤ 150 ms; "
-          f"load averages (1 min) quiet {q['load']}, burners {l['load']}")
+    print(f"  targets under burners: ≥ 30 fps (aim ≥ 40), cold first frame ≤ 150 ms, "
+          f"preloaded first frame ≤ 50 ms (the fly transition's); load averages (1 min) "
+          f"before → after turning → after jumps: quiet {q['load']}, burners {l['load']}")
     print("resident memory at rest (fresh process each; RSS):")
     for walk in (False, True):
         new, new_what = memory_at_rest(DEFAULT_CACHE_MB, walk)

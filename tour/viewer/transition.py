@@ -5,9 +5,10 @@ opacity rising from 0 to 1 over at most 300 ms; the camera keeps turning
 freely meanwhile. A fade stays ``running`` until the frame at opacity 1 has
 been set up (``finish``): whoever draws frames (the window's timer, or
 ``Viewer.settle``) can tell that one more frame is owed, so a jump never
-rests on a blend of two nodes. Its clock starts at its first frame, which
-is at opacity 0 (the scene draws it as the outgoing cube alone, a plain
-frame): a jump's first frame costs no more than a turning one.
+rests on a blend of two nodes. A first frame that comes within FIRST of
+the start is drawn at opacity 0 (the scene draws it as the outgoing cube
+alone, a plain frame), so a jump's first frame costs no more than a
+turning one; the fade still ends FADE after its start.
 """
 
 from __future__ import annotations
@@ -16,6 +17,8 @@ import time
 
 #: Longest fade, seconds.
 FADE = 0.3
+#: A first frame this soon after the start shows the outgoing cube alone.
+FIRST = 0.1
 
 
 class Fade:
@@ -27,26 +30,27 @@ class Fade:
         self.mode = mode
         self.seconds = min(float(seconds), FADE)
         self._t0: float | None = None
-        self._running = False
+        self._first = False
 
     def start(self) -> None:
-        self._running, self._t0 = self.mode == "fade", None
+        self._t0 = time.perf_counter() if self.mode == "fade" else None
+        self._first = True
 
     @property
     def active(self) -> bool:
         """Whether the fade still owes frames (its last one at opacity 1 included)."""
-        return self._running
+        return self._t0 is not None
 
     def opacity(self) -> float:
-        """Opacity of the incoming cube now: 0 at the first call (the first
-        frame), 1 when due to end."""
-        if not self._running:
-            return 1.0
-        now = time.perf_counter()
+        """Opacity of the incoming cube now: 0 at the start, 1 when due to end."""
         if self._t0 is None:
-            self._t0 = now
-        return min(1.0, max(0.0, (now - self._t0) / self.seconds))
+            return 1.0
+        elapsed = time.perf_counter() - self._t0
+        first, self._first = self._first, False
+        if first and elapsed < FIRST:
+            return 0.0
+        return min(1.0, max(0.0, elapsed / self.seconds))
 
     def finish(self) -> None:
         """End the fade now (its next frame is the destination alone)."""
-        self._running, self._t0 = False, None
+        self._t0 = None
