@@ -115,7 +115,8 @@ def test_a_broken_start_node_is_an_error_before_any_window(tmp_path):
 
 
 def test_idle_time_uploads_neighbours_so_a_jump_is_a_swap():
-    """Idle ticks upload a face each, at the level below the one needed; the
+    """Idle ticks upload a face each, at the level below the one needed: the
+    node's own first (turning by hand draws it), then its neighbours'; the
     jump then swaps those in, and the level needed follows face by face."""
     from viewer_tours import four_node_tour, loader
 
@@ -128,7 +129,9 @@ def test_idle_time_uploads_neighbours_so_a_jump_is_a_swap():
         uploads = 0
         while v.idle():
             uploads += 1
-        assert uploads == 6 * len(v.tour.neighbours("a"))   # a face per tick
+        assert uploads == 6 * (1 + len(v.tour.neighbours("a")))   # a face per tick
+        here = v.scene.sky.pyramid
+        assert v.scene.textures.has(here, here.level_for(v.state.fov, H) + 1)
         pyramid = v.cache.get("b")
         level = pyramid.level_for(v.state.fov, H)
         assert v.scene.textures.has(pyramid, level + 1)
