@@ -78,3 +78,30 @@ def test_auto_repeat_pairs_are_coalesced_and_the_release_stops_the_turn():
     turned += sum(s for _, _, s in h.advance(let_go + 2 * REPEAT_GAP))   # let go: up to the release
     assert turned == pytest.approx(let_go - HOLD_DELAY)
     assert h.advance(let_go + 1) == [] and not h.busy
+
+
+def test_a_jumps_first_frame_is_the_outgoing_cube_alone_and_the_fade_still_ends_on_time(tmp_path):
+    """The fade's first frame, drawn at once, changes no pixel of the cube (the
+    incoming one is not drawn: a plain frame); the next is a blend; 300 ms
+    after the jump it is the destination alone."""
+    import time
+
+    t = tour.load(write_tour(tmp_path / "house", n=64))
+    v = Viewer(t, size=SIZE, offscreen=True, transition="fade")
+    try:
+        v.scene.plan.set_visible(False)
+        v.scene.hotspots.set_visible(False)
+        v.settle()
+        before = v.screenshot()
+        v.goto("b")
+        first = v.screenshot()
+        assert not v.scene.sky.visible and v.scene.fade.active
+        assert np.array_equal(first, before)
+        v.scene.fade._t0 = time.perf_counter() - 0.15          # half way, whatever the load
+        blend = v.screenshot()
+        assert v.scene.sky.visible and psnr(blend, before) < 40
+        v.scene.fade._t0 = time.perf_counter() - 0.301
+        v.render()
+        assert not v.scene.fade.active and v.scene.sky.visible
+    finally:
+        v.close()
