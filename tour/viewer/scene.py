@@ -68,10 +68,12 @@ class Scene:
         # The cube is opaque except while a fade runs: drawn without blending,
         # a frame costs llvmpipe ~7% less (measured single-threaded, same pixels).
         state = self.window.GetState()
+        self._blend = False             # whether the incoming cube is drawn translucent now
         self.sky_renderer.AddObserver(
-            "StartEvent", lambda *_: None if self.fade.active else state.vtkglDisable(GL_BLEND))
+            "StartEvent", lambda *_: None if self._blend else state.vtkglDisable(GL_BLEND))
         self.sky_renderer.AddObserver("EndEvent", lambda *_: state.vtkglEnable(GL_BLEND))
         self.look = Look()
+        self.moving = False             # turning by hand: see set_moving
         self.node: str | None = None
         self.yaw_offset = 0.0
 
@@ -90,7 +92,7 @@ class Scene:
         preview) at the pyramid level the current fov needs."""
         sky = self.sky
         return (sky.pyramid is not None and not sky.pyramid.preview and not sky.pending
-                and sky.level == sky.pyramid.level_for(self.look.fov, self.size[1]))
+                and not sky.drafted and sky.level == sky.pyramid.level_for(self.look.fov, self.size[1]))
 
     # --- state --------------------------------------------------------------
 
@@ -100,7 +102,7 @@ class Scene:
         apply(self.sky_renderer.GetActiveCamera(), look)
         w, h = self.size
         for s in self.skies:
-            if s.visible:
+            if s.visible or s is self.sky:
                 s.relevel(look.fov, h)
         if self.node is not None:
             self.plan.set_cone(self.node, look.yaw, g.horizontal_fov(look.fov, w, h))
@@ -112,6 +114,8 @@ class Scene:
         drawn from a smaller level at first (see Skybox; ``upgrade``)."""
         node = self.tour.nodes[node_id]
         old, new = self.sky, self.skies[1 - self.current_sky]
+        self.moving = False        # the new cube starts at the level needed
+        old.draft(False)
         fading = fade and self.fade.mode == "fade" and old.pyramid is not None
         new.show(pyramid, self.look.fov, self.size[1], node.yaw_offset, uploads=0)
         new.set_visible(True)
@@ -143,8 +147,23 @@ class Scene:
 
     def upgrade(self, complete: bool = False) -> bool:
         """Upload the next faces of the level needed (all of them if
-        ``complete``); True if the picture changed."""
+        ``complete``, which also ends a turn's draft); True if the picture
+        changed. Nothing is uploaded while turning by hand."""
+        if complete:
+            self.set_moving(False)
+        elif self.moving:
+            return False
         return self.sky.upgrade(None if complete else UPLOAD_BYTES)
+
+    def set_moving(self, on: bool) -> bool:
+        """Whether the view is being turned by hand (a held key, a drag):
+        meanwhile the cube is drawn from the level below where it is on the
+        GPU and nothing is uploaded, so every frame is quick; the first frame
+        after is the level needed again. True if the picture changed."""
+        if on == self.moving:
+            return False
+        self.moving = on
+        return self.sky.draft(on)
 
     def preload(self, pyramid: Pyramid) -> bool:
         """Upload one face of a node's pyramid, at the level below the one the
@@ -169,14 +188,20 @@ class Scene:
         if opacity >= 1.0:
             self.finish_fade()
             return False
+        # At opacity 0 (the fade's first frame) the incoming cube would change
+        # no pixel: not drawing it makes that frame a plain one.
+        self.sky.set_visible(opacity > 0.0)
         self.sky.set_opacity(opacity)
+        self._blend = opacity > 0.0
         return True
 
     def finish_fade(self) -> None:
         """End a running fade now: the outgoing cube hidden, the new one opaque."""
         self.fade.finish()
         self.skies[1 - self.current_sky].set_visible(False)
+        self.sky.set_visible(True)
         self.sky.set_opacity(1.0)
+        self._blend = False
 
     # --- toggles ------------------------------------------------------------
 

@@ -5,7 +5,10 @@ opacity rising from 0 to 1 over at most 300 ms; the camera keeps turning
 freely meanwhile. A fade stays ``running`` until the frame at opacity 1 has
 been set up (``finish``): whoever draws frames (the window's timer, or
 ``Viewer.settle``) can tell that one more frame is owed, so a jump never
-rests on a blend of two nodes.
+rests on a blend of two nodes. A first frame that comes within FIRST of
+the start is drawn at opacity 0 (the scene draws it as the outgoing cube
+alone, a plain frame), so a jump's first frame costs no more than a
+turning one; the fade still ends FADE after its start.
 """
 
 from __future__ import annotations
@@ -14,6 +17,8 @@ import time
 
 #: Longest fade, seconds.
 FADE = 0.3
+#: A first frame this soon after the start shows the outgoing cube alone.
+FIRST = 0.1
 
 
 class Fade:
@@ -25,9 +30,11 @@ class Fade:
         self.mode = mode
         self.seconds = min(float(seconds), FADE)
         self._t0: float | None = None
+        self._first = False
 
     def start(self) -> None:
         self._t0 = time.perf_counter() if self.mode == "fade" else None
+        self._first = True
 
     @property
     def active(self) -> bool:
@@ -38,7 +45,11 @@ class Fade:
         """Opacity of the incoming cube now: 0 at the start, 1 when due to end."""
         if self._t0 is None:
             return 1.0
-        return min(1.0, max(0.0, (time.perf_counter() - self._t0) / self.seconds))
+        elapsed = time.perf_counter() - self._t0
+        first, self._first = self._first, False
+        if first and elapsed < FIRST:
+            return 0.0
+        return min(1.0, max(0.0, elapsed / self.seconds))
 
     def finish(self) -> None:
         """End the fade now (its next frame is the destination alone)."""

@@ -69,6 +69,7 @@ class Viewer:
         self.offscreen = offscreen
         self.history: list[str] = []
         self._refining = None
+        self._jumped = False     # no face is uploaded in the frame after a jump
         self._frame_times: list[float] = []
         self._toggles = dict(construction=construction, plan=True, help=False, fps=False,
                              fullscreen=False)
@@ -176,6 +177,7 @@ class Viewer:
             # it more than they gain: they wait for it (see FaceCache.hold).
             self.cache.hold()
         self._refining = refining
+        self._jumped = True
         self.node = node_id
         self.floor = self.tour.nodes[node_id].floor
         self.scene.show_node(node_id, pyramid, fade=not strict)
@@ -183,11 +185,15 @@ class Viewer:
         return True
 
     def idle(self) -> bool:
-        """Work to do while nobody is turning: upload one decoded neighbour's
-        texture so that jumping there is a swap; True if it did. With no
+        """Work to do while nobody is turning: upload one face of the level
+        below of the node shown (turning draws it), else of a decoded
+        neighbour so that jumping there is a swap; True if it did. With no
         upload left, one neighbour's hotspots are built instead (a few ms),
         so that a jump there builds nothing either."""
         self.cache.release()
+        here = self.scene.sky.pyramid      # the level below, which turning draws
+        if here is not None and not here.preview and self.scene.preload(here):
+            return True
         near = self.tour.neighbours(self.node)
         for node_id in near:
             pyramid = self.cache.get(node_id)
@@ -208,8 +214,9 @@ class Viewer:
         self.scene.upgrade(complete=True)
         self.scene.finish_fade()
 
-    def _poll(self) -> bool:
-        """Swap in a full decode that has landed; True if the picture changed."""
+    def _poll(self, upload: bool = True) -> bool:
+        """Swap in a full decode that has landed, and upload the next faces
+        of the level needed (if ``upload``); True if the picture changed."""
         changed = self.scene.hud.tick()
         if self._refining is not None and self._refining[1].done():
             node_id, future = self._refining
@@ -221,7 +228,7 @@ class Viewer:
             elif node_id == self.node:
                 self.scene.hud.say(self.cache.error(node_id) or "faces could not be decoded")
                 changed = True
-        return self.scene.upgrade() or changed
+        return (upload and self.scene.upgrade()) or changed
 
     # --- input --------------------------------------------------------------
 
@@ -273,10 +280,10 @@ class Viewer:
 
     def hotspot_pixel(self, target: str) -> tuple[float, float] | None:
         """Window pixel of the centre of the hotspot toward ``target`` (None if
-        there is none or it is out of view)."""
+        there is none, it is occluded or out of view)."""
         w, h = self.size
         for hs in self.scene.hotspots.items:
-            if hs.target == target:
+            if hs.target == target and not hs.occluded:
                 p = project(self.scene.look, w, h, hs.centre)
                 if p is not None and 0 <= p[0] < w and 0 <= p[1] < h:
                     return p
@@ -293,8 +300,12 @@ class Viewer:
     # --- frames -------------------------------------------------------------
 
     def render(self) -> None:
-        """Draw a frame (swapping in a landed full decode first)."""
-        self._poll()
+        """Draw a frame (swapping in a landed full decode first). The first
+        frame after a jump uploads nothing: it shows what is on the GPU
+        already (a preloaded level, stand-ins), the faces of the level
+        needed come a few a frame from the next one on."""
+        self._poll(upload=not self._jumped)
+        self._jumped = False
         t = time.perf_counter()
         self.scene.render()
         self._frame_times = (self._frame_times + [time.perf_counter() - t])[-30:]
