@@ -47,7 +47,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--fullscreen", action="store_true")
     p.add_argument("--construction", action="store_true", help="draw the cube's edges")
     p.add_argument("--step", type=float, default=5.0, help="degrees per arrow key (default 5)")
-    p.add_argument("--transition", choices=("fade", "none"), default="fade")
+    p.add_argument("--transition", choices=("fly", "fade", "none"), default="fly",
+                   help="a jump: fly (where both nodes have depth, else fade), fade or none")
     p.add_argument("--cache-mb", type=int, default=None,
                    help="decoded-face cache in MB (default 256: a node and eight neighbours of 1024² faces)")
 
@@ -107,6 +108,9 @@ def parser() -> argparse.ArgumentParser:
                    default="rectilinear")
     p.add_argument("--overlays", action="store_true", help="draw the plan inset and hotspots")
     p.add_argument("--exposure", type=float, default=0.0, metavar="EV")
+    p.add_argument("--toward", metavar="NODE", help="a frame of the flight from --node toward NODE")
+    p.add_argument("--at", type=float, default=0.5, metavar="T",
+                   help="with --toward: the eye at T of the way, 0..1 (default 0.5)")
     p.add_argument("-o", "--output", required=True, metavar="PATH")
 
     p = sub.add_parser("movie", help="a 360° pan at a node, or a walk along nodes")
@@ -205,7 +209,7 @@ def dispatch(a) -> int:
 
         snapshot_command(a.tour, a.output, node=a.node, every=a.all, view=_view_args(a),
                          size=a.size, projection=a.projection, overlays=a.overlays,
-                         exposure=a.exposure)
+                         exposure=a.exposure, toward=a.toward, at=a.at)
         return 0
     if a.command == "movie":
         from .export import movie

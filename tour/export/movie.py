@@ -1,8 +1,9 @@
 """`tour movie`: a 360° pan at a node, or a walk along a path of nodes.
 
 Frames come from the viewer's scene, offscreen. A walk turns toward each
-next node at the pan's angular speed, then cross-fades into it as the
-viewer's transition does (250 ms), keeping the world yaw across the jump.
+next node at the pan's angular speed, then flies to it as the viewer does
+where both nodes have depth (the eye moving, eased, over the viewer's flight
+time), else cross-fades into it (250 ms), keeping the world yaw across the jump.
 """
 
 from __future__ import annotations
@@ -28,8 +29,11 @@ def _bearing(t, a: str, b: str) -> float:
 def plan_frames(t, node=None, path=None, turns=1.0, seconds=12.0, fps=30.0, view=None):
     """The movie as a list of (node, view, fade) steps, one per frame.
 
-    ``fade`` is None, or (from node, weight of the new node) during a jump.
+    ``fade`` is None, or (from node, weight of the new node) during a
+    cross-fade, or (from node, fraction of the way, "fly") during a flight.
     """
+    from ..viewer.flight import ease, flight_seconds
+
     if fps <= 0 or seconds <= 0:
         raise TourError(f"--fps and --seconds must be positive (got {fps} and {seconds})")
     nodes = [n.strip() for n in path.split(",")] if path else [node or t.start]
@@ -56,6 +60,12 @@ def plan_frames(t, node=None, path=None, turns=1.0, seconds=12.0, fps=30.0, view
         for k in range(steps):
             frames.append((here, dict(v, yaw=yaw + turn * k / steps), None))
         yaw += turn
+        if t.nodes[here].depth is not None and t.nodes[there].depth is not None:
+            distance = math.dist(t.eye(here), t.eye(there))
+            count = max(1, round(flight_seconds(distance) * fps))
+            for k in range(1, count):
+                frames.append((there, dict(v, yaw=yaw), (here, ease(k / count), "fly")))
+            continue
         for k in range(fade):
             frames.append((there, dict(v, yaw=yaw), (here, (k + 1) / (fade + 1))))
     frames.append((nodes[-1], dict(v, yaw=yaw), None))
@@ -70,8 +80,21 @@ def movie_frames(tour, node=None, path=None, turns=1.0, seconds=12.0, fps=30.0,
 
 
 def _render(t, steps, size) -> Iterator[np.ndarray]:
-    with offscreen_viewer(t, size, steps[0][0]) as viewer:
+    from ..viewer.flight import frame_toward
+
+    with offscreen_viewer(t, size, steps[0][0], transition="fly") as viewer:
         for node_id, v, fade in steps:
+            if fade is not None and len(fade) == 3:
+                before, at, _ = fade
+                if viewer.flight.paused is None or viewer.node != node_id:
+                    viewer.flight.finish()
+                    _look(viewer, before, v)
+                    frame_toward(viewer, node_id, at, stay=True)
+                viewer.flight.paused = at
+                viewer.look(**v)
+                yield viewer.screenshot()
+                continue
+            viewer.flight.finish()
             if fade is None:
                 yield _look(viewer, node_id, v)
                 continue

@@ -42,19 +42,46 @@ def snapshot(tour, node: str | None = None, yaw: float | None = None,
              pitch: float | None = None, roll: float | None = None,
              fov: float | None = None, size: tuple[int, int] = (1920, 1080),
              projection: str = "rectilinear", overlays: bool = False,
-             exposure: float = 0.0) -> np.ndarray:
+             exposure: float = 0.0, toward: str | None = None, at: float = 0.5) -> np.ndarray:
     """One image (H×W×3 uint8) of a node: a view, a dome master, a panorama or a cross.
 
     ``size`` is (width, height) for rectilinear views; the fisheye is a
     square of the smaller side; equirect is width × width/2; the cross has
-    faces of width/4.
+    faces of width/4. With ``toward`` (another node), the frame
+    of the flight from ``node`` toward it with the eye at ``at`` of the way
+    (0…1; 0 is the view at ``node``, 1 the view at ``toward``), rectilinear only.
 
     >>> import tour
     >>> image = tour.snapshot("tours/house.yaml", yaw=90, size=(640, 360))  # doctest: +SKIP
     """
     t = _tour(tour)
     asked = {"yaw": yaw, "pitch": pitch, "roll": roll, "fov": fov}
+    if toward is not None:
+        return _flight_frame(t, node or t.start, toward, at, asked, size, projection,
+                             overlays, exposure)
     return _render(t, node or t.start, asked, size, projection, overlays, exposure)
+
+
+def _flight_frame(t: Tour, node_id: str, toward: str, at, asked: dict, size, projection: str,
+                  overlays: bool, exposure: float) -> np.ndarray:
+    """The frame of the flight from ``node_id`` toward ``toward`` at ``at``."""
+    from ..viewer.flight import frame_toward
+
+    t.node(node_id)
+    t.node(toward)
+    if projection != "rectilinear":
+        raise TourError(f"--toward draws a flight's frame as the viewer does: a rectilinear "
+                        f"view, not {projection}; leave out --projection")
+    at = float(at)
+    if not 0.0 <= at <= 1.0 or at != at:
+        raise TourError(f"--at {at:g} is outside 0..1 (0: at {node_id}, 1: at {toward}); choose one inside")
+    view = initial_view(t, node_id, asked)
+    with offscreen_viewer(t, size, node_id, overlays, exposure, transition="fly") as v:
+        _look(v, node_id, view)
+        image = frame_toward(v, toward, at)
+    if image is None:
+        raise TourError(f"node {toward}: {v.message}")
+    return image
 
 
 def _render(t: Tour, node_id: str, asked: dict, size, projection: str, overlays: bool,
@@ -136,7 +163,8 @@ def _to_8bit(image: np.ndarray, exposure: float) -> np.ndarray:
 
 
 @contextmanager
-def offscreen_viewer(t: Tour, size, node_id: str, overlays: bool = False, exposure: float = 0.0):
+def offscreen_viewer(t: Tour, size, node_id: str, overlays: bool = False, exposure: float = 0.0,
+                     transition: str = "none"):
     """The viewer's own scene, offscreen, at a node with full-resolution faces:
     with ``overlays`` as the viewer shows it (hotspots and plan inset), else
     the bare view."""
@@ -150,7 +178,7 @@ def offscreen_viewer(t: Tour, size, node_id: str, overlays: bool = False, exposu
 
         return CubeMap({f: _to_8bit(a, exposure) for f, a in cube.faces.items()})
 
-    viewer = Viewer(t, size=size, offscreen=True, node=node_id, transition="none",
+    viewer = Viewer(t, size=size, offscreen=True, node=node_id, transition=transition,
                     hotspots=overlays, loader=load)
     try:
         if viewer.state.plan != overlays:
@@ -163,9 +191,10 @@ def offscreen_viewer(t: Tour, size, node_id: str, overlays: bool = False, exposu
 
 def snapshot_command(tour_path, output, node=None, every=False, view=None,
                      size=(1920, 1080), projection="rectilinear", overlays=False,
-                     exposure=0.0) -> list[Path]:
+                     exposure=0.0, toward=None, at=0.5) -> list[Path]:
     """`tour snapshot`: write one image, or with ``every`` one per node named
-    by its id (``output`` a folder, or a pattern containing ``{node}``)."""
+    by its id (``output`` a folder, or a pattern containing ``{node}``);
+    with ``toward``, the frame of the flight from ``node`` toward it at ``at``."""
     from ..images import write_image
 
     t = _tour(tour_path)
@@ -183,6 +212,13 @@ def snapshot_command(tour_path, output, node=None, every=False, view=None,
     for _, path in targets:  # refuse a bad name before any rendering
         check_writable_suffix(path)
     check_pixels(*output_size(projection, size), f"a {projection} image")
+    if toward is not None:
+        if every:
+            raise TourError("--toward draws one flight's frame: give --node, not --all")
+        image = _flight_frame(t, node or t.start, toward, at, view, size, projection,
+                              overlays, exposure)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        return [write_image(out, image)]
     with ExitStack() as stack:
         viewer = None
         if projection == "rectilinear" and len(targets) > 1:  # one scene for every node

@@ -143,6 +143,7 @@ ACTIONS = {
     "toggle_help": lambda v, k, s: _help(v),
     "toggle_fps": lambda v, k, s: _fps(v),
     "snapshot": lambda v, k, s: _snapshot(v),
+    "measure": lambda v, k, s: v.measuring.start(),
     "toggle_fullscreen": lambda v, k, s: _fullscreen(v),
     "quit": lambda v, k, s: quit_viewer(v),
 }
@@ -166,6 +167,7 @@ def menu_items(v) -> list[tuple[str, str]]:
               (f"{mark(t['help'])} Help", "toggle_help"),
               (f"{mark(t['fps'])} Frames per second", "toggle_fps"),
               (f"{mark(t['fullscreen'])} Fullscreen", "toggle_fullscreen"),
+              ("Measure", "measure"),
               ("Save snapshot", "snapshot"),
               ("Quit", "quit")]
     return items
@@ -174,6 +176,7 @@ def menu_items(v) -> list[tuple[str, str]]:
 def click(v, x: float, y: float, button: str = "left") -> None:
     """A click at window pixel (x, y), top-left origin."""
     scene = v.scene
+    v.flight.finish()
     if button == "right":
         scene.menu.show(menu_items(v), int(x), int(y), v.size)
         return
@@ -198,6 +201,8 @@ def click(v, x: float, y: float, button: str = "left") -> None:
         if node_id is not None:
             v.goto(node_id)
         return
+    if v.measuring.active:
+        return v.measuring.click(x, y)
     w, h = v.size
     hit = scene.hotspots.pick(pixel_direction(scene.look, w, h, x, y))
     if hit is not None:

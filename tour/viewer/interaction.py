@@ -157,7 +157,7 @@ class Interaction:
         now = time.perf_counter()
         if self.turn_held(now) or self.v._poll():
             self.dirty = True
-        if not (self.dirty or self.v.scene.fade.active or self.v.state.fps):
+        if not (self.dirty or self.v.moving or self.v.state.fps):
             if self.pressed is None and not self.held.busy:
                 self.v.idle()
             return

@@ -27,6 +27,7 @@ BINDINGS = [
     (("h", "question"), "h ?", "toggle_help", "this help"),
     (("F",), "F", "toggle_fps", "frames per second"),
     (("s",), "s", "snapshot", "save a PNG of the view"),
+    (("m",), "m", "measure", "measure: click two points (Esc ends)"),
     (("f",), "f", "toggle_fullscreen", "fullscreen"),
     (("q", "Escape"), "q Esc", "quit", "quit"),
 ]

@@ -29,6 +29,11 @@ class Fade:
     def start(self) -> None:
         self._t0 = time.perf_counter() if self.mode == "fade" else None
 
+    def delay(self, seconds: float) -> None:
+        """Begin a started fade ``seconds`` later (after a turn toward the target)."""
+        if self._t0 is not None:
+            self._t0 += float(seconds)
+
     @property
     def active(self) -> bool:
         """Whether the fade still owes frames (its last one at opacity 1 included)."""

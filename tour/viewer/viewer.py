@@ -20,6 +20,8 @@ from .cache import DEFAULT_CACHE_MB, texture_mb, tour_cache
 from .camera import FOV_MAX, FOV_MIN, Look, grab
 from .camera import pixel_direction, project
 from .keys import action_of
+from .flight import Flight
+from .measure import Measuring
 from .scene import Scene
 
 #: Aperture change per wheel click or < > key.
@@ -84,8 +86,11 @@ class Viewer:
         except TourError:
             self.cache.close()
             raise
-        self.scene = Scene(tour, size, offscreen=offscreen, transition=transition,
+        self.scene = Scene(tour, size, offscreen=offscreen,
+                           transition="fade" if transition == "fly" else transition,
                            texture_mb=texture_mb(cache_mb))
+        self.flight = Flight(self.scene, tour, transition)
+        self.measuring = Measuring(self)
         self.scene.set_construction(construction)
         self.scene.hotspots.set_visible(hotspots)
         self.node = start
@@ -170,6 +175,7 @@ class Viewer:
                 raise
             self.scene.hud.say(f"cannot go to {self.tour.nodes[node_id].label()}: {e}")
             return False
+        previous = self.node
         self.cache.pinned = {node_id}
         if not strict:
             # Decoder threads running beside the jump's first frame would cost
@@ -178,7 +184,7 @@ class Viewer:
         self._refining = refining
         self.node = node_id
         self.floor = self.tour.nodes[node_id].floor
-        self.scene.show_node(node_id, pyramid, fade=not strict)
+        self.flight.jump(None if strict else previous, node_id, pyramid)
         self.cache.prefetch(self.tour.neighbours(node_id))
         return True
 
@@ -189,6 +195,8 @@ class Viewer:
         so that a jump there builds nothing either."""
         self.cache.release()
         near = self.tour.neighbours(self.node)
+        if any(self.flight.prepare(node_id) for node_id in [self.node] + near):
+            return True
         for node_id in near:
             pyramid = self.cache.get(node_id)
             if pyramid is not None and self.scene.preload(pyramid):
@@ -207,6 +215,8 @@ class Viewer:
         self._poll()
         self.scene.upgrade(complete=True)
         self.scene.finish_fade()
+        if self.flight.paused is None:
+            self.flight.finish()
 
     def _poll(self) -> bool:
         """Swap in a full decode that has landed; True if the picture changed."""
@@ -229,8 +239,11 @@ class Viewer:
         """A key, by its VTK/X keysym ("Left", "r", "F", "Prior", "BackSpace", …)."""
         from .actions import run_action, type_key
 
+        self.flight.finish()
         if self._prompt is not None:
             return type_key(self, keysym)
+        if self.measuring.active and keysym == "Escape":
+            return self.measuring.stop()
         if self.scene.menu.open and keysym == "Escape":
             return self.scene.menu.close()
         action = action_of(keysym, shift)
@@ -251,6 +264,7 @@ class Viewer:
 
     def drag(self, p0, p1, button: str = "left") -> None:
         """Drag from p0 to p1: left turns (grab the picture), middle rolls."""
+        self.flight.finish()
         w, h = self.size
         look = self.scene.look
         if button == "left":
@@ -260,6 +274,7 @@ class Viewer:
 
     def scroll(self, clicks: int) -> None:
         """The wheel: each click forward narrows the aperture by ZOOM, backward widens."""
+        self.flight.finish()
         fov = self.scene.look.fov / ZOOM ** clicks
         self.look(fov=float(np.clip(fov, FOV_MIN, FOV_MAX)))
 
@@ -290,12 +305,28 @@ class Viewer:
             return None
         return plan.to_window(n.x, n.y)
 
+    @property
+    def moving(self) -> bool:
+        """Whether a jump's turn, flight or fade still owes frames."""
+        return self.flight.active or self.scene.fade.active
+
+    def point_at(self, x: float, y: float):
+        """The world point (x, y, z) of the surface under window pixel (x, y),
+        from the node's depth; None on the sky or without depth."""
+        return self.measuring.point_at(x, y)
+
+    def measure(self, p1, p2) -> float:
+        """Metres between the surfaces under two window pixels (inf if either is sky)."""
+        return self.measuring.measure(p1, p2)
+
     # --- frames -------------------------------------------------------------
 
     def render(self) -> None:
         """Draw a frame (swapping in a landed full decode first)."""
         self._poll()
         t = time.perf_counter()
+        self.flight.step()
+        self.measuring.update()
         self.scene.render()
         self._frame_times = (self._frame_times + [time.perf_counter() - t])[-30:]
         self.cache.release()
@@ -334,4 +365,5 @@ class Viewer:
             return
         self._shut = True
         self.cache.close()
+        self.flight.close()
         self.scene.close()

@@ -1,0 +1,100 @@
+"""A node drawn as a depth-displaced mesh: per face a grid whose vertices lie
+at the eye + ray · distance, textured with the colour face.
+
+The grid's vertices are the depth pixels' centres (every one up to MESH_MAX a
+side, evenly picked beyond), plus a ring on the face's edges so that the six
+faces meet. The ring is extrapolated in 1/z (z the distance along the face's
+axis), which is affine across the face for a plane: on walls, floors and
+ceilings the ring lies exactly on the surface and on the edge's rays.
+Triangles whose corners' distances differ by more than JUMP (relative) are
+dropped: no rubber sheet spans a door frame and the room behind it. ``inf``
+(nothing hit) is drawn at FAR, a far sphere that stands in for the sky.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import vtk
+from vtk.util import numpy_support
+
+from .. import geometry as g
+from ..atlas import PAD
+
+#: Grid cells per face edge at most (a 1024² face's 256² depth drawn at 128²).
+MESH_MAX = 128
+
+#: Where rays that hit nothing are drawn, metres (inside the sky's cube).
+FAR = 900.0
+
+#: Largest relative difference of distances within one triangle.
+JUMP = 0.2
+
+
+def _extend(w: np.ndarray, a: np.ndarray, axis: int, cut: float) -> np.ndarray:
+    """``w`` with one more sample at each end along ``axis`` (at a = -1 and
+    +1), linearly extrapolated from the two nearest; the nearest alone where
+    those two lie across a jump."""
+    w = np.moveaxis(w, axis, 0)
+    out = [w]
+    for first, second, edge in ((0, 1, -1.0), (-1, -2, 1.0)):
+        w0, w1 = w[first], w[second]
+        if len(a) > 1:
+            e = w0 + (w0 - w1) * (edge - a[first]) / (a[first] - a[second])
+            smooth = np.abs(w0 - w1) <= cut * np.minimum(w0, w1)
+            e = np.where(smooth & (e > 0), e, w0)
+        else:
+            e = w0
+        out.insert(0 if first == 0 else len(out), e[None])
+    return np.moveaxis(np.concatenate(out), 0, axis)
+
+
+class FaceGrid:
+    """One face's mesh: points (relative to the eye, the faces' own frame),
+    the triangles kept, and the grid's face-plane coordinates for texturing."""
+
+    def __init__(self, face: str, depth: np.ndarray, cells: int = MESH_MAX):
+        n = depth.shape[0]
+        k = min(n, cells)
+        idx = (np.arange(k) * n) // k + n // (2 * k)
+        a = g.face_coords(n)[idx]
+        t = np.asarray(depth, np.float64)[np.ix_(idx, idx)]
+        t = np.where(np.isfinite(t) & (t > 0), np.minimum(t, FAR), FAR)
+        # Rows run down the face (b from +1 to -1), columns along a.
+        norm = np.sqrt(1 + a[None, :] ** 2 + a[:, None] ** 2)
+        w = norm / t                                      # 1 / z
+        w = _extend(_extend(w, a, 1, JUMP), a, 0, JUMP)   # row j has b = -a[j]
+        ax = np.concatenate([[-1.0], a, [1.0]])
+        self.a, self.b = np.meshgrid(ax, -ax)
+        f, r, u = g.frame(face)
+        d = f + self.a[..., None] * r + self.b[..., None] * u
+        self.points = (d / w[..., None]).reshape(-1, 3)
+        dist = np.linalg.norm(self.points, axis=1).reshape(k + 2, k + 2)
+        m = k + 2
+        p = np.arange(m * m).reshape(m, m)[:-1, :-1].ravel()
+        tris = np.concatenate([np.stack([p, p + m, p + 1], 1),
+                               np.stack([p + 1, p + m, p + m + 1], 1)])
+        dt = dist.ravel()[tris]
+        keep = dt.max(1) <= (1 + JUMP) * dt.min(1)
+        self.triangles = tris[keep]
+
+    def polydata(self, n: int) -> vtk.vtkPolyData:
+        """The mesh with texture coordinates on a padded tile of face size ``n``."""
+        m = n + 2 * PAD
+        col = PAD + (self.a + 1) * n / 2
+        row = PAD + (1 - self.b) * n / 2
+        tcoords = np.stack([col / m, 1 - row / m], -1).reshape(-1, 2).astype(np.float32)
+        poly = vtk.vtkPolyData()
+        pts = vtk.vtkPoints()
+        pts.SetData(numpy_support.numpy_to_vtk(self.points.astype(np.float32), deep=1))
+        poly.SetPoints(pts)
+        ids = np.hstack([np.full((len(self.triangles), 1), 3), self.triangles]).astype(np.int64)
+        cells = vtk.vtkCellArray()
+        cells.SetCells(len(self.triangles), numpy_support.numpy_to_vtkIdTypeArray(ids.ravel(), deep=1))
+        poly.SetPolys(cells)
+        poly.GetPointData().SetTCoords(numpy_support.numpy_to_vtk(tcoords, deep=1))
+        return poly
+
+
+def node_grids(depth_cube, cells: int = MESH_MAX) -> list[FaceGrid]:
+    """The six face grids of a node's depth cube, in g.FACES order."""
+    return [FaceGrid(f, depth_cube.faces[f], cells) for f in g.FACES]

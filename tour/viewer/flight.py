@@ -1,0 +1,350 @@
+"""The fly transition: the eye moves in a straight line from node A's eye to
+node B's while both are drawn as depth-displaced meshes (depth_mesh.py), B
+blending in over A as the eye approaches.
+
+A jump first turns toward a target more than TURN_OVER degrees off the view
+(at most TURN_SECONDS), whatever the transition; then it flies (both nodes
+have depth), fades (one has none) or cuts. Frames are drawn by three
+renderers in the cube's layer, after it: A's mesh opaque; B's mesh into the
+depth buffer only; B's mesh again at the blend's opacity where its depth is
+the nearest, so B never shows through itself. Behind them the cube shows B's
+faces, filling what neither mesh covers. The last frame is B's static cube:
+the meshes are hidden once the eye arrives.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections import OrderedDict
+
+import numpy as np
+import vtk
+
+from .. import geometry as g
+from .camera import FAR, NEAR, Look
+from .depth_mesh import node_grids
+
+#: Turn toward a target first when it lies more than this off the view, degrees.
+TURN_OVER = 60.0
+#: Longest turn, seconds (a half turn); shorter turns take their share.
+TURN_SECONDS = 0.3
+#: Flight time: BASE + PER_METRE · distance, at most LONGEST, seconds.
+BASE, PER_METRE, LONGEST = 0.3, 0.15, 1.2
+#: Depth meshes kept built (the node shown and its neighbours).
+KEEP = 12
+
+TRANSITIONS = ("fly", "fade", "none")
+
+
+def ease(tau: float) -> float:
+    """Smooth in and out: 0 at 0, 1 at 1, zero speed at both ends."""
+    tau = min(1.0, max(0.0, tau))
+    return tau * tau * (3 - 2 * tau)
+
+
+def flight_seconds(distance: float) -> float:
+    return min(LONGEST, BASE + PER_METRE * distance)
+
+
+def turn_needed(look: Look, offset) -> Look | None:
+    """The look facing along ``offset`` (A to B) if it lies more than
+    TURN_OVER degrees off the view direction, else None."""
+    offset = np.asarray(offset, np.float64)
+    if np.linalg.norm(offset) < 1e-9:
+        return None
+    f = g.direction(look.yaw, look.pitch)
+    cos = float(f @ offset) / float(np.linalg.norm(offset))
+    if math.degrees(math.acos(max(-1.0, min(1.0, cos)))) <= TURN_OVER:
+        return None
+    yaw, pitch = g.yaw_pitch(offset)
+    return look.changed(yaw=yaw, pitch=pitch)
+
+
+def _mesh_renderer(window, camera, depth_only: bool = False, keep_depth: bool = False):
+    r = vtk.vtkRenderer()
+    r.SetLayer(0)
+    r.SetPreserveColorBuffer(True)
+    r.SetPreserveDepthBuffer(keep_depth)
+    r.SetActiveCamera(camera)
+    r.AutomaticLightCreationOff()
+    r.InteractiveOff()
+    r.SetUseOIT(False)
+    r.SetDraw(False)
+    if depth_only:
+        state = window.GetState()
+        r.AddObserver("StartEvent", lambda *_: state.vtkglColorMask(False, False, False, False))
+        r.AddObserver("EndEvent", lambda *_: state.vtkglColorMask(True, True, True, True))
+    window.AddRenderer(r)
+    return r
+
+
+def _actors(renderer, count: int = 6) -> list:
+    out = []
+    for _ in range(count):
+        a = vtk.vtkActor()
+        a.SetMapper(vtk.vtkPolyDataMapper())
+        p = a.GetProperty()
+        p.LightingOff()
+        p.SetAmbient(1.0)
+        p.SetDiffuse(0.0)
+        a.SetVisibility(False)
+        renderer.AddActor(a)
+        out.append(a)
+    return out
+
+
+class NodeMesh:
+    """A node's six face grids and their polydata by colour face size."""
+
+    def __init__(self, grids):
+        self.grids = grids
+        self._polys: dict = {}
+
+    def polydata(self, face: int, n: int):
+        key = (face, n)
+        if key not in self._polys:
+            self._polys[key] = self.grids[face].polydata(n)
+        return self._polys[key]
+
+
+class Flight:
+    """The jump animation of one scene: a turn, then a flight or a fade."""
+
+    def __init__(self, scene, tour, mode: str = "fly"):
+        if mode not in TRANSITIONS:
+            raise ValueError(f"transition must be one of {', '.join(TRANSITIONS)}, not {mode!r}")
+        self.scene, self.tour, self.mode = scene, tour, mode
+        self.camera = vtk.vtkCamera()
+        win = scene.window
+        self.renderers = [_mesh_renderer(win, self.camera),
+                          _mesh_renderer(win, self.camera, depth_only=True),
+                          _mesh_renderer(win, self.camera, keep_depth=True)]
+        self.a_actors = _actors(self.renderers[0])
+        self.b_depth = _actors(self.renderers[1])
+        self.b_actors = _actors(self.renderers[2])
+        for depth, colour in zip(self.b_depth, self.b_actors):
+            colour.SetMapper(depth.GetMapper())
+        self.meshes: OrderedDict = OrderedDict()
+        self._t0: float | None = None
+        self.turn: tuple[Look, Look, float] | None = None
+        self.seconds = 0.0
+        self.flying = False
+        self.paused: float | None = None
+        self.hold: float | None = None
+        self.offset = np.zeros(3)
+        self.skies = None
+
+    # --- meshes --------------------------------------------------------------
+
+    def mesh(self, node_id: str) -> NodeMesh | None:
+        """The node's depth mesh (built once, kept for KEEP nodes), or None
+        without depth; a depth that cannot be read counts as none."""
+        from ..errors import TourError
+
+        if node_id in self.meshes:
+            self.meshes.move_to_end(node_id)
+            return self.meshes[node_id]
+        try:
+            cube = self.tour.nodes[node_id].load_depth()
+        except (TourError, OSError):
+            cube = None
+        mesh = None if cube is None else NodeMesh(node_grids(cube))
+        self.meshes[node_id] = mesh
+        while len(self.meshes) > KEEP:
+            self.meshes.popitem(last=False)
+        return mesh
+
+    def prepare(self, node_id: str) -> bool:
+        """Build a node's mesh ahead of a jump (idle work); True if it did."""
+        if self.mode != "fly" or node_id in self.meshes:
+            return False
+        self.mesh(node_id)
+        return True
+
+    # --- a jump ---------------------------------------------------------------
+
+    @property
+    def active(self) -> bool:
+        """Whether frames are still owed (a turn or a flight under way)."""
+        return self._t0 is not None
+
+    def jump(self, a: str | None, b: str, pyramid) -> None:
+        """Show node b, coming from a (None: no animation), as the mode says;
+        with ``hold`` set, the flight stays at that fraction of the way
+        (without a turn first: a snapshot's angles are given)."""
+        scene = self.scene
+        self.finish()
+        at, turn = self.hold, self.hold is None
+        mode = self.mode if a is not None else "none"
+        offset = np.subtract(self.tour.eye(b), self.tour.eye(a)) if a is not None else np.zeros(3)
+        meshes = None
+        if mode == "fly":
+            meshes = (self.mesh(a), self.mesh(b))
+            if None in meshes:
+                mode, meshes = "fade", None
+        look0 = scene.look
+        target = turn_needed(look0, offset) if (turn and mode != "none") else None
+        turn_s = 0.0
+        if target is not None:
+            angle = math.degrees(math.acos(float(np.clip(
+                g.direction(look0.yaw, look0.pitch) @ g.direction(target.yaw, target.pitch), -1, 1))))
+            turn_s = TURN_SECONDS * angle / 180.0
+            self.turn = (look0, target, turn_s)
+        old = scene.sky
+        scene.show_node(b, pyramid, fade=(mode == "fade"))
+        scene.fade.delay(turn_s)              # a fade begins once the turn is done
+        self.flying = mode == "fly"
+        self.offset = offset
+        if self.flying:
+            self.skies = (old, scene.sky, meshes)
+            self.seconds = flight_seconds(float(np.linalg.norm(offset)))
+            scene.overlay.SetDraw(False)
+            for r in self.renderers:
+                r.SetDraw(True)
+        if self.flying or self.turn is not None:
+            self._t0 = time.perf_counter()
+            self._turn_s = turn_s
+            self.paused = at
+            self.step()
+
+    def step(self) -> bool:
+        """Set up the next frame (called before each render); True while
+        frames after it are owed."""
+        if self._t0 is None:
+            return False
+        now = time.perf_counter() - self._t0
+        if self.paused is not None:
+            if self.turn is not None:
+                self.scene.set_look(self.turn[1])
+                self.turn = None
+            self._pose(self.paused)
+            return True
+        if self.turn is not None:
+            look0, look1, secs = self.turn
+            if now < secs:
+                s = ease(now / secs)
+                dyaw = (look1.yaw - look0.yaw + 180.0) % 360.0 - 180.0
+                self.scene.set_look(look0.changed(yaw=look0.yaw + s * dyaw,
+                                                  pitch=look0.pitch + s * (look1.pitch - look0.pitch)))
+                if self.flying:
+                    self._pose(0.0)
+                return True
+            self.scene.set_look(look1)
+            self.turn = None
+        if not self.flying:
+            self._t0 = None
+            return False
+        tau = (now - self._turn_s) / self.seconds
+        if tau >= 1.0:
+            self.finish()
+            return False
+        self._pose(ease(tau))
+        return True
+
+    def finish(self) -> None:
+        """End the jump now: the view turned, the eye at B, its static cube."""
+        if self._t0 is None:
+            return
+        if self.turn is not None:
+            self.scene.set_look(self.turn[1])
+            self.turn = None
+            if self.scene.fade.active:
+                self.scene.fade.start()
+        self._t0, self.paused = None, None
+        if self.flying:
+            self.flying = False
+            for r in self.renderers:
+                r.SetDraw(False)
+            for a in self.a_actors + self.b_depth + self.b_actors:
+                a.SetVisibility(False)
+            self.scene.overlay.SetDraw(True)
+            self.skies = None
+
+    # --- a frame of the flight -------------------------------------------------
+
+    def _pose(self, at: float) -> None:
+        """Eye at A + at·(B − A), B's mesh at opacity ``at`` over A's."""
+        old, new, (mesh_a, mesh_b) = self.skies
+        self._dress(self.a_actors, old, mesh_a, (0.0, 0.0, 0.0))
+        self._dress(self.b_depth, new, mesh_b, self.offset)
+        self._dress(self.b_actors, new, mesh_b, self.offset)
+        for a in self.b_actors:
+            a.GetProperty().SetOpacity(float(at))
+        look = self.scene.look
+        f, _, u = g.view_basis(look.yaw, look.pitch, look.roll)
+        eye = self.offset * float(at)
+        cam = self.camera
+        cam.SetPosition(*eye)
+        cam.SetFocalPoint(*(eye + f))
+        cam.SetViewUp(*u)
+        cam.SetViewAngle(look.fov)
+        cam.SetClippingRange(NEAR, FAR)
+
+    @staticmethod
+    def _dress(actors, sky, mesh: NodeMesh, position) -> None:
+        """Face actors drawing ``mesh`` with the textures ``sky`` draws now."""
+        for face, actor in enumerate(actors):
+            drawn = sky.drawn[face]
+            texture = sky.actors[face].GetTexture()
+            if drawn is None or texture is None:
+                actor.SetVisibility(False)
+                continue
+            n = drawn[0].levels[drawn[1]][0]
+            poly = mesh.polydata(face, n)
+            if actor.GetMapper().GetInput() is not poly:
+                actor.GetMapper().SetInputData(poly)
+            actor.SetTexture(texture)
+            actor.SetOrientation(0.0, 0.0, -sky.yaw_offset)
+            actor.SetPosition(*position)
+            actor.SetVisibility(True)
+
+    def holes(self) -> np.ndarray:
+        """Where neither node's mesh covers the flight's frame now (H×W bool):
+        the frame drawn once more with the cube behind the meshes hidden and
+        a marker colour (pure magenta) behind them."""
+        scene = self.scene
+        renderer, sky = scene.sky_renderer, scene.sky
+        background = renderer.GetBackground()
+        renderer.SetBackground(1.0, 0.0, 1.0)
+        sky.set_visible(False)
+        try:
+            image = scene.capture(chrome=False)
+        finally:
+            sky.set_visible(True)
+            renderer.SetBackground(*background)
+        return np.all(image == (255, 0, 255), axis=-1)
+
+    def close(self) -> None:
+        self.finish()
+        for a in self.a_actors + self.b_depth + self.b_actors:
+            a.SetTexture(None)
+        self.meshes.clear()
+
+
+def frame_toward(viewer, target: str, at: float, stay: bool = False):
+    """The frame (H×W×3 uint8) of the flight from the node shown toward
+    ``target`` with the eye at ``at`` of the way (0…1, linear in position),
+    at the view angles shown; the static views at 0 and 1. The viewer is
+    left at the node it was at, or held in the flight if ``stay``."""
+    start = viewer.node
+    if at <= 0.0 or target == start:
+        viewer.settle()
+        return viewer.screenshot()
+    look = viewer.scene.look
+    viewer.flight.hold = None if at >= 1.0 else float(at)
+    try:
+        if not viewer.goto(target):
+            return None
+    finally:
+        viewer.flight.hold = None
+    viewer.settle()
+    viewer.scene.set_look(look)
+    out = viewer.screenshot()
+    if stay:
+        return out
+    viewer.flight.finish()
+    viewer.goto(start)
+    viewer.settle()
+    viewer.scene.set_look(look)
+    return out
