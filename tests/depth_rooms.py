@@ -90,7 +90,7 @@ def view(eye, yaw, pitch=0.0, fov=90.0, size=(640, 360), roll=0.0) -> np.ndarray
     return np.clip(np.rint(trace(eye, d)[1]), 0, 255).astype(np.uint8)
 
 
-def room_tour(folder, n: int = 256, depth_size: int | None = None, eyes=None,
+def room_tour(folder, n: int = 512, depth_size: int | None = None, eyes=None,
               with_depth=True) -> Path:
     """Nodes a, b, c of the room on disk (faces ``ID/{face}.png``, depth
     ``ID/{face}.depth.exr`` at n/4 unless ``depth_size``), a—b and a—c linked;

@@ -6,9 +6,13 @@ side, evenly picked beyond), plus a ring on the face's edges so that the six
 faces meet. The ring is extrapolated in 1/z (z the distance along the face's
 axis), which is affine across the face for a plane: on walls, floors and
 ceilings the ring lies exactly on the surface and on the edge's rays.
-Triangles whose corners' distances differ by more than JUMP (relative) are
-dropped: no rubber sheet spans a door frame and the room behind it. ``inf``
-(nothing hit) is drawn at FAR, a far sphere that stands in for the sky.
+A triangle whose corners' distances differ by more than JUMP (relative) is
+split off: no rubber sheet spans a door frame and the room behind it. It is
+drawn instead as a flap of its own, every corner pushed back along its ray
+to the farthest corner's distance: a sliver of the background reaching under
+the foreground's silhouette, which fills the crack a step aside would open
+and is hidden behind the foreground otherwise. ``inf`` (nothing hit) is drawn
+at FAR, a far sphere that stands in for the sky.
 """
 
 from __future__ import annotations
@@ -64,32 +68,41 @@ class FaceGrid:
         w = norm / t                                      # 1 / z
         w = _extend(_extend(w, a, 1, JUMP), a, 0, JUMP)   # row j has b = -a[j]
         ax = np.concatenate([[-1.0], a, [1.0]])
-        self.a, self.b = np.meshgrid(ax, -ax)
+        a, b = np.meshgrid(ax, -ax)
         f, r, u = g.frame(face)
-        d = f + self.a[..., None] * r + self.b[..., None] * u
-        self.points = (d / w[..., None]).reshape(-1, 3)
-        dist = np.linalg.norm(self.points, axis=1).reshape(k + 2, k + 2)
+        d = f + a[..., None] * r + b[..., None] * u
+        points = (d / w[..., None]).reshape(-1, 3)
+        dist = np.linalg.norm(points, axis=1)
         m = k + 2
         p = np.arange(m * m).reshape(m, m)[:-1, :-1].ravel()
         tris = np.concatenate([np.stack([p, p + m, p + 1], 1),
                                np.stack([p + 1, p + m, p + m + 1], 1)])
-        dt = dist.ravel()[tris]
+        dt = dist[tris]
         keep = dt.max(1) <= (1 + JUMP) * dt.min(1)
-        self.triangles = tris[keep]
+        split = tris[~keep]
+        # The flaps: corners of their own, at the farthest corner's distance.
+        flap = points[split] * (dt[~keep].max(1)[:, None] / dt[~keep])[..., None]
+        self.points = np.concatenate([points, flap.reshape(-1, 3)])
+        self.a = np.concatenate([a.ravel(), a.ravel()[split].ravel()])
+        self.b = np.concatenate([b.ravel(), b.ravel()[split].ravel()])
+        self.triangles = np.concatenate([tris[keep],
+                                         len(points) + np.arange(3 * len(split)).reshape(-1, 3)])
 
     def polydata(self, n: int) -> vtk.vtkPolyData:
         """The mesh with texture coordinates on a padded tile of face size ``n``."""
         m = n + 2 * PAD
         col = PAD + (self.a + 1) * n / 2
         row = PAD + (1 - self.b) * n / 2
-        tcoords = np.stack([col / m, 1 - row / m], -1).reshape(-1, 2).astype(np.float32)
+        tcoords = np.stack([col / m, 1 - row / m], -1).astype(np.float32)
         poly = vtk.vtkPolyData()
         pts = vtk.vtkPoints()
         pts.SetData(numpy_support.numpy_to_vtk(self.points.astype(np.float32), deep=1))
         poly.SetPoints(pts)
-        ids = np.hstack([np.full((len(self.triangles), 1), 3), self.triangles]).astype(np.int64)
+        offsets = np.arange(0, 3 * len(self.triangles) + 1, 3, dtype=np.int64)
         cells = vtk.vtkCellArray()
-        cells.SetCells(len(self.triangles), numpy_support.numpy_to_vtkIdTypeArray(ids.ravel(), deep=1))
+        cells.SetData(numpy_support.numpy_to_vtkIdTypeArray(offsets, deep=1),
+                      numpy_support.numpy_to_vtkIdTypeArray(
+                          self.triangles.astype(np.int64).ravel(), deep=1))
         poly.SetPolys(cells)
         poly.GetPointData().SetTCoords(numpy_support.numpy_to_vtk(tcoords, deep=1))
         return poly
