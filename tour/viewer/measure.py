@@ -31,11 +31,9 @@ def ray_distance(depth_cube, d: np.ndarray) -> float:
     rs = np.clip([r0, r0 + 1], 0, n - 1)
     t = depth[np.ix_(rs, cs)].astype(np.float64)
     nearest = depth[int(np.clip(round(row), 0, n - 1)), int(np.clip(round(col), 0, n - 1))]
-    if not np.isfinite(nearest) or nearest <= 0:
-        return math.inf
     norm = math.sqrt(1 + a * a + b * b)
     if not np.all(np.isfinite(t)) or t.max() > (1 + JUMP) * t.min():
-        return float(nearest)
+        return float(nearest)          # inf where the nearest pixel is sky
     coords = g.face_coords(n)
     ca, cb = coords[cs], -coords[rs]
     w = np.sqrt(1 + ca[None, :] ** 2 + cb[:, None] ** 2) / t       # 1 / z at each pixel

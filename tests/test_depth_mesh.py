@@ -1,0 +1,47 @@
+"""The depth-displaced mesh of a node: on a plain box room the vertices,
+the ring on the faces' edges included, lie on the walls, and no triangle is
+split; across a jump in depth the triangles become flaps at the far side."""
+
+import numpy as np
+
+from tour import CubeMap
+from tour import geometry as g
+from tour.viewer.depth_mesh import FAR, FaceGrid, node_grids
+
+ROOM = np.array([5.0, 4.0, 2.7])
+EYE = np.array([1.2, 1.3, 1.6])
+
+
+def empty_room_depth(n: int) -> CubeMap:
+    faces = {}
+    for f in g.FACES:
+        d = g.face_directions(f, n)
+        d = d / np.linalg.norm(d, axis=-1, keepdims=True)
+        with np.errstate(divide="ignore"):
+            ts = (np.where(d > 0, ROOM, 0.0) - EYE) / d
+        faces[f] = np.where(ts > 0, ts, np.inf).min(-1).astype(np.float32)
+    return CubeMap(faces)
+
+
+def test_every_vertex_of_a_box_room_lies_on_its_walls_and_nothing_is_split():
+    for grid in node_grids(empty_room_depth(48)):
+        p = grid.points + EYE
+        off = np.minimum(np.abs(p), np.abs(p - ROOM)).min(-1)
+        # Exact on the walls; where a crease of the room passes between a
+        # face's last two samples the ring is off by a fraction of a cell.
+        assert np.mean(off < 1e-4) > 0.98 and off.max() < 0.03, off.max()
+        assert len(grid.triangles) == 2 * (48 + 1) ** 2 and len(grid.points) == (48 + 2) ** 2
+
+
+def test_a_jump_in_depth_becomes_flaps_at_the_far_side_and_inf_goes_far():
+    depth = np.full((16, 16), 2.0, np.float32)
+    depth[:, 8:] = 6.0
+    depth[0, 0] = np.inf
+    grid = FaceGrid("py", depth)
+    dist = np.linalg.norm(grid.points, axis=1)[grid.triangles]
+    # No triangle spans the jump: within each one the distances agree.
+    assert (dist.max(1) <= 1.2 * dist.min(1)).all()
+    assert np.isclose(dist, 6.0, rtol=0.05).any() and np.isclose(dist, FAR, rtol=0.01).any()
+    # Flaps sit at the far side of the jump (6 m, never between 2 and 6).
+    between = (dist > 2.5) & (dist < 5.5)
+    assert not between.any()
