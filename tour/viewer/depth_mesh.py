@@ -24,8 +24,9 @@ from vtk.util import numpy_support
 from .. import geometry as g
 from ..atlas import PAD
 
-#: Grid cells per face edge at most (a 1024² face's 256² depth drawn at 128²).
-MESH_MAX = 128
+#: Grid cells per face edge at most: a 1024² face's 256² depth is drawn at 64²
+#: (at 128² a flight frame costs llvmpipe 1.5 times as much CPU).
+MESH_MAX = 64
 
 #: Where rays that hit nothing are drawn, metres (inside the sky's cube).
 FAR = 900.0

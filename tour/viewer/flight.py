@@ -1,15 +1,18 @@
 """The fly transition: the eye moves in a straight line from node A's eye to
 node B's while both are drawn as depth-displaced meshes (depth_mesh.py), B
-blending in over A as the eye approaches.
+taking over from A as the eye approaches it.
 
 A jump first turns toward a target more than TURN_OVER degrees off the view
 (at most TURN_SECONDS), whatever the transition; then it flies (both nodes
-have depth), fades (one has none) or cuts. Frames are drawn by three
-renderers in the cube's layer, after it: A's mesh opaque; B's mesh into the
-depth buffer only; B's mesh again at the blend's opacity where its depth is
-the nearest, so B never shows through itself. Behind them the cube shows B's
-faces, filling what neither mesh covers. The last frame is B's static cube:
-the meshes are hidden once the eye arrives.
+have depth), fades (one has none) or cuts. Frames are drawn by two
+renderers in the cube's layer, after it, each with a depth buffer of its
+own: the node farther from the eye, then the nearer one over it, so each
+frame shows the mesh that sees best from there and the other fills what it
+does not cover; behind both, the cube shows B's faces. B is over A from half
+way. (Not a cross-fade of the meshes: VTK draws translucent actors without
+writing depth, so a mesh blended over another shows through itself, and a
+depth-only pre-pass needs a colour mask that VTK's passes set back.) The
+last frame is B's static cube: the meshes are hidden once the eye arrives.
 """
 
 from __future__ import annotations
@@ -61,20 +64,16 @@ def turn_needed(look: Look, offset) -> Look | None:
     return look.changed(yaw=yaw, pitch=pitch)
 
 
-def _mesh_renderer(window, camera, depth_only: bool = False, keep_depth: bool = False):
+def _mesh_renderer(window, camera):
     r = vtk.vtkRenderer()
     r.SetLayer(0)
     r.SetPreserveColorBuffer(True)
-    r.SetPreserveDepthBuffer(keep_depth)
+    r.SetPreserveDepthBuffer(False)
     r.SetActiveCamera(camera)
     r.AutomaticLightCreationOff()
     r.InteractiveOff()
     r.SetUseOIT(False)
     r.SetDraw(False)
-    if depth_only:
-        state = window.GetState()
-        r.AddObserver("StartEvent", lambda *_: state.vtkglColorMask(False, False, False, False))
-        r.AddObserver("EndEvent", lambda *_: state.vtkglColorMask(True, True, True, True))
     window.AddRenderer(r)
     return r
 
@@ -117,14 +116,9 @@ class Flight:
         self.scene, self.tour, self.mode = scene, tour, mode
         self.camera = vtk.vtkCamera()
         win = scene.window
-        self.renderers = [_mesh_renderer(win, self.camera),
-                          _mesh_renderer(win, self.camera, depth_only=True),
-                          _mesh_renderer(win, self.camera, keep_depth=True)]
-        self.a_actors = _actors(self.renderers[0])
-        self.b_depth = _actors(self.renderers[1])
-        self.b_actors = _actors(self.renderers[2])
-        for depth, colour in zip(self.b_depth, self.b_actors):
-            colour.SetMapper(depth.GetMapper())
+        self.renderers = [_mesh_renderer(win, self.camera), _mesh_renderer(win, self.camera)]
+        self.under = _actors(self.renderers[0])
+        self.over = _actors(self.renderers[1])
         self.meshes: OrderedDict = OrderedDict()
         self._t0: float | None = None
         self.turn: tuple[Look, Look, float] | None = None
@@ -155,11 +149,15 @@ class Flight:
             self.meshes.popitem(last=False)
         return mesh
 
-    def prepare(self, node_id: str) -> bool:
-        """Build a node's mesh ahead of a jump (idle work); True if it did."""
+    def prepare(self, node_id: str, sizes=()) -> bool:
+        """Build a node's mesh ahead of a jump (idle work), with its polydata
+        for colour faces of these sizes; True if it did."""
         if self.mode != "fly" or node_id in self.meshes:
             return False
-        self.mesh(node_id)
+        mesh = self.mesh(node_id)
+        for n in sizes if mesh is not None else ():
+            for face in range(6):
+                mesh.polydata(face, n)
         return True
 
     # --- a jump ---------------------------------------------------------------
@@ -256,7 +254,7 @@ class Flight:
             self.flying = False
             for r in self.renderers:
                 r.SetDraw(False)
-            for a in self.a_actors + self.b_depth + self.b_actors:
+            for a in self.under + self.over:
                 a.SetVisibility(False)
             self.scene.overlay.SetDraw(True)
             self.skies = None
@@ -264,13 +262,12 @@ class Flight:
     # --- a frame of the flight -------------------------------------------------
 
     def _pose(self, at: float) -> None:
-        """Eye at A + at·(B − A), B's mesh at opacity ``at`` over A's."""
+        """Eye at A + at·(B − A); the nearer node's mesh over the other's."""
         old, new, (mesh_a, mesh_b) = self.skies
-        self._dress(self.a_actors, old, mesh_a, (0.0, 0.0, 0.0))
-        self._dress(self.b_depth, new, mesh_b, self.offset)
-        self._dress(self.b_actors, new, mesh_b, self.offset)
-        for a in self.b_actors:
-            a.GetProperty().SetOpacity(float(at))
+        a, b = (old, mesh_a, (0.0, 0.0, 0.0)), (new, mesh_b, self.offset)
+        under, over = (b, a) if at < 0.5 else (a, b)
+        self._dress(self.under, *under)
+        self._dress(self.over, *over)
         look = self.scene.look
         f, _, u = g.view_basis(look.yaw, look.pitch, look.roll)
         eye = self.offset * float(at)
@@ -317,7 +314,7 @@ class Flight:
 
     def close(self) -> None:
         self.finish()
-        for a in self.a_actors + self.b_depth + self.b_actors:
+        for a in self.under + self.over:
             a.SetTexture(None)
         self.meshes.clear()
 

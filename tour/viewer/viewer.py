@@ -195,8 +195,13 @@ class Viewer:
         so that a jump there builds nothing either."""
         self.cache.release()
         near = self.tour.neighbours(self.node)
-        if any(self.flight.prepare(node_id) for node_id in [self.node] + near):
-            return True
+        for node_id in [self.node] + near:
+            pyramid = self.cache.get(node_id)
+            sizes = [] if pyramid is None else [pyramid.levels[i][0] for i in {
+                pyramid.level_for(self.scene.look.fov, self.size[1]),
+                min(pyramid.level_for(self.scene.look.fov, self.size[1]) + 1, len(pyramid.levels) - 1)}]
+            if self.flight.prepare(node_id, sizes):
+                return True
         for node_id in near:
             pyramid = self.cache.get(node_id)
             if pyramid is not None and self.scene.preload(pyramid):
