@@ -1,7 +1,8 @@
 """Viewer speed on this machine, quiet and with a CPU burner on both cores in
 the same run: frames per second while turning, the first frame of a jump to
 a preloaded neighbour and to a node not decoded yet, and resident memory at
-rest, on the demo house (tours/house.yaml).
+rest, on the demo house (tours/house.yaml); then the fly transition's fps
+beside the static view's and its first frame (bench_flight.py).
 
     PYTHONPATH=. python bench/bench_viewer.py            # full
     PYTHONPATH=. python bench/bench_viewer.py --quick    # fewer frames and jumps
@@ -278,6 +279,9 @@ def main(argv=None) -> int:
         when = "after a walk through all 33 nodes" if walk else "after opening and settling"
         print(f"  {when}: --cache-mb {DEFAULT_CACHE_MB} (default) {new:.0f} MB [{new_what}]; "
               f"--cache-mb 1024 (the old default) {old:.0f} MB [{old_what}]; new/old {new / old:.2f}  ({load()})")
+    from bench_flight import run as flight  # the fly transition, in the same run
+
+    flight(args.quick)
     return 0
 
 

@@ -152,7 +152,9 @@ def test_every_jump_ends_on_the_destination_with_no_further_input(display, tmp_p
     assert ghost.scene.menu.items[0][1] == "goto:b"
     ghost.close()
     # The start node a looks at yaw 90; jumps keep the world view.
-    want = {n: snapshot(path, tmp_path, n, yaw=90) for n in "abc"}
+    want = {n: snapshot(path, tmp_path, n, yaw=90) for n in "ab"}
+    # c lies 90° off the view from b (due north): the jump turns toward it first.
+    want["c"] = snapshot(path, tmp_path, "c", yaw=0)
     w = Window(display, path, tmp_path)
     try:
         time.sleep(1.0)

@@ -283,3 +283,12 @@ def test_snapshot_toward_refuses_a_bad_fraction_in_one_line(room, tmp_path):
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 2 and r.stderr.count("\n") == 1 and "--at 1.5" in r.stderr
     assert not (tmp_path / "x.png").exists()
+
+
+def test_a_snapshot_toward_a_node_without_depth_is_the_fade_blend(tmp_path):
+    path = room_tour(tmp_path, n=64, with_depth=False)
+    look = dict(yaw=70.0, pitch=0.0, size=(160, 90))
+    a = tour.snapshot(path, node="a", **look).astype(float)
+    b = tour.snapshot(path, node="b", **look).astype(float)
+    mid = tour.snapshot(path, node="a", toward="b", at=0.25, **look).astype(float)
+    assert np.abs(mid - (0.75 * a + 0.25 * b)).max() <= 1.0

@@ -126,6 +126,7 @@ class Flight:
         self.flying = False
         self.paused: float | None = None
         self.hold: float | None = None
+        self.turns = True
         self.offset = np.zeros(3)
         self.skies = None
 
@@ -173,7 +174,7 @@ class Flight:
         (without a turn first: a snapshot's angles are given)."""
         scene = self.scene
         self.finish()
-        at, turn = self.hold, self.hold is None
+        at, turn = self.hold, self.hold is None and self.turns
         mode = self.mode if a is not None else "none"
         offset = np.subtract(self.tour.eye(b), self.tour.eye(a)) if a is not None else np.zeros(3)
         meshes = None
@@ -322,13 +323,16 @@ class Flight:
 def frame_toward(viewer, target: str, at: float, stay: bool = False):
     """The frame (H×W×3 uint8) of the flight from the node shown toward
     ``target`` with the eye at ``at`` of the way (0…1, linear in position),
-    at the view angles shown; the static views at 0 and 1. The viewer is
-    left at the node it was at, or held in the flight if ``stay``."""
+    at the view angles shown; the static views at 0 and 1, and the fade's
+    blend at ``at`` where a node has no depth. The viewer is left at the
+    node it was at, or held in the flight if ``stay``."""
     start = viewer.node
     if at <= 0.0 or target == start:
         viewer.settle()
         return viewer.screenshot()
     look = viewer.scene.look
+    viewer.settle()
+    before = viewer.screenshot()
     viewer.flight.hold = None if at >= 1.0 else float(at)
     try:
         if not viewer.goto(target):
@@ -338,6 +342,8 @@ def frame_toward(viewer, target: str, at: float, stay: bool = False):
     viewer.settle()
     viewer.scene.set_look(look)
     out = viewer.screenshot()
+    if at < 1.0 and not viewer.flight.flying:      # no depth at one end: the fade's blend
+        out = np.rint(before * (1.0 - at) + out.astype(np.float64) * at).astype(np.uint8)
     if stay:
         return out
     viewer.flight.finish()

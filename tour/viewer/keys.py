@@ -38,7 +38,7 @@ MOUSE_HELP = [
     ("wheel", "aperture"),
     ("click a hotspot", "jump to that node"),
     ("click the plan", "jump to a node, or change floor on a tab"),
-    ("right-click", "menu: links, toggles, snapshot, quit"),
+    ("right-click", "menu: links, toggles, measure, snapshot, quit"),
 ]
 
 ACTIONS = {k: action for keys, _, action, _ in BINDINGS for k in keys}

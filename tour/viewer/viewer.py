@@ -155,8 +155,12 @@ class Viewer:
         """Back to the node before the last jump."""
         while self.history:
             node_id = self.history.pop()
-            if self._jump(node_id):
-                return True
+            self.flight.turns = False       # back steps backward: no turn first
+            try:
+                if self._jump(node_id):
+                    return True
+            finally:
+                self.flight.turns = True
         self.scene.hud.say("no earlier node in the history")
         return False
 
