@@ -155,14 +155,28 @@ def test_flight_time_follows_the_distance_and_turns_come_first(room):
     try:
         bearing = math.degrees(math.atan2(EYES["b"][0] - EYES["a"][0], EYES["b"][1] - EYES["a"][1]))
         v.look(yaw=bearing + 40.0, pitch=0.0)        # within 60°: the view is kept
-        v.goto("b")
+        v.goto("b", turn=True)
         assert v.flight.turn is None
         v.settle()
         assert v.state.yaw == pytest.approx(bearing + 40.0)
         v.goto("a")
         v.settle()
         v.look(yaw=bearing + 150.0, pitch=0.0)       # far off: it turns to face b first
+        v.goto("b", turn=True)
+        assert v.flight.turn is not None and v.flight.turn[2] <= 0.3
+        v.settle()
+        assert v.state.yaw == pytest.approx(bearing, abs=1e-6)
+        v.goto("a")
+        v.settle()
+        v.look(yaw=bearing + 150.0, pitch=0.0)       # the API's goto keeps the view
         v.goto("b")
+        assert v.flight.turn is None
+        v.settle()
+        v.goto("a")
+        v.settle()
+        v.look(yaw=bearing + 150.0, pitch=0.0)
+        v.press("1")                                  # a key (link 1 is b) turns
+        assert v.state.node == "b"
         assert v.flight.turn is not None and v.flight.turn[2] <= 0.3
         v.settle()
         assert v.state.yaw == pytest.approx(bearing, abs=1e-6)
@@ -192,7 +206,7 @@ def test_without_depth_a_jump_fades_after_the_same_turn(tmp_path):
     try:
         v.look(yaw=-120.0)
         v.render()
-        v.goto("b")
+        v.goto("b", turn=True)
         assert not v.flight.flying and v.flight.turn is not None and v.scene.fade.active
         assert v.scene.fade.opacity() == 0.0             # the fade waits for the turn
         v.settle()

@@ -25,32 +25,26 @@ def test_goto_settle_screenshot_is_the_static_view_under_load(tmp_path):
     plan = [(str(rng.choice(list("abcd"))), float(rng.choice([0.0, 90.0, -135.0])))
             for _ in range(100)]
     static = {}
-
-    def still(node, yaw):                   # the view as a viewer opened on it draws it
-        if (node, yaw) not in static:
-            ref = Viewer(t, size=SIZE, offscreen=True, node=node, view=dict(yaw=yaw),
-                         transition="none")
-            try:
-                ref.settle()
-                static[node, yaw] = ref.screenshot()
-            finally:
-                ref.close()
-        return static[node, yaw]
-
+    for node, yaw in set(plan):            # each view as a viewer opened on it draws it
+        ref = Viewer(t, size=SIZE, offscreen=True, node=node, view=dict(yaw=yaw),
+                     transition="none")
+        try:
+            ref.settle()
+            static[node, yaw] = ref.screenshot()
+        finally:
+            ref.close()
     v = Viewer(t, size=SIZE, offscreen=True, transition="fade")
-    worst, shots = [], []
+    worst = []
     try:
         with cpu_burners(2):
             for node, yaw in plan:
                 v.look(yaw=yaw)
                 v.goto(node)
                 v.settle()
-                # A target more than 60° off the view is turned toward first.
-                shots.append((node, round(v.state.yaw, 6), v.screenshot()))
+                worst.append(psnr(v.screenshot(), static[node, yaw]))
                 assert not v.scene.fade.active and v.full_resolution
     finally:
         v.close()
-    worst = [psnr(shot, still(node, yaw)) for node, yaw, shot in shots]
     print(f"worst of {len(worst)}: {min(worst):.1f} dB")
     bad = [(i, plan[i], round(s, 1)) for i, s in enumerate(worst) if s < 45]
     assert not bad, bad

@@ -58,7 +58,7 @@ def _link(v, keysym: str) -> None:
     links = v.tour.neighbours(v.node)
     k = int(keysym) - 1
     if k < len(links):
-        v.goto(links[k])
+        v.goto(links[k], turn=True)
     else:
         v.scene.hud.say(f"{v.tour.nodes[v.node].label()} has {len(links)} links")
 
@@ -189,7 +189,7 @@ def click(v, x: float, y: float, button: str = "left") -> None:
         if action is None:
             return
         if action.startswith("goto:"):
-            v.goto(action[5:])
+            v.goto(action[5:], turn=True)
         else:
             run_action(v, action)
         return
@@ -199,14 +199,14 @@ def click(v, x: float, y: float, button: str = "left") -> None:
     if scene.plan.contains(x, y):
         node_id = scene.plan.node_at(x, y)
         if node_id is not None:
-            v.goto(node_id)
+            v.goto(node_id, turn=True)
         return
     if v.measuring.active:
         return v.measuring.click(x, y)
     w, h = v.size
     hit = scene.hotspots.pick(pixel_direction(scene.look, w, h, x, y))
     if hit is not None:
-        v.goto(hit.target)
+        v.goto(hit.target, turn=True)
 
 
 def look_toward(v, node_id: str) -> None:

@@ -126,7 +126,7 @@ class Flight:
         self.flying = False
         self.paused: float | None = None
         self.hold: float | None = None
-        self.turns = True
+        self.turns = False        # the next jump turns toward a target far off the view
         self.offset = np.zeros(3)
         self.skies = None
 
@@ -150,15 +150,18 @@ class Flight:
             self.meshes.popitem(last=False)
         return mesh
 
-    def prepare(self, node_id: str, sizes=()) -> bool:
+    def prepare(self, node_id: str, pyramid=None) -> bool:
         """Build a node's mesh ahead of a jump (idle work), with its polydata
-        for colour faces of these sizes; True if it did."""
+        for the pyramid levels a jump would draw now (the level the fov
+        needs and the preloaded one below it); True if it did."""
         if self.mode != "fly" or node_id in self.meshes:
             return False
         mesh = self.mesh(node_id)
-        for n in sizes if mesh is not None else ():
-            for face in range(6):
-                mesh.polydata(face, n)
+        if mesh is not None and pyramid is not None:
+            level = pyramid.level_for(self.scene.look.fov, self.scene.size[1])
+            for i in {level, min(level + 1, len(pyramid.levels) - 1)}:
+                for face in range(6):
+                    mesh.polydata(face, pyramid.levels[i][0])
         return True
 
     # --- a jump ---------------------------------------------------------------

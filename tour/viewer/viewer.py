@@ -137,17 +137,23 @@ class Viewer:
 
     # --- jumps --------------------------------------------------------------
 
-    def goto(self, node_id: str) -> bool:
+    def goto(self, node_id: str, turn: bool = False) -> bool:
         """Jump to a node keeping the world yaw, pitch and fov; False (with a
-        HUD message) if the node is unknown or its faces cannot be read."""
+        HUD message) if the node is unknown or its faces cannot be read.
+        With ``turn`` (a key, a menu entry, a click), a node more than 60°
+        off the view is turned toward first."""
         if node_id not in self.tour.nodes:
             self.scene.hud.say(f"no node {node_id!r} in this tour")
             return False
         if node_id == self.node:
             return True
         previous = self.node
-        if not self._jump(node_id):
-            return False
+        self.flight.turns = turn
+        try:
+            if not self._jump(node_id):
+                return False
+        finally:
+            self.flight.turns = False
         self.history.append(previous)
         return True
 
@@ -155,12 +161,8 @@ class Viewer:
         """Back to the node before the last jump."""
         while self.history:
             node_id = self.history.pop()
-            self.flight.turns = False       # back steps backward: no turn first
-            try:
-                if self._jump(node_id):
-                    return True
-            finally:
-                self.flight.turns = True
+            if self._jump(node_id):
+                return True
         self.scene.hud.say("no earlier node in the history")
         return False
 
@@ -199,13 +201,8 @@ class Viewer:
         so that a jump there builds nothing either."""
         self.cache.release()
         near = self.tour.neighbours(self.node)
-        for node_id in [self.node] + near:
-            pyramid = self.cache.get(node_id)
-            sizes = [] if pyramid is None else [pyramid.levels[i][0] for i in {
-                pyramid.level_for(self.scene.look.fov, self.size[1]),
-                min(pyramid.level_for(self.scene.look.fov, self.size[1]) + 1, len(pyramid.levels) - 1)}]
-            if self.flight.prepare(node_id, sizes):
-                return True
+        if any(self.flight.prepare(n, self.cache.get(n)) for n in [self.node] + near):
+            return True
         for node_id in near:
             pyramid = self.cache.get(node_id)
             if pyramid is not None and self.scene.preload(pyramid):
