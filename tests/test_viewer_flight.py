@@ -9,8 +9,9 @@ lead runs it on the demo house once it is baked with depth:
         python -m pytest -s tests/test_viewer_flight.py -k mid_flight
 
 There the reference is a bake of a node at the midpoint eye (TOUR_FLIGHT_MID,
-a tour file whose node ``A~B`` holds the midpoint of A and B), viewed
-through CubeMap.view; it skips only when that tour has no depth.
+a tour file whose node ``A~B`` holds the midpoint of A and B: see
+tools/midpoint_tour.py), viewed through CubeMap.view; it skips only when
+the pairs' nodes have no depth.
 """
 
 import math
