@@ -45,3 +45,9 @@ def test_a_jump_in_depth_becomes_flaps_at_the_far_side_and_inf_goes_far():
     # Flaps sit at the far side of the jump (6 m, never between 2 and 6).
     between = (dist > 2.5) & (dist < 5.5)
     assert not between.any()
+    # ... and take the far side's colours: their texture lies in the far half.
+    grid_points = (16 + 2) ** 2
+    flap = np.arange(len(grid.points)) >= grid_points
+    at_six = np.isclose(np.linalg.norm(grid.points, axis=1), 6.0, rtol=0.05)
+    assert (flap & at_six).any()
+    assert (grid.a[flap & at_six] > 0).all()

@@ -9,8 +9,8 @@ ceilings the ring lies exactly on the surface and on the edge's rays.
 A triangle whose corners' distances differ by more than JUMP (relative) is
 split off: no rubber sheet spans a door frame and the room behind it. It is
 drawn instead as a flap of its own, every corner pushed back along its ray
-to the farthest corner's distance: a sliver of the background reaching under
-the foreground's silhouette, which fills the crack a step aside would open
+to the farthest corner's distance and coloured as that corner: a sliver of
+the background reaching under the foreground's silhouette, which fills the crack a step aside would open
 and is hidden behind the foreground otherwise. ``inf`` (nothing hit) is drawn
 at FAR, a far sphere that stands in for the sky.
 """
@@ -84,8 +84,11 @@ class FaceGrid:
         # The flaps: corners of their own, at the farthest corner's distance.
         flap = points[split] * (dt[~keep].max(1)[:, None] / dt[~keep])[..., None]
         self.points = np.concatenate([points, flap.reshape(-1, 3)])
-        self.a = np.concatenate([a.ravel(), a.ravel()[split].ravel()])
-        self.b = np.concatenate([b.ravel(), b.ravel()[split].ravel()])
+        # Coloured as their farthest corner: the background, not the
+        # foreground's colours smeared at the background's distance.
+        far = np.repeat(split[np.arange(len(split)), dt[~keep].argmax(1)], 3)
+        self.a = np.concatenate([a.ravel(), a.ravel()[far]])
+        self.b = np.concatenate([b.ravel(), b.ravel()[far]])
         self.triangles = np.concatenate([tris[keep],
                                          len(points) + np.arange(3 * len(split)).reshape(-1, 3)])
 
