@@ -27,6 +27,7 @@ BINDINGS = [
     (("h", "question"), "h ?", "toggle_help", "this help"),
     (("F",), "F", "toggle_fps", "frames per second"),
     (("s",), "s", "snapshot", "save a PNG of the view"),
+    (("m",), "m", "measure", "measure: click two points (Esc ends)"),
     (("f",), "f", "toggle_fullscreen", "fullscreen"),
     (("q", "Escape"), "q Esc", "quit", "quit"),
 ]
@@ -37,7 +38,7 @@ MOUSE_HELP = [
     ("wheel", "aperture"),
     ("click a hotspot", "jump to that node"),
     ("click the plan", "jump to a node, or change floor on a tab"),
-    ("right-click", "menu: links, toggles, snapshot, quit"),
+    ("right-click", "menu: links, toggles, measure, snapshot, quit"),
 ]
 
 ACTIONS = {k: action for keys, _, action, _ in BINDINGS for k in keys}

@@ -36,6 +36,11 @@ class Fade:
         self._t0 = time.perf_counter() if self.mode == "fade" else None
         self._first = True
 
+    def delay(self, seconds: float) -> None:
+        """Begin a started fade ``seconds`` later (after a turn toward the target)."""
+        if self._t0 is not None:
+            self._t0 += float(seconds)
+
     @property
     def active(self) -> bool:
         """Whether the fade still owes frames (its last one at opacity 1 included)."""
