@@ -157,3 +157,20 @@ def test_an_8_bit_layout_of_hdr_faces_is_the_tone_mapped_layout(tmp_path, layout
     save_cube(CubeMap(faces), tmp_path / "out.png", layout=layout, exposure=1.5)
     expected = images.tone_map(layouts.join(faces, layout), 1.5)
     np.testing.assert_array_equal(images.read_image(tmp_path / "out.png"), expected)
+
+
+@pytest.mark.parametrize("convention", ["psv", "pannellum", "krpano", "marzipano"])
+def test_files_named_by_their_conventions_own_keys_are_those_faces(tmp_path, convention):
+    # PSV's keys left front right back top bottom also fit the `front`
+    # naming (Pannellum's order): the convention given names its own keys,
+    # so each file is the face its name says, as a list, in any order, and as a folder.
+    from tours import direction_room
+
+    room = direction_room(16)
+    c = conventions.get(convention)
+    for key, a in c.from_ours(room.faces).items():
+        images.write_image(tmp_path / f"{key}.png", a)
+    listed = [tmp_path / f"{key}.png" for key in c.keys]
+    for paths in (listed, listed[::-1], tmp_path):
+        got = load_cube(paths, convention=convention)
+        assert same(got, room), (convention, paths)

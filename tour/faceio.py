@@ -80,7 +80,7 @@ def load_sources(source, naming: str | None = None, layout: str | None = None,
         if len(source) != 6:
             raise TourError(f"six face files are needed (px nx py ny pz nz), "
                             f"not {len(source)}: {' '.join(map(str, source))}")
-        named = namings.by_name([Path(p) for p in source], naming)
+        named = namings.by_name([Path(p) for p in source], naming, convention)
         if named is not None:
             n, paths = named
             return _read_faces(paths, convention or n.convention)
@@ -93,7 +93,7 @@ def load_sources(source, naming: str | None = None, layout: str | None = None,
     path = Path(source)
     st = readable.status(path)
     if st is not None and stat.S_ISDIR(st.st_mode):
-        n, paths = namings.detect(path, naming)
+        n, paths = namings.detect(path, naming, convention)
         return _read_faces(paths, convention or n.convention)
     image = images.read_image(path)
     h, w = image.shape[:2]

@@ -81,6 +81,18 @@ def get(name: str | None) -> Naming:
     return replace(n, convention=engine) if engine else n
 
 
+def own(convention: str | None) -> Naming | None:
+    """The naming of a convention's own face keys (PSV's files left … bottom
+    are its faces left … bottom), or None for none given. A convention named
+    wins with it over a naming whose names merely fit, in another order."""
+    if convention is None:
+        return None
+    from .conventions import get as convention_of
+
+    c = convention_of(convention)
+    return Naming(c.name, c.keys, c.name, c.keys)
+
+
 def _matches(stem: str, face_name: str) -> bool:
     stem, face_name = stem.lower(), face_name.lower()
     if stem == face_name:
@@ -109,9 +121,11 @@ def image_files(folder: Path) -> list[Path]:
                         "check its permissions") from None
 
 
-def detect(folder, naming: str | None = None) -> tuple[Naming, dict[str, Path]]:
+def detect(folder, naming: str | None = None,
+           convention: str | None = None) -> tuple[Naming, dict[str, Path]]:
     """The naming of the six face files in a folder and the file of each face
-    key. With ``naming`` given, only that one is tried."""
+    key. With ``naming`` given, only that one is tried; else six files named
+    by ``convention``'s own keys are those faces."""
     folder = Path(folder)
     if not folder.is_dir():
         raise TourError(f"{folder}: not a folder of faces; check the path")
@@ -120,6 +134,9 @@ def detect(folder, naming: str | None = None) -> tuple[Naming, dict[str, Path]]:
            f"({', '.join(NAMINGS)}; in a tour file, naming:)")
     if not files:
         raise TourError(f"{folder}: no image files found; {fix}")
+    mine = None if naming else _one_each(files, own(convention))
+    if mine is not None:
+        return mine
     candidates = [get(naming)] if naming else [n for k, n in NAMINGS.items() if k not in _NUMBERED]
     complete, partial = [], []
     for n in candidates:
@@ -155,14 +172,26 @@ def detect(folder, naming: str | None = None) -> tuple[Naming, dict[str, Path]]:
     return n, {k: v[0] for k, v in found.items()}
 
 
-def by_name(paths: list[Path], naming: str | None = None) -> tuple[Naming, dict[str, Path]] | None:
+def by_name(paths: list[Path], naming: str | None = None,
+            convention: str | None = None) -> tuple[Naming, dict[str, Path]] | None:
     """The face of each of six listed files when their names say it (one file
     per face in one naming, as in a folder), else None: then the list's order
     px nx py ny pz nz decides. So ``tour convert hall/*.png`` (alphabetical:
-    nx ny nz px py pz) reads each file as the face its name says."""
-    candidates = [get(naming)] if naming else list(NAMINGS.values())
+    nx ny nz px py pz) reads each file as the face its name says; without a
+    naming, ``convention``'s own keys are tried first."""
+    candidates = [get(naming)] if naming else [own(convention)] + list(NAMINGS.values())
     for n in candidates:
-        found = match(paths, n)
-        if all(len(v) == 1 for v in found.values()) and len({v[0] for v in found.values()}) == 6:
-            return n, {k: v[0] for k, v in found.items()}
+        named = _one_each(paths, n)
+        if named is not None:
+            return named
+    return None
+
+
+def _one_each(files: list[Path], n: Naming | None) -> tuple[Naming, dict[str, Path]] | None:
+    """The naming and the file of each face when exactly one file has each name."""
+    if n is None:
+        return None
+    found = match(files, n)
+    if all(len(v) == 1 for v in found.values()) and len({v[0] for v in found.values()}) == 6:
+        return n, {k: v[0] for k, v in found.items()}
     return None

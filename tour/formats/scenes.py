@@ -60,8 +60,8 @@ class Source:
     floors: dict[str, Floor] = field(default_factory=dict)
 
 
-# Faces are written as KEY-face.png: no naming's names end so, so a list of
-# them is read in the convention's key order, whatever the keys are.
+# Faces are written as KEY.png in the scene's convention: a list of files
+# named by a convention's own keys is read as those faces (naming.own).
 
 
 def slug(text: str, index: int) -> str:
@@ -168,7 +168,7 @@ def write_tour(src: Source, out: Path) -> tuple[Path, list[str]]:
                 kept = []
                 for p in s.files:
                     name = Path(p).name if len(s.files) == 1 else (
-                        f"{_keys(s)[len(kept)]}-face{Path(p).suffix.lower()}")
+                        f"{_keys(s)[len(kept)]}{Path(p).suffix.lower()}")
                     shutil.copyfile(p, folder / name)
                     kept.append(final / folder.name / name)
                 return (kept[0] if len(kept) == 1 else kept), s.convention, s.layout
@@ -176,8 +176,8 @@ def write_tour(src: Source, out: Path) -> tuple[Path, list[str]]:
 
             kept = []
             for key in _keys(s):
-                (folder / f"{key}-face.png").write_bytes(encode(s.arrays[key], ".png"))
-                kept.append(final / folder.name / f"{key}-face.png")
+                (folder / f"{key}.png").write_bytes(encode(s.arrays[key], ".png"))
+                kept.append(final / folder.name / f"{key}.png")
             return kept, s.convention, None
 
         tour, report = build(src, faces_of)

@@ -296,7 +296,7 @@ def jpeg_preview(node, scale: int = 8) -> CubeMap | None:
         paths = {k: Path(os.fspath(src).replace("{face}", name)) for k, name in zip(n.keys, n.names)}
         convention = convention or n.convention
     elif isinstance(src, (str, os.PathLike)) and Path(src).is_dir():
-        n, paths = namings.detect(Path(src), node.naming)
+        n, paths = namings.detect(Path(src), node.naming, convention)
         convention = convention or n.convention
     else:
         return None
