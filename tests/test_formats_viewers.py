@@ -1,7 +1,8 @@
 """`tour export` opened in the real viewer it targets, headless Chromium:
 direction-coloured faces, and at each view the pixels show the directions
-they should (issue 13). Marzipano 0.10.2 from npm is vendored in
-tests/vendor/marzipano (Apache-2.0)."""
+they should (issue 13). Pannellum and Marzipano: the index.html the export
+writes, with the viewer it vendors (tour/formats/vendor/), opened from
+file://; three.js 0.185.1 is vendored in tests/vendor/three (MIT)."""
 
 from __future__ import annotations
 
@@ -23,28 +24,9 @@ from web_pages import chromium
 
 VENDOR = Path(__file__).resolve().parent / "vendor"
 
-MARZIPANO_PAGE = """<!DOCTYPE html><html><body style="margin:0">
-<div id="p" style="width:{size}px;height:{size}px"></div>
-<script src="marzipano.js"></script><script src="data.js"></script>
-<script>
-var viewer = new Marzipano.Viewer(document.getElementById('p'));
-var d = APP_DATA.scenes[0];
-var view = new Marzipano.RectilinearView(d.initialViewParameters);
-var scene = viewer.createScene({{
-  source: Marzipano.ImageUrlSource.fromString("tiles/" + d.id + "/{{z}}/{{f}}/{{y}}/{{x}}.jpg"),
-  geometry: new Marzipano.CubeGeometry(d.levels), view: view}});
-scene.switchTo({{transitionDuration: 0}});
-d.linkHotspots.forEach(function (h, k) {{
-  var el = document.createElement('div');
-  el.className = 'link'; el.dataset.target = h.target;
-  el.style.cssText = 'width:6px;height:6px;margin:-3px 0 0 -3px;background:transparent';
-  scene.hotspotContainer().createHotspot(el, {{yaw: h.yaw, pitch: h.pitch}});
-}});
-window.stable = false;
-viewer.stage().addEventListener('renderComplete', function (s) {{ window.stable = s; }});
-window.look = function (yaw, pitch, fov) {{
-  window.stable = false; view.setParameters({{yaw: yaw, pitch: pitch, fov: fov}}); }};
-</script></body></html>"""
+#: Drawn over the panorama by the export's page: hidden when pixels are read.
+CHROME = ".pnlm-controls-container, .pnlm-load-box, .pnlm-hotspot-base, .link " \
+         "{display: none !important}"
 
 
 @contextmanager
@@ -79,19 +61,27 @@ def frame(page) -> None:
     page.evaluate("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
 
 
-def check_views(site, page_html: str, look, ready: str | None = None,
+def check_views(site, page_html: str | None, look, ready: str | None = None,
                 yaw_offset: float = 0.0) -> None:
-    """Open ``page_html`` (written into the export) on 127.0.0.1 and, at each
-    of the six VIEWS, check that the picture shows the directions it should;
-    ``look(page, yaw, pitch)`` turns the viewer and gives back the view it took."""
-    (site / "view.html").write_text(page_html)
+    """Open ``page_html`` (written into the export as view.html, on
+    127.0.0.1) or, given None, the export's own index.html from file://, and
+    at each of the six VIEWS check that the picture shows the directions it
+    should; ``look(page, yaw, pitch)`` turns the viewer and gives back the view it took."""
     with http_folder(site) as base, chromium() as browser:
         page = browser.new_page(viewport={"width": SIZE, "height": SIZE})
         errors = []
         page.on("pageerror", lambda e: errors.append(str(e)))
-        page.goto(base + "view.html")
+        page.on("console", lambda m: m.type == "error" and errors.append(m.text))
+        page.on("requestfailed", lambda r: errors.append(f"failed: {r.url}"))
+        if page_html is None:
+            page.goto((site / "index.html").as_uri())
+        else:
+            (site / "view.html").write_text(page_html)
+            page.goto(base + "view.html")
         if ready:
             page.wait_for_function(ready, timeout=30000)
+        if page_html is None:
+            page.add_style_tag(content=CHROME)
         for yaw, pitch in VIEWS:
             taken = look(page, yaw, pitch)
             err = shown_errors(picture(page), *taken, yaw_offset=yaw_offset)
@@ -99,49 +89,46 @@ def check_views(site, page_html: str, look, ready: str | None = None,
         assert errors == []
 
 
+#: The export's Marzipano page: turn the current scene's view, and know when
+#: the stage has drawn every tile it shows.
+MARZIPANO_LOOK = """if (!window.look) { window.stable = false;
+viewer.stage().addEventListener('renderComplete', function (s) { window.stable = s; });
+window.look = function (yaw, pitch, fov) {
+  window.stable = false; current.view.setParameters({yaw: yaw, pitch: pitch, fov: fov}); }; }"""
+
+
+def marzipano_look(page, yaw, pitch):
+    """Marzipano: radians, pitch positive downward."""
+    page.evaluate(MARZIPANO_LOOK)
+    page.evaluate(f"look({math.radians(yaw)}, {-math.radians(pitch)}, {math.radians(FOV)})")
+    page.wait_for_function("window.stable === true", timeout=30000)
+    return yaw, pitch
+
+
 @pytest.mark.slow
-def test_marzipano_shows_every_direction_where_it_should(tmp_path):
+def test_marzipano_export_opened_from_file_shows_every_direction_where_it_should(tmp_path):
     site = export_tour(one_room(tmp_path), "marzipano", tmp_path / "site")
-    shutil.copy(VENDOR / "marzipano" / "marzipano.js", site)
-
-    def look(page, yaw, pitch):  # Marzipano: radians, pitch positive downward
-        page.evaluate(f"look({math.radians(yaw)}, {-math.radians(pitch)}, {math.radians(FOV)})")
-        page.wait_for_function("window.stable === true", timeout=30000)
-        return yaw, pitch
-
-    check_views(site, MARZIPANO_PAGE.format(size=SIZE), look)
+    check_views(site, None, marzipano_look, ready="window.current !== undefined")
 
 
-PANNELLUM_PAGE = """<!DOCTYPE html><html><head><link rel="stylesheet" href="pannellum.css">
-<style>.pnlm-controls-container, .pnlm-load-box, .pnlm-hotspot-base {{display: none !important}}</style>
-</head><body style="margin:0"><div id="p" style="width:{size}px;height:{size}px"></div>
-<script src="pannellum.js"></script><script>
-window.ready = false;
-fetch("tour.json").then(r => r.json()).then(function (config) {{
-  config.default.showControls = false;
-  window.viewer = pannellum.viewer('p', config);
-  viewer.on('load', function () {{ window.ready = true; }});
-}});
-window.look = function (yaw, pitch, hfov) {{
+#: The export's Pannellum page: Pannellum keeps the view off the poles, so
+#: the view it took is the one checked.
+PANNELLUM_LOOK = """window.look = function (yaw, pitch, hfov) {
   viewer.setHfov(hfov, false); viewer.setYaw(yaw, false); viewer.setPitch(pitch, false);
-  return [viewer.getYaw(), viewer.getPitch()]; }};
-</script></body></html>"""
+  return [viewer.getYaw(), viewer.getPitch()]; };"""
+
+
+def pannellum_look(page, yaw, pitch):
+    """Pannellum: degrees, pitch up."""
+    taken = page.evaluate(f"{PANNELLUM_LOOK}; look({FOV}, 0, 0), look({yaw}, {pitch}, {FOV})")
+    frame(page)
+    return taken
 
 
 @pytest.mark.slow
-def test_pannellum_shows_every_direction_where_it_should(tmp_path):
+def test_pannellum_export_opened_from_file_shows_every_direction_where_it_should(tmp_path):
     site = export_tour(one_room(tmp_path), "pannellum", tmp_path / "site")
-    for name in ("pannellum.js", "pannellum.css"):
-        shutil.copy(VENDOR / "pannellum" / name, site)
-
-    def look(page, yaw, pitch):
-        # Pannellum: degrees, pitch up; it keeps the view off the poles, so
-        # the view it took is the one checked.
-        taken = page.evaluate(f"look({FOV}, 0, 0), look({yaw}, {pitch}, {FOV})")
-        frame(page)
-        return taken
-
-    check_views(site, PANNELLUM_PAGE.format(size=SIZE), look, ready="window.ready === true")
+    check_views(site, None, pannellum_look, ready="window.viewerLoaded === true")
 
 
 PSV_PAGE = """<!DOCTYPE html><html><head><link rel="stylesheet" href="psv.css">
@@ -248,32 +235,25 @@ def test_the_pixel_under_each_link_hotspot_points_at_its_target(tmp_path, viewer
     t.start = "n1"
     save(t, tour)
     site = export_tour(tour, viewer, tmp_path / "site")
-    if viewer == "marzipano":
-        shutil.copy(VENDOR / "marzipano" / "marzipano.js", site)
-        text = MARZIPANO_PAGE.format(size=SIZE).replace("APP_DATA.scenes[0]", "APP_DATA.scenes[1]")
-        selector, hide = ".link", ".link"
-    else:
-        for name in ("pannellum.js", "pannellum.css"):
-            shutil.copy(VENDOR / "pannellum" / name, site)
-        text = PANNELLUM_PAGE.format(size=SIZE).replace(", .pnlm-hotspot-base", "")
-        selector, hide = ".pnlm-hotspot-base", ".pnlm-hotspot-base"
-    (site / "view.html").write_text(text)
+    # Over HTTP this time (the page works from file:// and from a server).
+    selector = ".link" if viewer == "marzipano" else ".pnlm-hotspot-base"
     with http_folder(site) as base, chromium() as browser:
         page = browser.new_page(viewport={"width": SIZE, "height": SIZE})
-        page.goto(base + "view.html")
+        page.goto(base + "index.html")
+        page.wait_for_function("window.current !== undefined" if viewer == "marzipano"
+                               else "window.viewerLoaded === true", timeout=30000)
+        page.add_style_tag(content=".pnlm-controls-container, .pnlm-load-box "
+                           "{display: none !important}")
         for yaw in (90, -90):  # look down toward each link in turn
             if viewer == "marzipano":
-                page.evaluate(f"look({math.radians(yaw)}, {math.radians(25)}, {math.radians(FOV)})")
-                page.wait_for_function("window.stable === true", timeout=30000)
+                marzipano_look(page, yaw, -25)
             else:
-                page.wait_for_function("window.ready === true", timeout=30000)
-                page.evaluate(f"look({FOV}, 0, 0), look({yaw}, -25, {FOV})")
-                frame(page)
+                pannellum_look(page, yaw, -25)
             centres = hotspot_centres(page, selector)
-            page.add_style_tag(content=f"{hide} {{visibility: hidden !important}}")
+            page.add_style_tag(content=f"{selector} {{visibility: hidden !important}}")
             frame(page)
             image = picture(page)
-            page.add_style_tag(content=f"{hide} {{visibility: visible !important}}")
+            page.add_style_tag(content=f"{selector} {{visibility: visible !important}}")
             target = "n2" if yaw == 90 else "n0"
             seen = [(x, y) for x, y in centres if 8 <= x < SIZE - 8 and 8 <= y < SIZE - 8]
             assert len(seen) == 1, centres

@@ -113,7 +113,7 @@ def write(t, out) -> None:
 
     ids = {nid: nid if re.fullmatch(r"[A-Za-z0-9_.-]+", nid) and nid not in (".", "..")
            else slug(nid, i) for i, nid in enumerate(t.nodes)}
-    scenes = []
+    scenes, tiles = [], []
     for nid, n in t.nodes.items():
         faces = node_faces(n, CONVENTION)
         size = next(iter(faces.values())).shape[0]
@@ -122,8 +122,9 @@ def write(t, out) -> None:
         for f, a in faces.items():
             for y in range(count):
                 for x in range(count):
-                    out.image(f"tiles/{ids[nid]}/0/{f}/{y}/{x}.jpg",
-                              a[y * tile:(y + 1) * tile, x * tile:(x + 1) * tile], quality=98)
+                    tiles.append(f"tiles/{ids[nid]}/0/{f}/{y}/{x}.jpg")
+                    out.image(tiles[-1], a[y * tile:(y + 1) * tile, x * tile:(x + 1) * tile],
+                              quality=98)
         v = n.view or View()
         scenes.append({
             "id": ids[nid], "name": n.label(), "levels": [{"tileSize": tile, "size": size}],
@@ -139,6 +140,9 @@ def write(t, out) -> None:
                          "fullscreenButton": False, "viewControlButtons": False}}
     out.put("data.js", ("var APP_DATA = " + json.dumps(data, indent=2, allow_nan=False)
                         + ";\n").encode("utf-8"))
+    from .pages import marzipano_page
+
+    marzipano_page(out, ids.get(t.start, scenes[0]["id"] if scenes else ""), t.name, tiles)
 
 
 def _rad(deg: float) -> float:

@@ -129,7 +129,7 @@ def _multires(path: Path, where: str, base: Path, m) -> dict[str, np.ndarray]:
 def write(t, out) -> None:
     from .hotspots import face_suffix, link_hotspots, node_faces
 
-    scenes = {}
+    scenes, images = {}, []
     for i, (nid, n) in enumerate(t.nodes.items()):
         folder = f"faces/{slug(nid, i)}"
         suffix = face_suffix(n)
@@ -138,6 +138,7 @@ def write(t, out) -> None:
         for key, a in faces.items():
             names.append(f"{folder}/{key}{suffix}")
             out.image(names[-1], a)
+        images += names
         v = n.view or View()
         scenes[nid] = {
             "title": n.label(), "type": "cubemap", "cubeMap": names,
@@ -149,3 +150,6 @@ def write(t, out) -> None:
     doc = {"default": {"firstScene": t.start, "title": t.name, "sceneFadeDuration": 400,
                        "autoLoad": True}, "scenes": scenes}
     out.put("tour.json", finite_json(doc).encode("utf-8"))
+    from .pages import pannellum_page
+
+    pannellum_page(out, doc, t.name, images)
