@@ -17,22 +17,7 @@ from PIL import Image
 from tour.formats import export_tour
 from tour.model import View
 from format_views import FOV, SIZE, VIEWS, one_room, shown_errors
-
-
-
-@pytest.fixture
-def display():
-    if not shutil.which("Xvfb"):
-        pytest.fail("needs Xvfb: apt-get install xvfb")
-    r, w = os.pipe()
-    xvfb = subprocess.Popen(["Xvfb", "-displayfd", str(w), "-screen", "0", "800x600x24",
-                             "-nolisten", "tcp"], pass_fds=(w,), stderr=subprocess.DEVNULL)
-    os.close(w)
-    with os.fdopen(r) as f:
-        number = f.readline().strip()
-    yield f":{number}"
-    xvfb.terminate()
-    xvfb.wait(10)
+from xdisplay import display  # noqa: F401  (the fixture)
 
 
 @pytest.mark.slow

@@ -15,28 +15,16 @@ from PIL import Image
 import tour
 from tour.viewer import Viewer
 from viewer_tours import which_node, write_tour
+from xdisplay import display  # noqa: F401  (the fixture)
 
 pytestmark = pytest.mark.slow
 
 SIZE = (640, 360)
 
 
-@pytest.fixture
-def display():
-    if not (shutil.which("Xvfb") and shutil.which("xdotool")):
-        pytest.fail("needs Xvfb and xdotool: apt-get install xvfb xdotool")
-    r, w = os.pipe()
-    xvfb = subprocess.Popen(["Xvfb", "-displayfd", str(w), "-screen", "0", "1600x1000x24",
-                             "-nolisten", "tcp"], pass_fds=(w,), stderr=subprocess.DEVNULL)
-    os.close(w)
-    with os.fdopen(r) as f:
-        number = f.readline().strip()   # Xvfb picks a free display and tells us
-    yield f":{number}"
-    xvfb.terminate()
-    xvfb.wait(10)
-
-
 def xdotool(env, *args):
+    if not shutil.which("xdotool"):
+        pytest.fail("needs xdotool: apt-get install xdotool")
     return subprocess.run(["xdotool", *map(str, args)], env=env, check=True,
                           capture_output=True, text=True, timeout=30).stdout
 
