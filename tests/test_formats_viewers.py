@@ -235,7 +235,9 @@ def test_the_pixel_under_each_link_hotspot_points_at_its_target(tmp_path, viewer
     t.start = "n1"
     save(t, tour)
     site = export_tour(tour, viewer, tmp_path / "site")
-    # Over HTTP this time (the page works from file:// and from a server).
+    # Over HTTP this time, without the faces as data: URIs (the page works
+    # from file:// with them and from a server without).
+    (site / "tour-faces.js").unlink()
     selector = ".link" if viewer == "marzipano" else ".pnlm-hotspot-base"
     with http_folder(site) as base, chromium() as browser:
         page = browser.new_page(viewport={"width": SIZE, "height": SIZE})

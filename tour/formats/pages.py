@@ -59,11 +59,12 @@ def pannellum_page(out, doc: dict, title: str, images: list[str]) -> None:
 <script src="vendor/pannellum/pannellum.js"></script>
 <script src="tour-faces.js"></script>
 <script>
-// The tour as tour.json holds it, faces taken from tour-faces.js.
+// The tour as tour.json holds it, faces taken from tour-faces.js if there.
+var FACES = window.TOUR_FACES || {{}};
 var config = {script_json(doc)};
 Object.keys(config.scenes).forEach(function (id) {{
   var s = config.scenes[id];
-  s.cubeMap = s.cubeMap.map(function (u) {{ return TOUR_FACES[u] || u; }});
+  s.cubeMap = s.cubeMap.map(function (u) {{ return FACES[u] || u; }});
 }});
 window.viewer = pannellum.viewer('pano', config);
 window.viewer.on('load', function () {{ window.viewerLoaded = true; }});
@@ -82,6 +83,7 @@ def marzipano_page(out, start: str, title: str, images: list[str]) -> None:
 <script src="tour-faces.js"></script>
 <script src="data.js"></script>
 <script>
+var FACES = window.TOUR_FACES || {{}};  // tiles from tour-faces.js if there
 var START = {script_json(start)};
 window.viewer = new Marzipano.Viewer(document.getElementById('pano'));
 var limit = Marzipano.util.compose(Marzipano.RectilinearView.limit.vfov(0.17, 2.1),
@@ -90,7 +92,7 @@ window.scenes = {{}};
 APP_DATA.scenes.forEach(function (d) {{
   var source = new Marzipano.ImageUrlSource(function (tile) {{
     var u = 'tiles/' + d.id + '/' + tile.z + '/' + tile.face + '/' + tile.y + '/' + tile.x + '.jpg';
-    return {{url: TOUR_FACES[u] || u}};
+    return {{url: FACES[u] || u}};
   }});
   var view = new Marzipano.RectilinearView(d.initialViewParameters, limit);
   var scene = viewer.createScene({{source: source,
