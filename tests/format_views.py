@@ -41,3 +41,17 @@ def one_room(folder, **node):
         setattr(t.nodes["n0"], key, value)
     save(t, path)
     return path
+
+
+def rooms(folder, count: int, n: int = 128, **fields):
+    """A tour of ``count`` direction-coloured rooms in a row along +x with the
+    given tour fields set (``start``, ``name``); its tour file."""
+    from tour.tourfile import load, save
+    from tours import make_tour
+
+    path = make_tour(folder / "rooms", count=count, n=n)
+    t = load(path)
+    for key, value in fields.items():
+        setattr(t, key, value)
+    save(t, path)
+    return path

@@ -340,16 +340,12 @@ def test_the_export_page_loads_only_files_it_holds_with_the_viewers_licence(tmp_
     # A hostile tour name must stay text: no </script> or markup gets through.
     import re
 
-    from tour.tourfile import save
+    from format_views import rooms
 
-    path = make_tour(tmp_path / "rooms", count=2, n=16)
-    t = load(path)
-    t.name = "</script><b>x</b>&"
-    save(t, path)
-    site = export_tour(path, fmt, tmp_path / "site")
+    site = export_tour(rooms(tmp_path, 2, n=16, name="</script><b>x</b>&"), fmt, tmp_path / "site")
     page = (site / "index.html").read_text()
     assert "<b>" not in page and page.count("</script") == page.count("<script")
-    assert f"<title>&lt;/script&gt;&lt;b&gt;x&lt;/b&gt;&amp;</title>" in page
+    assert "<title>&lt;/script&gt;&lt;b&gt;x&lt;/b&gt;&amp;</title>" in page
     loaded = re.findall(r'(?:src|href)="([^"]+)"', page)
     assert f"vendor/{fmt}/{fmt}.js" in loaded and all((site / u).is_file() for u in loaded), loaded
     licence = {"pannellum": "COPYING", "marzipano": "LICENSE"}[fmt]

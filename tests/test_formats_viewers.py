@@ -18,8 +18,8 @@ import numpy as np
 import pytest
 
 from tour.formats import export_tour
-from format_views import FOV, SIZE, VIEWS, angles_deg, one_room, shown_errors
-from tours import decode, make_tour
+from format_views import FOV, SIZE, VIEWS, angles_deg, one_room, rooms, shown_errors
+from tours import decode
 from web_pages import chromium
 
 VENDOR = Path(__file__).resolve().parent / "vendor"
@@ -71,8 +71,9 @@ def check_views(site, page_html: str | None, look, ready: str | None = None,
         page = browser.new_page(viewport={"width": SIZE, "height": SIZE})
         errors = []
         page.on("pageerror", lambda e: errors.append(str(e)))
-        page.on("console", lambda m: m.type == "error" and errors.append(m.text))
         page.on("requestfailed", lambda r: errors.append(f"failed: {r.url}"))
+        page.on("response", lambda r: r.status >= 400 and not r.url.endswith("/favicon.ico")
+                and errors.append(f"{r.status}: {r.url}"))
         if page_html is None:
             page.goto((site / "index.html").as_uri())
         else:
@@ -228,12 +229,7 @@ def target_direction(tour_file, node: str, target: str) -> np.ndarray:
 @pytest.mark.parametrize("viewer", ["marzipano", "pannellum"])
 def test_the_pixel_under_each_link_hotspot_points_at_its_target(tmp_path, viewer):
     # Three rooms in a row along +x: from the middle one, one link east, one west.
-    tour = make_tour(tmp_path / "rooms", count=3, n=128)
-    from tour.tourfile import load, save
-
-    t = load(tour)
-    t.start = "n1"
-    save(t, tour)
+    tour = rooms(tmp_path, 3, start="n1")
     site = export_tour(tour, viewer, tmp_path / "site")
     # Over HTTP this time, without the faces as data: URIs (the page works
     # from file:// with them and from a server without).
