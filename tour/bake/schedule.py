@@ -17,6 +17,7 @@ from typing import Iterable, Iterator
 
 from ..errors import TourError
 from ..renderers import scratch
+from . import work
 from .work import NodeJob, close_renderers, render_node
 
 
@@ -37,9 +38,8 @@ def run_local(jobs: list[NodeJob], workers: int | None = None) -> Iterator[dict]
             return
         ctx = multiprocessing.get_context("spawn")
         procs = min(workers, len(jobs))
-        threads = max(1, (os.cpu_count() or 1) // procs)
         with _sigint_ignored():  # inherited: the workers start deaf to Ctrl-C
-            pool = ctx.Pool(procs, initializer=_start_worker, initargs=(threads,))
+            pool = ctx.Pool(procs, initializer=_start_worker)
         # on an error or interrupt, leaving the block terminates the workers
         with pool:
             yield from pool.imap_unordered(render_node, jobs, chunksize=1)
@@ -47,11 +47,15 @@ def run_local(jobs: list[NodeJob], workers: int | None = None) -> Iterator[dict]
             pool.join()
 
 
-def _start_worker(threads: int) -> None:
-    """Mesa's llvmpipe starts a rendering thread per core in every process;
-    with several workers, give each its share (unless the user chose).
+def _start_worker() -> None:
+    """Each worker renders with one thread, so K workers keep K cores busy
+    without fighting over them: Mesa's llvmpipe would start a rendering
+    thread per core in every process (LP_NUM_THREADS, read when the first GL
+    context is made, which is later, in the worker's first job; a value the
+    user set is kept), and POV-Ray a thread per core per render (work.THREADS).
     Terminated, the worker removes its renderer's temporary folder first."""
-    os.environ.setdefault("LP_NUM_THREADS", str(threads))
+    os.environ.setdefault("LP_NUM_THREADS", "1")
+    work.THREADS = 1
     signal.signal(signal.SIGTERM, _exit)
 
 

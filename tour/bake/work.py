@@ -11,6 +11,9 @@ from dataclasses import dataclass, field
 from ..renderers.base import open_renderer
 
 _OPEN: dict = {}
+#: threads one render may use in this process: None (all cores) unless this
+#: is one of a pool's workers, which render with one thread each
+THREADS: int | None = None
 
 
 @dataclass
@@ -26,15 +29,18 @@ class NodeJob:
     up: str = "z"
     options: list[str] = field(default_factory=list)
     allow_commands: bool = False
+    preset: str = "draft"
+    environment: str | None = None
 
 
 def render_node(job: NodeJob) -> dict:
     """Render ``job.faces``: {"node", "faces": {face: array}, "seconds"}."""
-    key = (job.renderer, job.scene, job.up, tuple(job.options), job.allow_commands)
+    key = (job.renderer, job.scene, job.up, tuple(job.options), job.allow_commands,
+           job.preset, job.environment)
     if key not in _OPEN:
         close_renderers()
         _OPEN[key] = open_renderer(job.scene, job.renderer, job.up, job.options,
-                                   job.allow_commands)
+                                   job.allow_commands, job.preset, THREADS, job.environment)
     renderer = _OPEN[key]
     start = time.perf_counter()
     faces = {face: renderer.face(job.eye, face, job.size) for face in job.faces}

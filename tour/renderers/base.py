@@ -26,6 +26,9 @@ REGISTRY = {
 #: scene file suffix -> default renderer
 SUFFIXES = {".pov": "povray", ".rad": "radiance", ".oct": "radiance"}
 
+#: quality presets, fastest first; each back-end maps them onto its own settings
+PRESETS = ("draft", "good", "best")
+
 
 class Renderer:
     """Draws views of one scene. Subclasses set ``name`` and ``hdr`` and
@@ -34,7 +37,10 @@ class Renderer:
     ``up`` is the scene's up axis ("z" or "y"); ``options`` are strings the
     user passed with ``--option``, each back-end reads them its own way.
     ``allow_commands`` (``--allow-scene-commands``) lets a scene that is a
-    program run commands and files with the user's permissions.
+    program run commands and files with the user's permissions. ``preset``
+    is one of PRESETS; ``threads`` the threads one render may use (None: all
+    cores; a bake's pool workers take one each, so K workers use K cores).
+    ``environment`` is an HDR image of the surroundings (or None: a sky).
     """
 
     name = "base"
@@ -44,8 +50,18 @@ class Renderer:
     #: confine them and take ``allow_commands``.
     scene_code = False
 
-    def __init__(self, scene, up: str = "z", options=(), allow_commands: bool = False):
+    def __init__(self, scene, up: str = "z", options=(), allow_commands: bool = False,
+                 preset: str = "draft", threads: int | None = None, environment=None):
         self.scene = Path(scene)
+        if preset not in PRESETS:
+            raise TourError(f"{self.scene}: --quality must be one of {', '.join(PRESETS)}, "
+                            f"not {preset!r}")
+        self.preset = preset
+        self.threads = threads
+        self.environment = Path(environment) if environment else None
+        if self.environment is not None and not self.environment.is_file():
+            raise TourError(f"{self.environment}: no such environment image; give an "
+                            "equirectangular .hdr, .exr, .png or .jpg file")
         if not self.scene.exists():
             raise TourError(f"{self.scene}: no such scene file; check the path")
         if up not in ("y", "z"):
@@ -108,12 +124,14 @@ def renderer_class(name: str) -> type:
 
 
 def open_renderer(scene, name: str | None = None, up: str = "z", options=(),
-                  allow_commands: bool = False) -> Renderer:
+                  allow_commands: bool = False, preset: str = "draft",
+                  threads: int | None = None, environment=None) -> Renderer:
     """An instance of the named (or suffix-chosen) back-end for ``scene``."""
     cls = renderer_class(renderer_name(scene, name))
+    more = {"preset": preset, "threads": threads, "environment": environment}
     if cls.scene_code:
-        return cls(scene, up=up, options=options, allow_commands=allow_commands)
-    return cls(scene, up=up, options=options)
+        return cls(scene, up=up, options=options, allow_commands=allow_commands, **more)
+    return cls(scene, up=up, options=options, **more)
 
 
 def parse_options(options, defaults: dict, where: str) -> tuple[dict, list[str]]:

@@ -36,6 +36,23 @@ from .base import Renderer
 #: no display window, PNG, antialiasing on (adaptive, threshold 0.3)
 DEFAULT_ARGS = ["-D", "+FN", "+A0.3", "+AM2", "+R3"]
 
+#: per --quality preset: anti-aliasing switches and radiosity settings (None:
+#: none, the scene's own lights only). The radiosity samples go to a file in
+#: the work folder and are loaded by every later view of the worker, so the
+#: six faces of a node (and its neighbours) share one cache: no seams from
+#: samples placed differently per face, and less work per face.
+PRESETS = {
+    "draft": {"args": [], "radiosity": None},
+    "good": {"args": ["+A0.1", "+AM2", "+R3"],
+             "radiosity": "pretrace_start 0.08 pretrace_end 0.02 count 120 nearest_count 6 "
+                          "error_bound 0.5 recursion_limit 1 low_error_factor 0.5 "
+                          "gray_threshold 0 brightness 1 always_sample off"},
+    "best": {"args": ["+A0.03", "+AM2", "+R4"],
+             "radiosity": "pretrace_start 0.08 pretrace_end 0.01 count 400 nearest_count 8 "
+                          "error_bound 0.3 recursion_limit 2 low_error_factor 0.5 "
+                          "gray_threshold 0 brightness 1 always_sample off"},
+}
+
 #: quiet but for warnings and fatal errors, which name the file and line (``-GA``
 #: would silence them too); they change no pixel, so they are not in the fingerprint
 MESSAGES = ["-GD", "-GR", "-GS"]
@@ -65,8 +82,8 @@ class PovRayRenderer(Renderer):
     name = "povray"
     scene_code = True
 
-    def __init__(self, scene, up: str = "z", options=(), allow_commands: bool = False):
-        super().__init__(scene, up, options, allow_commands)
+    def __init__(self, scene, up: str = "z", options=(), allow_commands: bool = False, **more):
+        super().__init__(scene, up, options, allow_commands, **more)
         exe = shutil.which("povray")
         if exe is None:
             raise TourError(f"{self.scene}: the povray renderer needs POV-Ray; install it "
@@ -112,11 +129,12 @@ class PovRayRenderer(Renderer):
         camera = (f"camera {{ perspective location {pov(eye)} direction {pov(f)}\n"
                   f"  right {pov(2 * t * w / h * r)} up {pov(2 * t * u)} }}\n")
         wrapper = self.work / "view.pov"
-        wrapper.write_text(f'#include "{self.scene}"\n{camera}')
+        wrapper.write_text(f'#include "{self.scene}"\n{self._radiosity()}{camera}')
         out = self.work / "view.png"
         out.unlink(missing_ok=True)
         cmd = [self.exe, f"+I{wrapper.name}", f"+O{out.name}", f"+W{w}", f"+H{h}",
-               f"+L{self.scene.parent}", *DEFAULT_ARGS, *MESSAGES, *self.options]
+               f"+L{self.scene.parent}", *DEFAULT_ARGS, *PRESETS[self.preset]["args"],
+               *([f"+WT{self.threads}"] if self.threads else []), *MESSAGES, *self.options]
         if self.confined:
             cmd = sandbox.command(cmd, read=[*self.reads, self.home, "/etc/povray"],
                                   write=[self.work], execute=[self.exe])
@@ -129,6 +147,15 @@ class PovRayRenderer(Renderer):
             raise TourError(f"{self.scene}: POV-Ray shell-outs (Pre_Scene_Command and the like, "
                             "from --option or an ini file) are forbidden in a bake; drop them")
         return read_image(out)[..., :3]
+
+    def _radiosity(self) -> str:
+        """The preset's radiosity block, loading the samples earlier views saved."""
+        settings = PRESETS[self.preset]["radiosity"]
+        if settings is None:
+            return ""
+        cache = self.work / "radiosity.rca"
+        load = f' load_file "{cache.name}"' if cache.exists() else ""
+        return (f'global_settings {{ radiosity {{ {settings}{load} save_file "{cache.name}" }} }}\n')
 
     def _failure(self, stderr: str) -> str:
         """POV-Ray's error as one line; a file the sandbox refused says so."""
@@ -151,7 +178,7 @@ class PovRayRenderer(Renderer):
 
     @classmethod
     def fingerprint(cls) -> dict:
-        return {"args": DEFAULT_ARGS}
+        return {"args": DEFAULT_ARGS, "presets": PRESETS}
 
     def close(self) -> None:
         scratch.close(getattr(self, "tmp", None))

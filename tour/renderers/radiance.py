@@ -43,6 +43,19 @@ ALLOW = ("pass --allow-scene-commands to run scene commands; they run programs t
 #: told not to change the resolution to fit the view's aspect (-pa 0)
 DEFAULT_ARGS = ["-ps", "1", "-pj", "0", "-pa", "0", "-dj", "0"]
 
+#: per --quality preset: ambient bounces (-ab) and their accuracy, and
+#: supersampling. good and best keep an ambient cache (-af) in the worker's
+#: temporary folder that every view of the bake on that worker reads and
+#: adds to: the faces of a node (and its neighbours) share their indirect
+#: light, so no seam comes from values interpolated differently per face.
+PRESETS = {
+    "draft": {"args": [], "ssaa": 1},
+    "good": {"args": ["-ab", "2", "-aa", "0.15", "-ar", "128", "-ad", "1024", "-as", "256",
+                      "-lw", "0.002"], "ssaa": 2},
+    "best": {"args": ["-ab", "3", "-aa", "0.1", "-ar", "256", "-ad", "2048", "-as", "512",
+                      "-lw", "0.001"], "ssaa": 3},
+}
+
 
 def _tool(name: str) -> str:
     try:
@@ -82,11 +95,13 @@ class RadianceRenderer(Renderer):
     hdr = True
     scene_code = True
 
-    def __init__(self, scene, up: str = "z", options=(), allow_commands: bool = False):
-        super().__init__(scene, up, options, allow_commands)
+    def __init__(self, scene, up: str = "z", options=(), allow_commands: bool = False, **more):
+        super().__init__(scene, up, options, allow_commands, **more)
         if up != "z":
             raise TourError(f"{self.scene}: Radiance scenes are z-up already; drop --up y")
-        self.config, self.args = parse_options(options, {"ssaa": 1}, str(self.scene))
+        preset = PRESETS[self.preset]
+        self.config, args = parse_options(options, {"ssaa": preset["ssaa"]}, str(self.scene))
+        self.args = [*preset["args"], *args]  # the user's switches come last and win
         self.scene = self.scene.resolve()
         commands = [] if allow_commands else scene_commands(self.scene)
         if commands:
@@ -94,6 +109,8 @@ class RadianceRenderer(Renderer):
             raise TourError(f"{c.file}:{c.line}: the scene runs the command {c.text!r}; {ALLOW}")
         self.rpict = _tool("rpict")
         self.tmp = scratch.make(self.name, self)
+        if preset["args"]:
+            self.args = ["-af", str(self.tmp / "ambient.amb"), *self.args]
         try:
             self._compile()
         except BaseException:
@@ -158,7 +175,7 @@ class RadianceRenderer(Renderer):
 
     @classmethod
     def fingerprint(cls) -> dict:
-        return {"args": DEFAULT_ARGS}
+        return {"args": DEFAULT_ARGS, "presets": PRESETS}
 
     def close(self) -> None:
         scratch.close(getattr(self, "tmp", None))

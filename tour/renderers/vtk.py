@@ -59,8 +59,8 @@ class VTKRenderer(Renderer):
 
     name = "vtk"
 
-    def __init__(self, scene, up: str = "z", options=()):
-        super().__init__(scene, up, options)
+    def __init__(self, scene, up: str = "z", options=(), **more):
+        super().__init__(scene, up, options, **more)
         self.config, rest = parse_options(options, DEFAULTS, f"{self.scene}")
         if rest:
             from ..errors import TourError
