@@ -6,6 +6,7 @@ Errors a user can meet are TourError: one line on stderr and exit 2.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 
 from .errors import TourError, printable
@@ -95,6 +96,9 @@ def parser() -> argparse.ArgumentParser:
                    help="pass an option through to the renderer (repeatable)")
     p.add_argument("--allow-scene-commands", action="store_true",
                    help="let the scene run commands (Radiance ! lines) with your permissions")
+    p.add_argument("--quality", choices=("draft", "good", "best"), help="rendering preset (default good, or $TOUR_QUALITY)")
+    p.add_argument("--environment", metavar="FILE",
+                   help="vtk: an equirectangular HDR panorama around the model (default: a sky)")
 
     p = sub.add_parser("snapshot", help="export views of a tour, headless")
     p.add_argument("tour")
@@ -198,7 +202,8 @@ def dispatch(a) -> int:
         bake(a.scene, a.output, tour=a.tour, grid=a.grid, eye=a.eye, size=a.size,
              renderer=a.renderer, up=a.up, workers=a.workers, scheduler=a.scheduler,
              force=a.force, options=a.option, tour_file=a.tour_file,
-             allow_scene_commands=a.allow_scene_commands)
+             allow_scene_commands=a.allow_scene_commands, preset=a.quality or os.environ.get("TOUR_QUALITY", "good"),
+             environment=a.environment)
         return 0
     if a.command == "snapshot":
         from .export import snapshot_command

@@ -21,7 +21,7 @@ from ..errors import TourError
 from ..images import write_image
 from ..model import Floor, Link, Node, Tour, View
 from ..outputs import inside, make_writable, need_space
-from ..renderers.base import renderer_class, renderer_name
+from ..renderers.base import PRESETS, renderer_class, renderer_name
 from .log import BakeLog
 from .manifest import Manifest, file_digest, remove_stale_temporaries, settings_key
 from .work import NodeJob
@@ -35,7 +35,8 @@ def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024
          renderer: str | None = None, up: str = "z", workers: int | None = None,
          scheduler=None, force: bool = False, options=(), tour_file=None,
          quality: int = 90, progress: bool | None = None,
-         allow_scene_commands: bool = False) -> Path:
+         allow_scene_commands: bool = False, preset: str = "draft", environment=None,
+         open_doors=None) -> Path:
     """Bake ``scene`` into the folder ``output``; returns the tour file written
     (``output/tour.yaml`` unless ``tour_file`` says otherwise).
 
@@ -43,6 +44,9 @@ def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024
     every floor of the model. ``scheduler`` is a Dask address (or Client);
     otherwise ``workers`` local processes render (default all cores).
     ``allow_scene_commands`` lets a scene run commands (Radiance ``!`` lines).
+    ``preset`` is the rendering quality (draft, good, best; the CLI's
+    ``--quality``, default good there), ``environment`` an HDR panorama of the
+    surroundings for the vtk renderer (default: a procedural sky).
     """
     scene = Path(scene).resolve()
     if not scene.is_file():
@@ -51,6 +55,14 @@ def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024
         raise TourError(f"--size must be a positive face size in pixels, not {size}")
     name = renderer_name(scene, renderer)
     options = list(options)
+    if preset not in PRESETS:
+        raise TourError(f"--quality must be one of {', '.join(PRESETS)}, not {preset!r}")
+    if environment is not None:
+        environment = Path(environment).resolve()
+        if not environment.is_file():
+            raise TourError(f"{environment}: no such environment image; give an "
+                            "equirectangular .hdr, .exr, .png or .jpg file")
+    look = Look(preset, str(environment) if environment else None)
     out = Path(output)
     if out.exists() and not out.is_dir():
         raise TourError(f"{out}: is a file, not a folder; give -o a folder for the faces, "
@@ -78,7 +90,7 @@ def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024
     for node in baked.nodes.values():
         node.faces = inside(out, out / "nodes" / node.id) / "{face}.jpg"
     work = _faces_to_render(baked, scene, name, up, size, options, out, force, quality,
-                            allow_scene_commands)
+                            allow_scene_commands, look)
     if draw_plans:
         draw_plans()
     _render(work, out, workers, scheduler, quality, progress)
@@ -87,12 +99,24 @@ def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024
     return save(baked, tour_path)
 
 
-def scene_settings(scene: Path, name: str, up: str, options, size: int) -> dict:
+@dataclass(frozen=True)
+class Look:
+    """The quality preset and environment image of a bake."""
+
+    preset: str = "draft"
+    environment: str | None = None
+
+
+def scene_settings(scene: Path, name: str, up: str, options, size: int,
+                   look: Look = Look()) -> dict:
     """What, besides the eye and the face, decides a face's pixels."""
     files = [scene] + [p for p in (scene.with_suffix(".mtl"),) if p.exists()]
-    return {"renderer": name, "scene": [file_digest(p) for p in files], "up": up,
-            "options": list(options), "size": size,
-            "defaults": renderer_class(name).fingerprint()}
+    settings = {"renderer": name, "scene": [file_digest(p) for p in files], "up": up,
+                "options": list(options), "size": size,
+                "defaults": renderer_class(name).fingerprint(), "preset": look.preset}
+    if look.environment:
+        settings["environment"] = file_digest(Path(look.environment))
+    return settings
 
 
 def _nodes_from_tour(path) -> Tour:
@@ -171,11 +195,11 @@ class Work:
 
 
 def _faces_to_render(t: Tour, scene, name, up, size, options, out, force, quality,
-                     allow_commands: bool = False) -> Work:
+                     allow_commands: bool = False, look: Look = Look()) -> Work:
     """The faces not done yet (by the manifest, or by the log of a killed
     bake), after removing what an earlier bake left that this one does not
     make; TourError when the disk has clearly no room for them."""
-    base = scene_settings(scene, name, up, options, size)
+    base = scene_settings(scene, name, up, options, size, look)
     manifest = Manifest(out, ignore_damaged=force)
     manifest.forget_nodes(set(t.nodes))
     suffixes = (".jpg", ".hdr") if renderer_class(name).hdr else (".jpg",)
@@ -196,7 +220,7 @@ def _faces_to_render(t: Tour, scene, name, up, size, options, out, force, qualit
                 todo.append(face)
         if todo:
             jobs.append(NodeJob(node.id, eye, todo, size, str(scene), name, up, options,
-                                allow_commands))
+                                allow_commands, look.preset, look.environment))
     total = sum(len(j.faces) for j in jobs)
     if total:
         need_space(out, [face_bytes(size, s) for s in suffixes] * total,

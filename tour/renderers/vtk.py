@@ -22,11 +22,14 @@ import cv2
 import numpy as np
 from vtkmodules.vtkRenderingCore import vtkLight, vtkMapper, vtkRenderer
 from vtkmodules.vtkRenderingOpenGL2 import (vtkCameraPass, vtkRenderPassCollection,
-                                            vtkSequencePass, vtkShadowMapBakerPass,
-                                            vtkShadowMapPass)
+                                            vtkRenderStepsPass, vtkSequencePass,
+                                            vtkShadowMapBakerPass, vtkShadowMapPass,
+                                            vtkSSAOPass, vtkToneMappingPass)
 
 from ..render_window import render_window, window_pixels
 from .base import Renderer, parse_options
+from .vtk_environment import (BOUNCE, GROUND, HORIZON, SKY_COLOUR, SUN, SUN_COLOUR, ZENITH,
+                              environment_faces, skybox, sun_and_sky)
 from .vtk_scene import load_actors
 
 DEFAULTS = {
@@ -37,6 +40,24 @@ DEFAULTS = {
     "ambient": 0.45,    # ambient share of each material's colour
     "background": "0.78,0.85,0.93",
     "guard": 8,         # guard-band pixels (at face size) when SSAO is on
+    "sky": False,       # the environment as a skybox, seen through windows
+    "sun": 1.1,         # with the sky: the sun's intensity ...
+    "sky_lights": 4,    # ... and the directional lights standing for the sky
+    "sky_share": 0.6,   # ... which share this intensity
+    "shadow_size": 2048,  # shadow-map pixels per side
+    "tone": False,      # filmic tone mapping (renders in floating point)
+    "exposure": 1.0,    # its exposure
+}
+
+#: --quality presets: settings that differ from DEFAULTS (draft is DEFAULTS;
+#: --option key=value still wins). good: a sky through the windows, a sun
+#: casting shadow maps, four sky fill lights, tone mapping, 2x2 supersampling;
+#: best: eight fill lights, finer shadow maps and SSAO (about 7x slower).
+PRESETS = {
+    "draft": {},
+    "good": {"sky": True, "shadows": True, "tone": True, "ambient": 0.3},
+    "best": {"sky": True, "shadows": True, "tone": True, "ambient": 0.3, "ssao": True,
+             "sky_lights": 8, "shadow_size": 4096},
 }
 
 #: default world lights (direction *toward* the light, intensity) for files
@@ -61,7 +82,8 @@ class VTKRenderer(Renderer):
 
     def __init__(self, scene, up: str = "z", options=(), **more):
         super().__init__(scene, up, options, **more)
-        self.config, rest = parse_options(options, DEFAULTS, f"{self.scene}")
+        self.config, rest = parse_options(options, {**DEFAULTS, **PRESETS[self.preset]},
+                                          f"{self.scene}")
         if rest:
             from ..errors import TourError
 
@@ -79,27 +101,35 @@ class VTKRenderer(Renderer):
             _material(actor, self.config["ambient"])
             self.renderer.AddActor(actor)
         _layer_by_size(actors)
+        c = self.config
+        bounds = self.renderer.ComputeVisiblePropBounds()
+        if c["sky"]:
+            self.renderer.AddActor(skybox(environment_faces(self.environment)))
+            if not lights:
+                centre = [(bounds[i] + bounds[i + 1]) / 2 for i in (0, 2, 4)]
+                reach = 100.0 * (math.dist(bounds[0::2], bounds[1::2]) or 1.0)
+                lights = sun_and_sky(c["sun"], c["sky_lights"], c["sky_share"], centre, reach)
         for light in lights or _default_lights():
             light.SetLightTypeToSceneLight()
             self.renderer.AddLight(light)
-        if self.config["ssao"]:
+        if c["shadows"] or c["tone"]:
+            _passes(self.renderer, c)
+        elif c["ssao"]:
             self.renderer.UseSSAOOn()
-            self.renderer.SetSSAORadius(self.config["ssao_radius"])
+            self.renderer.SetSSAORadius(c["ssao_radius"])
             self.renderer.SetSSAOBias(0.01)
             self.renderer.SetSSAOKernelSize(64)
             self.renderer.SSAOBlurOn()
-        if self.config["shadows"]:
-            _shadow_passes(self.renderer)
         self.window = render_window()
         self.window.AddRenderer(self.renderer)
-        bounds = self.renderer.ComputeVisiblePropBounds()
         self.extent = math.dist(bounds[0::2], bounds[1::2]) or 1.0
         self.corners = np.array([(x, y, z) for x in bounds[0:2] for y in bounds[2:4]
                                  for z in bounds[4:6]], float)
 
     @classmethod
     def fingerprint(cls) -> dict:
-        return {"defaults": DEFAULTS, "lights": DEFAULT_LIGHTS, "near": NEAR,
+        return {"defaults": DEFAULTS, "presets": PRESETS, "lights": DEFAULT_LIGHTS,
+                "sky": [ZENITH, HORIZON, GROUND, SUN, SUN_COLOUR, SKY_COLOUR, BOUNCE], "near": NEAR,
                 "layers": [LAYER_OFFSET, LAYER_LEVELS], "far": "fitted"}
 
     def view(self, eye, forward, up, fov: float, size: tuple[int, int]) -> np.ndarray:
@@ -179,15 +209,38 @@ def _layer_by_size(actors) -> None:
             factor * level, units * level)
 
 
-def _shadow_passes(renderer) -> None:
-    baker = vtkShadowMapBakerPass()
-    shadows = vtkShadowMapPass()
-    shadows.SetShadowMapBakerPass(baker)
-    passes = vtkRenderPassCollection()
-    passes.AddItem(baker)
-    passes.AddItem(shadows)
+def _passes(renderer, config) -> None:
+    """The render passes of the presets: shadow maps (every scene light casts
+    its own), screen-space ambient occlusion over them, filmic tone mapping
+    last; each pixel's result depends only on what it sees, so faces match
+    at their edges."""
+    steps = vtkRenderPassCollection()
+    if config["shadows"]:
+        baker = vtkShadowMapBakerPass()
+        baker.SetResolution(int(config["shadow_size"]))
+        shadows = vtkShadowMapPass()
+        shadows.SetShadowMapBakerPass(baker)
+        steps.AddItem(baker)
+        steps.AddItem(shadows)
+    else:
+        steps.AddItem(vtkRenderStepsPass())
     seq = vtkSequencePass()
-    seq.SetPasses(passes)
-    camera_pass = vtkCameraPass()
-    camera_pass.SetDelegatePass(seq)
-    renderer.SetPass(camera_pass)
+    seq.SetPasses(steps)
+    top = vtkCameraPass()
+    top.SetDelegatePass(seq)
+    if config["ssao"]:
+        ssao = vtkSSAOPass()
+        ssao.SetRadius(config["ssao_radius"])
+        ssao.SetBias(0.01)
+        ssao.SetKernelSize(64)
+        ssao.BlurOn()
+        ssao.SetDelegatePass(top)
+        top = ssao
+    if config["tone"]:
+        tone = vtkToneMappingPass()
+        tone.SetToneMappingType(vtkToneMappingPass.GenericFilmic)
+        tone.SetGenericFilmicDefaultPresets()
+        tone.SetExposure(config["exposure"])
+        tone.SetDelegatePass(top)
+        top = tone
+    renderer.SetPass(top)
