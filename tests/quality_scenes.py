@@ -30,8 +30,10 @@ MATERIALS = {"oak": (0.62, 0.48, 0.33), "plaster": (0.85, 0.84, 0.8),
 
 #: the eye of the test node, the middle of the room
 EYE = (3.0, 2.2, 1.6)
-#: floor points (x, y): open floor in the middle, the north-west corner, under the table
+#: floor points (x, y): open floor in the middle, in the sun that comes through
+#: the window (vtk_environment.SUN), the north-west corner, under the table
 OPEN_FLOOR = (2.6, 3.0)
+SUNLIT_FLOOR = (3.4, 1.4)
 CORNER = (0.08, 4.92)
 UNDER_TABLE = (4.5, 4.1)
 #: the window's middle, seen from EYE
