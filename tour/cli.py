@@ -97,6 +97,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--allow-scene-commands", action="store_true",
                    help="let the scene run commands (Radiance ! lines) with your permissions")
     p.add_argument("--quality", choices=("draft", "good", "best"), help="rendering preset (default good, or $TOUR_QUALITY)")
+    p.add_argument("--open", metavar="PATTERN",
+                   help="leave out the parts so named (IFC door leaves: 'IfcDoor*') to open doors")
     p.add_argument("--environment", metavar="FILE",
                    help="vtk: an equirectangular HDR panorama around the model (default: a sky)")
 
@@ -203,7 +205,7 @@ def dispatch(a) -> int:
              renderer=a.renderer, up=a.up, workers=a.workers, scheduler=a.scheduler,
              force=a.force, options=a.option, tour_file=a.tour_file,
              allow_scene_commands=a.allow_scene_commands, preset=a.quality or os.environ.get("TOUR_QUALITY", "good"),
-             environment=a.environment)
+             environment=a.environment, open_doors=a.open)
         return 0
     if a.command == "snapshot":
         from .export import snapshot_command

@@ -47,6 +47,8 @@ def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024
     ``preset`` is the rendering quality (draft, good, best; the CLI's
     ``--quality``, default good there), ``environment`` an HDR panorama of the
     surroundings for the vtk renderer (default: a procedural sky).
+    ``open_doors`` (``--open``) is a name pattern of parts left out for
+    placement and rendering, such as ``IfcDoor*`` for an IFC's door leaves.
     """
     scene = Path(scene).resolve()
     if not scene.is_file():
@@ -63,6 +65,11 @@ def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024
             raise TourError(f"{environment}: no such environment image; give an "
                             "equirectangular .hdr, .exr, .png or .jpg file")
     look = Look(preset, str(environment) if environment else None)
+    if open_doors:
+        if name != "vtk":
+            raise TourError(f"{scene}: --open leaves parts out of models the vtk renderer "
+                            f"draws, not of {name} scenes")
+        options.append(f"open={open_doors}")
     out = Path(output)
     if out.exists() and not out.is_dir():
         raise TourError(f"{out}: is a file, not a folder; give -o a folder for the faces, "
@@ -86,7 +93,7 @@ def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024
         baked, draw_plans = _nodes_from_tour(tour), None
         writable()
     else:
-        baked, draw_plans = _grid_tour(scene, name, up, grid, eye, out, writable)
+        baked, draw_plans = _grid_tour(scene, name, up, grid, eye, out, writable, open_doors)
     for node in baked.nodes.values():
         node.faces = inside(out, out / "nodes" / node.id) / "{face}.jpg"
     work = _faces_to_render(baked, scene, name, up, size, options, out, force, quality,
@@ -139,7 +146,7 @@ def _nodes_from_grid(scene: Path, name: str, up: str, spacing: float, eye: float
 
 
 def _grid_tour(scene: Path, name: str, up: str, spacing: float, eye: float,
-               out: Path, writable):
+               out: Path, writable, open_doors: str | None = None):
     """The tour of grid nodes, and a function that draws its plans (called
     once the bake knows the disk has room); ``writable`` is called once the
     model has given nodes, before anything is written."""
@@ -150,7 +157,13 @@ def _grid_tour(scene: Path, name: str, up: str, spacing: float, eye: float,
     if scene.suffix.lower() not in SUPPORTED:
         raise TourError(f"{scene}: --grid places nodes on a model VTK reads "
                         f"({' '.join(SUPPORTED)}); for a {scene.suffix} scene give --tour TOUR")
-    mesh = load_mesh(scene, up)
+    mesh = load_mesh(scene, up, open_doors)
+    if open_doors:
+        from ..renderers.model_parts import part_boxes
+
+        opened = [n for n, _ in part_boxes(scene, open_doors)]
+        print(f"bake: opened {len(opened)} parts matching {open_doors!r}"
+              + (f": {' '.join(opened)}" if opened else "; check the pattern"), file=sys.stderr)
     floors, grid = grid_nodes(mesh, spacing, eye)
     if not grid:
         raise TourError(f"{scene}: no grid point at {eye} m above a floor has free space "

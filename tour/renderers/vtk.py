@@ -47,6 +47,7 @@ DEFAULTS = {
     "shadow_size": 2048,  # shadow-map pixels per side
     "tone": False,      # filmic tone mapping (renders in floating point)
     "exposure": 1.0,    # its exposure
+    "open": "",         # parts left out (opened doors): a name pattern, `tour bake --open`
 }
 
 #: --quality presets: settings that differ from DEFAULTS (draft is DEFAULTS;
@@ -89,7 +90,7 @@ class VTKRenderer(Renderer):
 
             raise TourError(f"{self.scene}: the vtk renderer has no option "
                             f"{rest[0]!r}; it knows {', '.join(k + '=' for k in DEFAULTS)}")
-        actors, lights = load_actors(self.scene, up)
+        actors, lights = load_actors(self.scene, up, self.config["open"] or None)
         self.actors = actors
         self.renderer = vtkRenderer()
         self.renderer.AutomaticLightCreationOff()

@@ -55,14 +55,26 @@ def up_matrix(up: str) -> vtkMatrix4x4:
     return t.GetMatrix()
 
 
-def load_actors(path, up: str = "z") -> tuple[list[vtkActor], list]:
+def load_actors(path, up: str = "z", open_parts: str | None = None) -> tuple[list[vtkActor], list]:
     """The model's actors, each with its full placement in our world frame
-    in its user matrix, and the lights the file declares (often none)."""
+    in its user matrix, and the lights the file declares (often none).
+    ``open_parts`` (a shell pattern such as ``IfcDoor*``) leaves out the
+    meshes of the named parts of a model assimp reads: opened doors."""
     path = Path(path)
     suffix = path.suffix.lower()
+    if open_parts and suffix not in ASSIMP:
+        raise TourError(f"{path}: --open finds parts by name in models assimp reads "
+                        f"({' '.join(sorted(ASSIMP))}); a {suffix} file keeps no part names")
     if suffix in ASSIMP:
         with tempfile.TemporaryDirectory(prefix="tour-assimp-") as tmp:
-            return load_actors(_assimp_to_obj(path, Path(tmp)), up)
+            actors, lights = load_actors(_assimp_to_obj(path, Path(tmp)), up)
+        if open_parts:
+            from .model_parts import inside_any, part_boxes
+
+            turn = up_matrix(up)
+            boxes = [(name, _turned(box, turn)) for name, box in part_boxes(path, open_parts)]
+            actors = [a for a in actors if not inside_any(a.GetBounds(), boxes)]
+        return actors, lights
     if suffix in READERS:
         reader = READERS[suffix]()
         reader.SetFileName(str(path))
@@ -99,6 +111,16 @@ def load_actors(path, up: str = "z") -> tuple[list[vtkActor], list]:
     for light in lights:
         light.SetTransformMatrix(turn)
     return actors, lights
+
+
+def _turned(box, matrix):
+    """A model-frame box [[min], [max]] as the world-frame box around it."""
+    import numpy as np
+
+    corners = np.array([(x, y, z) for x in box[:, 0] for y in box[:, 1] for z in box[:, 2]])
+    m = np.array([[matrix.GetElement(i, j) for j in range(4)] for i in range(4)])
+    world = corners @ m[:3, :3].T + m[:3, 3]
+    return np.array([world.min(axis=0), world.max(axis=0)])
 
 
 @contextmanager
@@ -186,6 +208,6 @@ def world_mesh(actors) -> vtkPolyData:
     return mesh
 
 
-def load_mesh(path, up: str = "z") -> vtkPolyData:
+def load_mesh(path, up: str = "z", open_parts: str | None = None) -> vtkPolyData:
     """The model at ``path`` as one world-frame triangle mesh."""
-    return world_mesh(load_actors(path, up)[0])
+    return world_mesh(load_actors(path, up, open_parts)[0])
