@@ -1,16 +1,23 @@
-"""Seconds per node (six 1024² faces) for the vtk renderer on the demo house,
-one worker against two, in the same run.
+"""Seconds per node for each renderer and preset, one worker against two, in
+the same run; and the demo house at a preset, for the re-bake's estimate.
 
-    PYTHONPATH=. python bench/bench_bake.py [--nodes 8] [--size 1024]
+    PYTHONPATH=. python bench/bench_bake.py [--nodes 4] [--size 256]
+        [--renderers vtk,povray,radiance] [--presets draft,good] [--house-size 1024]
 
-Bakes the first N grid nodes of the FZK-Haus into temporary folders with
---workers 1 and --workers 2 (forced, so nothing is skipped) and prints the
-machine, seconds per node for each, and the speed-up.
+vtk bakes the first N grid nodes of the FZK-Haus (doors open), POV-Ray and
+Radiance the test rooms of tests/scene_models.py, each into a temporary
+folder with --workers 1 and --workers 2 (forced, so nothing is skipped),
+and prints seconds per node (wall clock, start-up included), the CPU
+seconds our processes used, and the speed-up. Timings on a shared machine
+are noisy: the load average is printed with them.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
+import resource
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -21,39 +28,88 @@ from machine import describe  # bench/ is on the path: the script's own folder
 from tour.bake import bake
 
 HOUSE = Path("/usr/share/assimp/models/IFC/AC14-FZK-Haus.ifc")
+DOORS = "IfcDoor*"
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--nodes", type=int, default=8)
-    ap.add_argument("--size", type=int, default=1024)
+    ap.add_argument("--nodes", type=int, default=4)
+    ap.add_argument("--size", type=int, default=256)
+    ap.add_argument("--renderers", default="vtk,povray,radiance")
+    ap.add_argument("--presets", default="draft,good")
+    ap.add_argument("--house-size", type=int, default=0,
+                    help="also time 2 demo nodes at this face size, good preset, 2 workers")
     a = ap.parse_args()
     print("machine:", describe())
     with tempfile.TemporaryDirectory() as tmp:
-        # place the nodes once, keep the first N as a --tour for both runs
-        placed = bake_nodes(Path(tmp), a.nodes)
-        per_node = {}
-        for workers in (1, 2):
-            out = Path(tmp) / f"w{workers}"
-            start = time.perf_counter()
-            bake(HOUSE, out, tour=placed, size=a.size, up="y", workers=workers, force=True,
-                 progress=False)
-            per_node[workers] = (time.perf_counter() - start) / a.nodes
-            print(f"workers {workers}: {per_node[workers]:.2f} s per node "
-                  f"(six {a.size}² faces, {a.nodes} nodes, wall clock incl. start-up)")
-    print(f"speed-up 1 -> 2 workers: {per_node[1] / per_node[2]:.2f}x")
+        tmp = Path(tmp)
+        scenes = {"vtk": (HOUSE, "y", house_nodes(tmp, a.nodes)),
+                  "povray": (_scene(tmp, "fidelity_pov", "room.pov"), "z", room_nodes(tmp, a.nodes)),
+                  "radiance": (_scene(tmp, "fidelity_rad", "room.rad"), "z", room_nodes(tmp, a.nodes))}
+        for name in a.renderers.split(","):
+            scene, up, nodes = scenes[name]
+            for preset in a.presets.split(","):
+                per = {}
+                for workers in (1, 2):
+                    out = tmp / f"{name}-{preset}-w{workers}"
+                    wall, cpu = timed(lambda: bake(
+                        scene, out, tour=nodes, size=a.size, up=up, renderer=name,
+                        workers=workers, force=True, progress=False, preset=preset,
+                        open_doors=DOORS if name == "vtk" else None))
+                    per[workers] = wall / a.nodes
+                    print(f"{name:8} {preset:5} workers {workers}: {per[workers]:6.2f} s per node "
+                          f"(cpu {cpu / a.nodes:6.2f} s; six {a.size}² faces, {a.nodes} nodes; "
+                          f"load {os.getloadavg()[0]:.1f})", flush=True)
+                print(f"{name:8} {preset:5} speed-up 1 -> 2 workers: {per[1] / per[2]:.2f}x",
+                      flush=True)
+        if a.house_size:
+            nodes = house_nodes(tmp, 2)
+            wall, _ = timed(lambda: bake(HOUSE, tmp / "house", tour=nodes, size=a.house_size,
+                                         up="y", workers=2, force=True, progress=False,
+                                         preset="good", open_doors=DOORS))
+            print(f"demo re-bake estimate: {wall / 2:.1f} s per node at good, "
+                  f"{a.house_size}², 2 workers (2 nodes)")
 
 
-def bake_nodes(tmp: Path, n: int) -> Path:
-    """A tour file with the first n nodes of the house's 2 m grid."""
+def timed(fn) -> tuple[float, float]:
+    """(wall seconds, CPU seconds of this process and its finished children)."""
+    def cpu():
+        own = resource.getrusage(resource.RUSAGE_SELF)
+        kids = resource.getrusage(resource.RUSAGE_CHILDREN)
+        return own.ru_utime + own.ru_stime + kids.ru_utime + kids.ru_stime
+    c0, t0 = cpu(), time.perf_counter()
+    fn()
+    return time.perf_counter() - t0, cpu() - c0
+
+
+def house_nodes(tmp: Path, n: int) -> Path:
+    """A tour file with the first n nodes of the house's 2 m grid, doors open."""
     from tour.bake.placement import grid_nodes
     from tour.renderers.vtk_scene import load_mesh
 
-    _, nodes = grid_nodes(load_mesh(HOUSE, "y"), 2.0)
-    doc = {"name": "bench", "nodes": [{"id": k.id, "position": list(k.eye)} for k in nodes[:n]]}
-    path = tmp / "nodes.yaml"
+    _, nodes = grid_nodes(load_mesh(HOUSE, "y", DOORS), 2.0)
+    return _tour(tmp / f"house-{n}.yaml", [k.eye for k in nodes[:n]])
+
+
+def room_nodes(tmp: Path, n: int) -> Path:
+    """n eyes around the test room's EYE, 0.2 m apart."""
+    from scene_models import EYE
+
+    return _tour(tmp / f"room-{n}.yaml", [(EYE[0] + 0.2 * k, EYE[1], EYE[2]) for k in range(n)])
+
+
+def _tour(path: Path, eyes) -> Path:
+    doc = {"name": "bench", "nodes": [{"id": f"n{k}", "position": [float(v) for v in e]}
+                                      for k, e in enumerate(eyes)]}
     path.write_text(yaml.safe_dump(doc))
     return path
+
+
+def _scene(tmp: Path, maker: str, name: str) -> Path:
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
+    import scene_models
+
+    return Path(getattr(scene_models, maker)(tmp / name))
 
 
 if __name__ == "__main__":

@@ -37,3 +37,12 @@ def test_a_broken_scene_is_one_clear_error(tmp_path):
 
     with pytest.raises(TourError, match="bad.pov: POV-Ray failed"):
         r.face(EYE, "px", 16)
+
+
+@pytest.mark.slow
+def test_the_good_preset_adds_radiosity_and_keeps_the_faces_seamless(tmp_path):
+    scene = fidelity_pov(tmp_path / "room.pov")
+    draft, good = open_renderer(scene), open_renderer(scene, preset="good")
+    # radiosity brings light bounced off the walls: the room is brighter
+    assert good.face(EYE, "py", 64).mean() > draft.face(EYE, "py", 64).mean() + 10
+    assert_faces_match_direct_views(good, face_size=128, view_size=96, bound=30)
