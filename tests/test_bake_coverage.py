@@ -1,6 +1,7 @@
 """With its doors opened, a bake of the FZK-Haus reaches every room: on each
 storey at least 90 % of the walkable floor (the points where a node could
-stand, on a 0.5 m grid) lies within 1.5 m of a node. Prints the figures."""
+stand, on a 0.5 m grid) lies within 1.5 m of a node, and every IFC space with
+a door holds a node titled by the space's name. Prints the figures."""
 
 from pathlib import Path
 
@@ -9,6 +10,7 @@ import pytest
 
 from tour.bake import bake
 from tour.bake.placement import Obstacles, _free
+from tour.renderers.model_parts import inside_outline, part_boxes, spaces
 from tour.renderers.vtk_scene import load_mesh
 from tour.tourfile import load
 
@@ -41,3 +43,31 @@ def test_opened_doors_let_nodes_reach_every_room(tmp_path):
     print("walkable floor within 1.5 m of a node:",
           ", ".join(f"{k} {v:.0%}" for k, v in shares.items()), f"({len(tour.nodes)} nodes)")
     assert all(v >= SHARE for v in shares.values()), shares
+    rooms = spaces_with_doors()
+    assert len(rooms) >= 5  # Flur, Wohnen, Schlafzimmer, Bad, Buero (the kitchen has no door)
+    for name, outline, z0, z1 in rooms:
+        inside = [n for n in tour.nodes.values()
+                  if z0 - 0.5 <= tour.floors[n.floor].z <= z1 and inside_outline((n.x, n.y), outline)]
+        assert inside, f"no node in {name}"
+        assert all(n.title.startswith(name) for n in inside), [n.title for n in inside]
+    print("spaces with a door, all with nodes:", " ".join(sorted(r[0] for r in rooms)))
+
+
+def spaces_with_doors():
+    """The IFC's spaces with a door (its centre within 0.5 m of the outline)."""
+    # the IFC's frame is ours for --up y: the COLLADA's y-up (x, y, z) is our (x, -z, y)
+    doors = [((b[0] + b[1]) / 2) for _, b in part_boxes(HOUSE, DOORS)]
+    doors = [np.array([c[0], -c[2], c[1]]) for c in doors]
+    out = []
+    for name, outline, z0, z1 in spaces(HOUSE):
+        if any(z0 - 0.5 <= d[2] <= z1 and (inside_outline(d[:2], outline) or min(
+                _to_segment(d[:2], a, b) for a, b in zip(outline, np.roll(outline, -1, axis=0)))
+                <= 0.5) for d in doors):
+            out.append((name, outline, z0, z1))
+    return out
+
+
+def _to_segment(p, a, b) -> float:
+    ab = b - a
+    t = np.clip((p - a) @ ab / max(ab @ ab, 1e-12), 0, 1)
+    return float(np.linalg.norm(p - (a + t * ab)))

@@ -187,13 +187,37 @@ def _grid_tour(scene: Path, name: str, up: str, spacing: float, eye: float,
             extent = draw_plan(mesh, floor.z, floor.plan, obstacles)
             floor.extent = tuple(round(v, 3) for v in extent)
 
+    titles = room_titles(scene, up, grid, {f.id: f.z for f in floors})
     nodes = {}
     for n in grid:
         nodes[n.id] = Node(n.id, n.eye[0], n.eye[1], n.eye[2], floor=n.floor,
+                           title=titles.get(n.id, ""),
                            view=View(yaw=n.yaw, pitch=VIEW_PITCH, fov=90.0),
                            links=[Link(t) for t in n.links])
     return Tour(name=scene.stem, nodes=nodes, start=start,
                 eye_height=eye, floors=tour_floors), draw_plans
+
+
+def room_titles(scene: Path, up: str, grid, floor_z: dict) -> dict[str, str]:
+    """Node id -> the name of the IFC space it stands in ("Küche", "Wohnen 2"
+    when a room holds several nodes); none for other models. IFCs reach us
+    y-up through assimp, so with ``--up y`` the IFC's frame is ours."""
+    if scene.suffix.lower() != ".ifc" or up != "y":
+        return {}
+    from ..renderers.model_parts import inside_outline, spaces
+
+    rooms: dict[str, list[str]] = {}
+    for n in grid:
+        z = floor_z[n.floor]
+        for name, outline, z0, z1 in spaces(scene):
+            if z0 - 0.5 <= z <= z1 and inside_outline(n.eye[:2], outline):
+                rooms.setdefault(name, []).append(n.id)
+                break
+    titles = {}
+    for name, ids in rooms.items():
+        for k, node_id in enumerate(sorted(ids), 1):
+            titles[node_id] = name if len(ids) == 1 else f"{name} {k}"
+    return titles
 
 
 @dataclass
