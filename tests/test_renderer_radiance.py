@@ -38,3 +38,24 @@ def test_an_octree_renders_as_the_scene_does(tmp_path):
     a = open_renderer(rad).face(EYE, "py", 32)
     b = open_renderer(oct_path).face(EYE, "py", 32)
     assert np.array_equal(a, b)
+
+
+def test_a_model_is_converted_with_its_materials_under_a_sky(tmp_path):
+    from quality_scenes import EYE as ROOM_EYE
+    from quality_scenes import OPEN_FLOOR, quality_room
+    from tour.renderers.radiance_model import materials
+
+    assert "void glass Glas 0 0 3" in materials(_mtl(tmp_path, "Glas", "0.06 0.07 0.07", 0.12))
+    r = open_renderer(quality_room(tmp_path), "radiance", options=["-ab", "1"])
+    floor = np.subtract((*OPEN_FLOOR, 0.0), ROOM_EYE)
+    up = np.cross(np.cross(floor, (0, 0, 1)), floor)
+    rgb = r.view(ROOM_EYE, floor / np.linalg.norm(floor), up / np.linalg.norm(up), 2.0, (4, 4))
+    red, _, blue = rgb.reshape(-1, 3).mean(axis=0)
+    assert 0.005 < red and blue < 0.8 * red  # the oak floor of the MTL, lit by the sky
+    r.close()
+
+
+def _mtl(folder, name, kd, d):
+    path = folder / "glass.mtl"
+    path.write_text(f"newmtl {name}\nKd {kd}\nd {d}\n")
+    return path

@@ -112,6 +112,8 @@ def _check_scene_kind(scene: Path, name: str) -> None:
     if own is None and name == "vtk":
         raise TourError(f"{scene}: unknown scene format {suffix!r}; bake reads models "
                         f"({' '.join(SUPPORTED)}), .pov and .rad/.oct scenes")
+    if own == "vtk" and name == "radiance":
+        return  # converted with obj2rad (radiance_model.py)
     if own is not None and own != name:
         raise TourError(f"{scene}: the {name} renderer cannot read a {suffix} file; "
                         f"use --renderer {own}, or leave --renderer out")

@@ -35,6 +35,7 @@ from ..images import read_image
 from . import sandbox, scratch
 from .base import Renderer, parse_options
 from .radiance_commands import scene_commands
+from .radiance_model import SKY, convert
 
 ALLOW = ("pass --allow-scene-commands to run scene commands; they run programs through "
          "the shell with your permissions")
@@ -42,6 +43,9 @@ ALLOW = ("pass --allow-scene-commands to run scene commands; they run programs t
 #: repeatable by default: no pixel jitter, one sample per pixel, and rpict
 #: told not to change the resolution to fit the view's aspect (-pa 0)
 DEFAULT_ARGS = ["-ps", "1", "-pj", "0", "-pa", "0", "-dj", "0"]
+
+#: changes when the conversion of models (radiance_model.py) changes their pixels
+MODEL_VERSION = 1
 
 #: per --quality preset: ambient bounces (-ab) and their accuracy, and
 #: supersampling. good and best keep an ambient cache (-af) in the worker's
@@ -97,13 +101,15 @@ class RadianceRenderer(Renderer):
 
     def __init__(self, scene, up: str = "z", options=(), allow_commands: bool = False, **more):
         super().__init__(scene, up, options, allow_commands, **more)
-        if up != "z":
+        self.model = self.scene.suffix.lower() not in (".rad", ".oct")
+        if up != "z" and not self.model:
             raise TourError(f"{self.scene}: Radiance scenes are z-up already; drop --up y")
         preset = PRESETS[self.preset]
-        self.config, args = parse_options(options, {"ssaa": preset["ssaa"]}, str(self.scene))
+        defaults = {"ssaa": preset["ssaa"], **(SKY if self.model else {})}
+        self.config, args = parse_options(options, defaults, str(self.scene))
         self.args = [*preset["args"], *args]  # the user's switches come last and win
         self.scene = self.scene.resolve()
-        commands = [] if allow_commands else scene_commands(self.scene)
+        commands = [] if allow_commands or self.model else scene_commands(self.scene)
         if commands:
             c = commands[0]
             raise TourError(f"{c.file}:{c.line}: the scene runs the command {c.text!r}; {ALLOW}")
@@ -112,6 +118,8 @@ class RadianceRenderer(Renderer):
         if preset["args"]:
             self.args = ["-af", str(self.tmp / "ambient.amb"), *self.args]
         try:
+            if self.model:  # a model: our own scene of it, under a gensky sky
+                self.scene = convert(self.scene, up, self.tmp, self.config, _tool)
             self._compile()
         except BaseException:
             self.close()
@@ -171,11 +179,13 @@ class RadianceRenderer(Renderer):
                             f"not {k * w}x{k * h}; do not pass -x/-y/-pa through --option")
         if k > 1:
             image = cv2.resize(image, (w, h), interpolation=cv2.INTER_AREA)
+        if self.model:  # daylight is bright: expose a converted model's interior
+            image *= np.float32(2.0 ** self.config["exposure"])
         return image
 
     @classmethod
     def fingerprint(cls) -> dict:
-        return {"args": DEFAULT_ARGS, "presets": PRESETS}
+        return {"args": DEFAULT_ARGS, "presets": PRESETS, "sky": SKY, "model": MODEL_VERSION}
 
     def close(self) -> None:
         scratch.close(getattr(self, "tmp", None))
