@@ -39,6 +39,7 @@ def test_opened_doors_let_nodes_reach_every_room(tmp_path):
     bake(HOUSE, tmp_path / "house", grid=2.0, up="y", size=8, workers=1, progress=False,
          open_doors=DOORS)
     tour = load(tmp_path / "house" / "tour.yaml")
+    assert len(tour.opened) == 5 and all(n.startswith("IfcDoor_") for n in tour.opened)
     shares = coverage(tour, load_mesh(HOUSE, "y", DOORS))
     print("walkable floor within 1.5 m of a node:",
           ", ".join(f"{k} {v:.0%}" for k, v in shares.items()), f"({len(tour.nodes)} nodes)")

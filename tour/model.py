@@ -91,6 +91,8 @@ class Tour:
     eye_height: float = 1.6
     floors: dict[str, Floor] = field(default_factory=dict)
     path: Path | None = None
+    #: parts of the model the bake left out (opened doors), by name
+    opened: list[str] = field(default_factory=list)
 
     def node(self, node_id: str) -> Node:
         try:

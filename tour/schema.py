@@ -540,6 +540,9 @@ TOUR = Record(
         "start": Field(Id("Id of the node the tour starts at (default: the first node).")),
         "eye_height": Field(Number("Eye height in metres above the floor (default 1.6).", above=0)),
         "floors": Field(MapOf("Floors by id.", FLOOR)),
+        "opened": Field(ListOf("Parts of the model left out when it was baked (tour bake "
+                               "--open): the doors opened, by name.",
+                               Text("A part's name in the model."), what="a list of names")),
         "nodes": Field(ListOf("The nodes; ids must be unique.", NODE, min_items=1,
                               what="a list of nodes", partial=True), required=True),
     },

@@ -344,7 +344,8 @@ def _build(top: YamlMap, doc, path: Path, report: Report, reading: Reading) -> T
     if start is None or start not in nodes:
         start = next(iter(nodes))
     return Tour(name=top.get("name", ""), nodes=nodes, start=start,
-                eye_height=top.get("eye_height", 1.6), floors=floors, path=path)
+                eye_height=top.get("eye_height", 1.6), floors=floors, path=path,
+                opened=list(top.get("opened") or []))
 
 
 def _some(ids) -> str:
@@ -441,6 +442,8 @@ def to_document(tour: Tour, path) -> dict:
             if f.extent is not None:
                 out["extent"] = [num(v) for v in f.extent]
             doc["floors"][fid] = out
+    if tour.opened:
+        doc["opened"] = list(tour.opened)
     doc["nodes"] = []
     for n in tour.nodes.values():
         out = {"id": n.id, "position": [num(n.x), num(n.y)] + ([num(n.z)] if n.z is not None else [])}

@@ -94,6 +94,8 @@ def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024
         writable()
     else:
         baked, draw_plans = _grid_tour(scene, name, up, grid, eye, out, writable, open_doors)
+    if open_doors:
+        baked.opened = _opened(scene, open_doors)
     for node in baked.nodes.values():
         node.faces = inside(out, out / "nodes" / node.id) / "{face}.jpg"
     work = _faces_to_render(baked, scene, name, up, size, options, out, force, quality,
@@ -158,12 +160,6 @@ def _grid_tour(scene: Path, name: str, up: str, spacing: float, eye: float,
         raise TourError(f"{scene}: --grid places nodes on a model VTK reads "
                         f"({' '.join(SUPPORTED)}); for a {scene.suffix} scene give --tour TOUR")
     mesh = load_mesh(scene, up, open_doors)
-    if open_doors:
-        from ..renderers.model_parts import part_boxes
-
-        opened = [n for n, _ in part_boxes(scene, open_doors)]
-        print(f"bake: opened {len(opened)} parts matching {open_doors!r}"
-              + (f": {' '.join(opened)}" if opened else "; check the pattern"), file=sys.stderr)
     floors, grid = grid_nodes(mesh, spacing, eye)
     if not grid:
         raise TourError(f"{scene}: no grid point at {eye} m above a floor has free space "
@@ -194,8 +190,18 @@ def _grid_tour(scene: Path, name: str, up: str, spacing: float, eye: float,
                            title=titles.get(n.id, ""),
                            view=View(yaw=n.yaw, pitch=VIEW_PITCH, fov=90.0),
                            links=[Link(t) for t in n.links])
-    return Tour(name=scene.stem, nodes=nodes, start=start,
-                eye_height=eye, floors=tour_floors), draw_plans
+    return Tour(name=scene.stem, nodes=nodes, start=start, eye_height=eye,
+                floors=tour_floors), draw_plans
+
+
+def _opened(scene: Path, pattern: str) -> list[str]:
+    """The names of the parts ``--open`` leaves out, said on stderr."""
+    from ..renderers.model_parts import part_boxes
+
+    names = [n for n, _ in part_boxes(scene, pattern)]
+    print(f"bake: opened {len(names)} parts matching {pattern!r}"
+          + (f": {' '.join(names)}" if names else "; check the pattern"), file=sys.stderr)
+    return names
 
 
 def room_titles(scene: Path, up: str, grid, floor_z: dict) -> dict[str, str]:
