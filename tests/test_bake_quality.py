@@ -64,3 +64,30 @@ def test_good_faces_match_direct_renders(good):
         baked = cube.view(yaw=yaw, pitch=pitch, roll=roll, fov=60, size=(96, 96),
                           interpolation="bicubic")
         assert psnr(direct, baked) >= 35, (yaw, pitch, roll, psnr(direct, baked))
+
+
+def test_an_environment_panorama_shows_through_the_window(tmp_path):
+    from tour.images import write_image
+
+    pano = np.zeros((32, 64, 3), np.float32)
+    pano[:16] = (0.9, 0.05, 0.05)   # red above the horizon
+    pano[16:] = (0.05, 0.6, 0.05)   # green below
+    env = write_image(tmp_path / "env.hdr", pano)
+    r = open_renderer(quality_room(tmp_path), preset="good", environment=env)
+    forward = np.subtract(WINDOW, EYE)
+    forward /= np.linalg.norm(forward)
+    top = r.view(EYE, forward, (0, 0, 1), 20.0, (64, 64))[:16].reshape(-1, 3).mean(axis=0)
+    assert top[0] > top[1] + 40 and top[0] > top[2] + 40
+    r.close()
+
+
+def test_bad_look_options_are_one_line_each(tmp_path):
+    from cli_runs import one_line, tour_cli
+
+    room = quality_room(tmp_path)
+    missing = tour_cli("bake", room, "-o", str(tmp_path / "a"), "--grid", "2",
+                       "--environment", str(tmp_path / "sky.hdr"))
+    assert missing.returncode == 2 and "no such environment image" in one_line(missing)
+    no_names = tour_cli("bake", room, "-o", str(tmp_path / "b"), "--grid", "2", "--open", "door*")
+    assert no_names.returncode == 2 and "keeps no part names" in one_line(no_names)
+    assert not (tmp_path / "a").exists() and not (tmp_path / "b").exists()

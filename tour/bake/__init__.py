@@ -60,6 +60,9 @@ def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024
     if preset not in PRESETS:
         raise TourError(f"--quality must be one of {', '.join(PRESETS)}, not {preset!r}")
     if environment is not None:
+        if name != "vtk":
+            raise TourError(f"{scene}: --environment is a sky for the vtk renderer; a {name} "
+                            "scene brings its own (leave --environment out)")
         environment = Path(environment).resolve()
         if not environment.is_file():
             raise TourError(f"{environment}: no such environment image; give an "

@@ -104,7 +104,7 @@ class VTKRenderer(Renderer):
         _layer_by_size(actors)
         c = self.config
         bounds = self.renderer.ComputeVisiblePropBounds()
-        if c["sky"]:
+        if c["sky"] or self.environment:  # an --environment shows at every preset
             self.renderer.AddActor(skybox(environment_faces(self.environment)))
             if not lights:
                 centre = [(bounds[i] + bounds[i + 1]) / 2 for i in (0, 2, 4)]
