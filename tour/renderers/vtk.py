@@ -16,6 +16,7 @@ each eye for the best depth precision.
 
 from __future__ import annotations
 
+import contextlib
 import math
 
 import cv2
@@ -30,7 +31,7 @@ from ..render_window import render_window, window_pixels
 from .base import Renderer, parse_options
 from .vtk_environment import (BOUNCE, GROUND, HORIZON, SKY_COLOUR, SUN, SUN_COLOUR, ZENITH,
                               environment_faces, skybox, sun_and_sky)
-from .vtk_scene import load_actors
+from .vtk_scene import load_actors, vtk_messages
 
 DEFAULTS = {
     "ssaa": 2,          # supersampling factor per axis
@@ -113,8 +114,11 @@ class VTKRenderer(Renderer):
         for light in lights or _default_lights():
             light.SetLightTypeToSceneLight()
             self.renderer.AddLight(light)
+        self.passes = None
         if c["shadows"] or c["tone"]:
-            _passes(self.renderer, c)
+            # kept, with the chain without tone mapping that untoned() swaps in
+            self.passes = (_passes(c), _passes({**c, "tone": False}) if c["tone"] else None)
+            self.renderer.SetPass(self.passes[0])
         elif c["ssao"]:
             self.renderer.UseSSAOOn()
             self.renderer.SetSSAORadius(c["ssao_radius"])
@@ -157,7 +161,10 @@ class VTKRenderer(Renderer):
         mode = vtkMapper.GetResolveCoincidentTopology()
         vtkMapper.SetResolveCoincidentTopologyToPolygonOffset()
         try:
-            self.window.Render()
+            # SSAO over shadow maps makes VTK warn about draw buffers on every
+            # frame (harmless: the pixels are right); keep them off stderr
+            with vtk_messages():
+                self.window.Render()
         finally:
             vtkMapper.SetResolveCoincidentTopology(mode)
         image = window_pixels(self.window)
@@ -168,7 +175,27 @@ class VTKRenderer(Renderer):
             image = image[guard:guard + h, guard:guard + w]
         return np.ascontiguousarray(image)
 
+    @contextlib.contextmanager
+    def untoned(self):
+        """Renders inside draw without the tone-mapping pass, which draws into
+        a framebuffer of its own and leaves the window's z-buffer empty (all
+        1.0): for reading depth. Shadows and SSAO stay as they are."""
+        if self.passes is None or self.passes[1] is None:
+            yield
+            return
+        self.renderer.SetPass(self.passes[1])
+        try:
+            yield
+        finally:
+            self.renderer.SetPass(self.passes[0])
+
     def close(self) -> None:
+        # passes hold GL objects: free them while the context lives
+        for chain in self.passes or ():
+            if chain is not None:
+                chain.ReleaseGraphicsResources(self.window)
+        self.renderer.SetPass(None)
+        self.passes = None
         self.window.Finalize()
 
 
@@ -210,7 +237,7 @@ def _layer_by_size(actors) -> None:
             factor * level, units * level)
 
 
-def _passes(renderer, config) -> None:
+def _passes(config):
     """The render passes of the presets: shadow maps (every scene light casts
     its own), screen-space ambient occlusion over them, filmic tone mapping
     last; each pixel's result depends only on what it sees, so faces match
@@ -244,4 +271,4 @@ def _passes(renderer, config) -> None:
         tone.SetExposure(config["exposure"])
         tone.SetDelegatePass(top)
         top = tone
-    renderer.SetPass(top)
+    return top
