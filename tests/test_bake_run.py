@@ -129,7 +129,7 @@ def _bake_cli(*args):
                           env={**os.environ, "PYTHONPATH": str(ROOT)})
 
 
-@pytest.mark.parametrize("renderer", ["radiance", "povray"])
+@pytest.mark.parametrize("renderer", ["povray"])  # radiance converts models (obj2rad)
 def test_a_model_given_to_a_scene_renderer_is_refused_by_name(walls, tmp_path, renderer):
     tour_file = tmp_path / "t.yaml"
     tour_file.write_text("name: t\nnodes:\n  - id: a\n    position: [1, 1]\n    faces: a/\n")
