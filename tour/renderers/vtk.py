@@ -12,6 +12,11 @@ undersides flush with its underside) would z-fight into stripes: each actor
 gets a depth offset by its size, so a smaller part is drawn over a larger
 one it is flush with, and the clipping range is fitted to the model around
 each eye for the best depth precision.
+
+Quality presets (PRESETS, ``--quality``) add a world-fixed sky or HDR
+environment (vtk_environment.py), a sun with shadow maps and sky fills, SSAO
+and filmic tone mapping; all of them are per pixel of what it sees, so the
+faces still meet without seams.
 """
 
 from __future__ import annotations
