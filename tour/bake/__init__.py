@@ -285,6 +285,13 @@ def _render(work: Work, out: Path, workers, scheduler, quality, progress) -> Non
 
     manifest, keys = work.manifest, work.keys
     total = sum(len(j.faces) for j in work.jobs)
+    shared = None
+    if scheduler is None and work.jobs[0].renderer == "radiance":
+        from ..renderers import scratch
+
+        shared = scratch.make("radiance")  # the workers' ambient file; removed below
+        for job in work.jobs:
+            job.shared = str(shared)
     bar = tqdm(total=total, unit="face", file=sys.stderr, desc="bake", disable=_quiet(progress))
     try:
         for result in run(work.jobs, workers, scheduler):
@@ -306,6 +313,8 @@ def _render(work: Work, out: Path, workers, scheduler, quality, progress) -> Non
                         "on from the faces done") from None
     finally:
         bar.close()
+        if shared is not None:
+            scratch.close(shared)
 
 
 def face_bytes(size: int, suffix: str) -> int:

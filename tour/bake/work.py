@@ -31,16 +31,19 @@ class NodeJob:
     allow_commands: bool = False
     preset: str = "draft"
     environment: str | None = None
+    #: a folder the bake's local workers share (caches), not part of the settings
+    shared: str | None = None
 
 
 def render_node(job: NodeJob) -> dict:
     """Render ``job.faces``: {"node", "faces": {face: array}, "seconds"}."""
     key = (job.renderer, job.scene, job.up, tuple(job.options), job.allow_commands,
-           job.preset, job.environment)
+           job.preset, job.environment, job.shared)
     if key not in _OPEN:
         close_renderers()
         _OPEN[key] = open_renderer(job.scene, job.renderer, job.up, job.options,
-                                   job.allow_commands, job.preset, THREADS, job.environment)
+                                   job.allow_commands, job.preset, THREADS, job.environment,
+                                   job.shared)
     renderer = _OPEN[key]
     start = time.perf_counter()
     faces = {face: renderer.face(job.eye, face, job.size) for face in job.faces}

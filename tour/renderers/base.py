@@ -41,6 +41,8 @@ class Renderer:
     is one of PRESETS; ``threads`` the threads one render may use (None: all
     cores; a bake's pool workers take one each, so K workers use K cores).
     ``environment`` is an HDR image of the surroundings (or None: a sky).
+    ``shared`` is a folder every worker of one bake on this machine can
+    write, for caches they share (Radiance's ambient file), or None.
     """
 
     name = "base"
@@ -51,8 +53,10 @@ class Renderer:
     scene_code = False
 
     def __init__(self, scene, up: str = "z", options=(), allow_commands: bool = False,
-                 preset: str = "draft", threads: int | None = None, environment=None):
+                 preset: str = "draft", threads: int | None = None, environment=None,
+                 shared=None):
         self.scene = Path(scene)
+        self.shared = Path(shared) if shared else None
         if preset not in PRESETS:
             raise TourError(f"{self.scene}: --quality must be one of {', '.join(PRESETS)}, "
                             f"not {preset!r}")
@@ -127,10 +131,11 @@ def renderer_class(name: str) -> type:
 
 def open_renderer(scene, name: str | None = None, up: str = "z", options=(),
                   allow_commands: bool = False, preset: str = "draft",
-                  threads: int | None = None, environment=None) -> Renderer:
+                  threads: int | None = None, environment=None, shared=None) -> Renderer:
     """An instance of the named (or suffix-chosen) back-end for ``scene``."""
     cls = renderer_class(renderer_name(scene, name))
-    more = {"preset": preset, "threads": threads, "environment": environment}
+    more = {"preset": preset, "threads": threads, "environment": environment,
+            "shared": shared}
     if cls.scene_code:
         return cls(scene, up=up, options=options, allow_commands=allow_commands, **more)
     return cls(scene, up=up, options=options, **more)

@@ -48,10 +48,11 @@ DEFAULT_ARGS = ["-ps", "1", "-pj", "0", "-pa", "0", "-dj", "0"]
 MODEL_VERSION = 1
 
 #: per --quality preset: ambient bounces (-ab) and their accuracy, and
-#: supersampling. good and best keep an ambient cache (-af) in the worker's
-#: temporary folder that every view of the bake on that worker reads and
-#: adds to: the faces of a node (and its neighbours) share their indirect
-#: light, so no seam comes from values interpolated differently per face.
+#: supersampling. good and best keep an ambient cache (-af) that every view
+#: of the bake reads and adds to (one file for all local workers, which
+#: rpict locks while writing; a Dask worker's own): the faces of a node and
+#: its neighbours share their indirect light, so no seam comes from values
+#: interpolated differently per face, and no worker computes them again.
 PRESETS = {
     "draft": {"args": [], "ssaa": 1},
     "good": {"args": ["-ab", "2", "-aa", "0.15", "-ar", "128", "-ad", "1024", "-as", "256",
@@ -115,8 +116,9 @@ class RadianceRenderer(Renderer):
             raise TourError(f"{c.file}:{c.line}: the scene runs the command {c.text!r}; {ALLOW}")
         self.rpict = _tool("rpict")
         self.tmp = scratch.make(self.name, self)
-        if preset["args"]:
-            self.args = ["-af", str(self.tmp / "ambient.amb"), *self.args]
+        if preset["args"]:  # one ambient file for the whole bake where its workers share a disk
+            ambient = (self.shared or self.tmp) / "ambient.amb"
+            self.args = ["-af", str(ambient), *self.args]
         try:
             if self.model:  # a model: our own scene of it, under a gensky sky
                 self.scene = convert(self.scene, up, self.tmp, self.config, _tool)
