@@ -123,6 +123,8 @@ def renderers(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("depth")
     made = {"vtk": open_renderer(sphere_obj(tmp / "room.obj")),
             "vtk-ssao": open_renderer(tmp / "room.obj", options=["ssao=1", "shadows=1"]),
+            # the good preset: a skybox seen through the open ceiling, tone mapping
+            "vtk-good": open_renderer(tmp / "room.obj", preset="good"),
             "radiance": open_renderer(sphere_rad(tmp / "room.rad")),
             # the picture's jitter and sampling between pixels are not the depth's
             "radiance-user": open_renderer(tmp / "room.rad", options=["-pj", ".9", "-ps", "4"])}
@@ -156,7 +158,7 @@ def check_cube(renderer, eye, n=N):
     return compared, worst
 
 
-@pytest.mark.parametrize("name", ["vtk", "vtk-ssao", "radiance", "radiance-user"])
+@pytest.mark.parametrize("name", ["vtk", "vtk-ssao", "vtk-good", "radiance", "radiance-user"])
 @pytest.mark.parametrize("eye", EYES)
 def test_depth_is_the_distance_along_each_pixel_centres_ray(renderers, name, eye):
     compared, worst = check_cube(renderers[name], eye)
@@ -166,7 +168,7 @@ def test_depth_is_the_distance_along_each_pixel_centres_ray(renderers, name, eye
 
 def test_the_open_ceiling_is_inf_and_the_floor_is_not(renderers):
     eye = EYES[0]
-    for name in ("vtk", "radiance"):
+    for name in ("vtk", "vtk-good", "radiance"):
         up = renderers[name].face_depth(eye, "pz", N)
         down = renderers[name].face_depth(eye, "nz", N)
         assert np.isinf(up[N // 4:3 * N // 4, N // 4:3 * N // 4]).all()

@@ -6,6 +6,7 @@ Errors a user can meet are TourError: one line on stderr and exit 2.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 
 from .errors import TourError, printable
@@ -100,6 +101,12 @@ def parser() -> argparse.ArgumentParser:
                    help="depth face size (default: a quarter of --size)")
     p.add_argument("--no-depth", action="store_true",
                    help="bake no depth faces (povray never has them)")
+    p.add_argument("--quality", choices=("draft", "good", "best"),
+                   help="rendering preset (default good, or $TOUR_QUALITY)")
+    p.add_argument("--open", metavar="PATTERN",
+                   help="leave out the parts so named (IFC door leaves: 'IfcDoor*') to open doors")
+    p.add_argument("--environment", metavar="FILE",
+                   help="vtk: an equirectangular HDR panorama around the model (default: a sky)")
 
     p = sub.add_parser("snapshot", help="export views of a tour, headless")
     p.add_argument("tour")
@@ -219,7 +226,9 @@ def dispatch(a) -> int:
              renderer=a.renderer, up=a.up, workers=a.workers, scheduler=a.scheduler,
              force=a.force, options=a.option, tour_file=a.tour_file,
              allow_scene_commands=a.allow_scene_commands, depth=not a.no_depth,
-             depth_size=a.depth_size)
+             depth_size=a.depth_size,
+             preset=a.quality or os.environ.get("TOUR_QUALITY", "good"),
+             environment=a.environment, open_doors=a.open)
         return 0
     if a.command == "snapshot":
         from .export import snapshot_command

@@ -23,7 +23,7 @@ from ..errors import TourError
 from ..images import write_image
 from ..model import Floor, Link, Node, Tour, View
 from ..outputs import inside, make_writable, need_space
-from ..renderers.base import renderer_class, renderer_name
+from ..renderers.base import PRESETS, renderer_class, renderer_name
 from .log import BakeLog
 from .manifest import Manifest, file_digest, remove_stale_temporaries, settings_key
 from .work import NodeJob
@@ -38,7 +38,8 @@ def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024
          scheduler=None, force: bool = False, options=(), tour_file=None,
          quality: int = 90, progress: bool | None = None,
          allow_scene_commands: bool = False, depth: bool = True,
-         depth_size: int | None = None) -> Path:
+         depth_size: int | None = None, preset: str = "draft", environment=None,
+         open_doors=None) -> Path:
     """Bake ``scene`` into the folder ``output``; returns the tour file written
     (``output/tour.yaml`` unless ``tour_file`` says otherwise).
 
@@ -49,6 +50,11 @@ def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024
     With ``depth`` each node also gets six depth faces (``tour.depth``) of
     ``depth_size`` pixels (default a quarter of ``size``), where the renderer
     has depth output (vtk, radiance; not povray).
+    ``preset`` is the rendering quality (draft, good, best; the CLI's
+    ``--quality``, default good there), ``environment`` an HDR panorama of the
+    surroundings for the vtk renderer (default: a procedural sky).
+    ``open_doors`` (``--open``) is a name pattern of parts left out for
+    placement and rendering, such as ``IfcDoor*`` for an IFC's door leaves.
     """
     scene = Path(scene).resolve()
     if not scene.is_file():
@@ -58,6 +64,22 @@ def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024
     name = renderer_name(scene, renderer)
     depth_n = _depth_size(name, size, depth, depth_size)
     options = list(options)
+    if preset not in PRESETS:
+        raise TourError(f"--quality must be one of {', '.join(PRESETS)}, not {preset!r}")
+    if environment is not None:
+        if name != "vtk":
+            raise TourError(f"{scene}: --environment is a sky for the vtk renderer; a {name} "
+                            "scene brings its own (leave --environment out)")
+        environment = Path(environment).resolve()
+        if not environment.is_file():
+            raise TourError(f"{environment}: no such environment image; give an "
+                            "equirectangular .hdr, .exr, .png or .jpg file")
+    look = Look(preset, str(environment) if environment else None)
+    if open_doors:
+        if name != "vtk":
+            raise TourError(f"{scene}: --open leaves parts out of models the vtk renderer "
+                            f"draws, not of {name} scenes")
+        options.append(f"open={open_doors}")
     out = Path(output)
     if out.exists() and not out.is_dir():
         raise TourError(f"{out}: is a file, not a folder; give -o a folder for the faces, "
@@ -81,12 +103,14 @@ def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024
         baked, draw_plans = _nodes_from_tour(tour), None
         writable()
     else:
-        baked, draw_plans = _grid_tour(scene, name, up, grid, eye, out, writable)
+        baked, draw_plans = _grid_tour(scene, name, up, grid, eye, out, writable, open_doors)
+    if open_doors:
+        baked.opened = _opened(scene, open_doors)
     for node in baked.nodes.values():
         node.faces = inside(out, out / "nodes" / node.id) / "{face}.jpg"
         node.depth = node.faces.parent / f"{{face}}{DEPTH_SUFFIX}" if depth_n else None
     work = _faces_to_render(baked, scene, name, up, size, options, out, force, quality,
-                            allow_scene_commands, depth_n)
+                            allow_scene_commands, depth_n, look)
     if draw_plans:
         draw_plans()
     _render(work, out, workers, scheduler, quality, progress)
@@ -112,12 +136,24 @@ def _depth_size(name: str, size: int, depth: bool, depth_size: int | None) -> in
     return depth_size or max(1, size // 4)
 
 
-def scene_settings(scene: Path, name: str, up: str, options, size: int) -> dict:
+@dataclass(frozen=True)
+class Look:
+    """The quality preset and environment image of a bake."""
+
+    preset: str = "draft"
+    environment: str | None = None
+
+
+def scene_settings(scene: Path, name: str, up: str, options, size: int,
+                   look: Look = Look()) -> dict:
     """What, besides the eye and the face, decides a face's pixels."""
     files = [scene] + [p for p in (scene.with_suffix(".mtl"),) if p.exists()]
-    return {"renderer": name, "scene": [file_digest(p) for p in files], "up": up,
-            "options": list(options), "size": size,
-            "defaults": renderer_class(name).fingerprint()}
+    settings = {"renderer": name, "scene": [file_digest(p) for p in files], "up": up,
+                "options": list(options), "size": size,
+                "defaults": renderer_class(name).fingerprint(), "preset": look.preset}
+    if look.environment:
+        settings["environment"] = file_digest(Path(look.environment))
+    return settings
 
 
 def _nodes_from_tour(path) -> Tour:
@@ -140,7 +176,7 @@ def _nodes_from_grid(scene: Path, name: str, up: str, spacing: float, eye: float
 
 
 def _grid_tour(scene: Path, name: str, up: str, spacing: float, eye: float,
-               out: Path, writable):
+               out: Path, writable, open_doors: str | None = None):
     """The tour of grid nodes, and a function that draws its plans (called
     once the bake knows the disk has room); ``writable`` is called once the
     model has given nodes, before anything is written."""
@@ -151,7 +187,7 @@ def _grid_tour(scene: Path, name: str, up: str, spacing: float, eye: float,
     if scene.suffix.lower() not in SUPPORTED:
         raise TourError(f"{scene}: --grid places nodes on a model VTK reads "
                         f"({' '.join(SUPPORTED)}); for a {scene.suffix} scene give --tour TOUR")
-    mesh = load_mesh(scene, up)
+    mesh = load_mesh(scene, up, open_doors)
     floors, grid = grid_nodes(mesh, spacing, eye)
     if not grid:
         raise TourError(f"{scene}: no grid point at {eye} m above a floor has free space "
@@ -175,13 +211,47 @@ def _grid_tour(scene: Path, name: str, up: str, spacing: float, eye: float,
             extent = draw_plan(mesh, floor.z, floor.plan, obstacles)
             floor.extent = tuple(round(v, 3) for v in extent)
 
+    titles = room_titles(scene, up, grid, {f.id: f.z for f in floors})
     nodes = {}
     for n in grid:
         nodes[n.id] = Node(n.id, n.eye[0], n.eye[1], n.eye[2], floor=n.floor,
+                           title=titles.get(n.id, ""),
                            view=View(yaw=n.yaw, pitch=VIEW_PITCH, fov=90.0),
                            links=[Link(t) for t in n.links])
-    return Tour(name=scene.stem, nodes=nodes, start=start,
-                eye_height=eye, floors=tour_floors), draw_plans
+    return Tour(name=scene.stem, nodes=nodes, start=start, eye_height=eye,
+                floors=tour_floors), draw_plans
+
+
+def _opened(scene: Path, pattern: str) -> list[str]:
+    """The names of the parts ``--open`` leaves out, said on stderr."""
+    from ..renderers.model_parts import part_boxes
+
+    names = [n for n, _ in part_boxes(scene, pattern)]
+    print(f"bake: opened {len(names)} parts matching {pattern!r}"
+          + (f": {' '.join(names)}" if names else "; check the pattern"), file=sys.stderr)
+    return names
+
+
+def room_titles(scene: Path, up: str, grid, floor_z: dict) -> dict[str, str]:
+    """Node id -> the name of the IFC space it stands in ("Küche", "Wohnen 2"
+    when a room holds several nodes); none for other models. IFCs reach us
+    y-up through assimp, so with ``--up y`` the IFC's frame is ours."""
+    if scene.suffix.lower() != ".ifc" or up != "y":
+        return {}
+    from ..renderers.model_parts import inside_outline, spaces
+
+    rooms: dict[str, list[str]] = {}
+    for n in grid:
+        z = floor_z[n.floor]
+        for name, outline, z0, z1 in spaces(scene):
+            if z0 - 0.5 <= z <= z1 and inside_outline(n.eye[:2], outline):
+                rooms.setdefault(name, []).append(n.id)
+                break
+    titles = {}
+    for name, ids in rooms.items():
+        for k, node_id in enumerate(sorted(ids), 1):
+            titles[node_id] = name if len(ids) == 1 else f"{name} {k}"
+    return titles
 
 
 @dataclass
@@ -196,11 +266,12 @@ class Work:
 
 
 def _faces_to_render(t: Tour, scene, name, up, size, options, out, force, quality,
-                     allow_commands: bool = False, depth_size: int = 0) -> Work:
+                     allow_commands: bool = False, depth_size: int = 0,
+                     look: Look = Look()) -> Work:
     """The faces not done yet (by the manifest, or by the log of a killed
     bake), after removing what an earlier bake left that this one does not
     make; TourError when the disk has clearly no room for them."""
-    base = scene_settings(scene, name, up, options, size)
+    base = scene_settings(scene, name, up, options, size, look)
     if depth_size:  # absent without depth: faces baked before depth keep their keys
         base["depth"] = depth_size
     manifest = Manifest(out, ignore_damaged=force)
@@ -225,7 +296,8 @@ def _faces_to_render(t: Tour, scene, name, up, size, options, out, force, qualit
                 todo.append(face)
         if todo:
             jobs.append(NodeJob(node.id, eye, todo, size, str(scene), name, up, options,
-                                allow_commands, depth_size))
+                                allow_commands, depth_size=depth_size,
+                                preset=look.preset, environment=look.environment))
     total = sum(len(j.faces) for j in jobs)
     if total:
         each = [face_bytes(size, s) for s in suffixes]
@@ -246,6 +318,13 @@ def _render(work: Work, out: Path, workers, scheduler, quality, progress) -> Non
 
     manifest, keys = work.manifest, work.keys
     total = sum(len(j.faces) for j in work.jobs)
+    shared = None
+    if scheduler is None and work.jobs[0].renderer == "radiance":
+        from ..renderers import scratch
+
+        shared = scratch.make("radiance")  # the workers' ambient file; removed below
+        for job in work.jobs:
+            job.shared = str(shared)
     bar = tqdm(total=total, unit="face", file=sys.stderr, desc="bake", disable=_quiet(progress))
     try:
         for result in run(work.jobs, workers, scheduler):
@@ -270,6 +349,8 @@ def _render(work: Work, out: Path, workers, scheduler, quality, progress) -> Non
                         "on from the faces done") from None
     finally:
         bar.close()
+        if shared is not None:
+            scratch.close(shared)
 
 
 def face_bytes(size: int, suffix: str) -> int:

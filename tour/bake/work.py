@@ -11,6 +11,9 @@ from dataclasses import dataclass, field
 from ..renderers.base import open_renderer
 
 _OPEN: dict = {}
+#: threads one render may use in this process: None (all cores) unless this
+#: is one of a pool's workers, which render with one thread each
+THREADS: int | None = None
 
 
 @dataclass
@@ -28,16 +31,22 @@ class NodeJob:
     allow_commands: bool = False
     #: the depth faces' size; 0: no depth
     depth_size: int = 0
+    preset: str = "draft"
+    environment: str | None = None
+    #: a folder the bake's local workers share (caches), not part of the settings
+    shared: str | None = None
 
 
 def render_node(job: NodeJob) -> dict:
     """Render ``job.faces``: {"node", "faces": {face: array}, "depth": {face:
     float32 array of ray distances} (empty without depth), "seconds"}."""
-    key = (job.renderer, job.scene, job.up, tuple(job.options), job.allow_commands)
+    key = (job.renderer, job.scene, job.up, tuple(job.options), job.allow_commands,
+           job.preset, job.environment, job.shared)
     if key not in _OPEN:
         close_renderers()
         _OPEN[key] = open_renderer(job.scene, job.renderer, job.up, job.options,
-                                   job.allow_commands)
+                                   job.allow_commands, job.preset, THREADS, job.environment,
+                                   job.shared)
     renderer = _OPEN[key]
     start = time.perf_counter()
     faces = {face: renderer.face(job.eye, face, job.size) for face in job.faces}

@@ -35,6 +35,7 @@ from ..images import read_image
 from . import sandbox, scratch
 from .base import Renderer, parse_options
 from .radiance_commands import scene_commands
+from .radiance_model import SKY, convert
 
 ALLOW = ("pass --allow-scene-commands to run scene commands; they run programs through "
          "the shell with your permissions")
@@ -48,6 +49,23 @@ DEFAULT_ARGS = ["-ps", "1", "-pj", "0", "-pa", "0", "-dj", "0"]
 DEPTH_ARGS = ["-ps", "1", "-pj", "0", "-ab", "0"]
 #: a ray that hits nothing: rpict's distance is FHUGE (1e10) or more
 MISSED = 1e9
+
+#: changes when the conversion of models (radiance_model.py) changes their pixels
+MODEL_VERSION = 1
+
+#: per --quality preset: ambient bounces (-ab) and their accuracy, and
+#: supersampling. good and best keep an ambient cache (-af) that every view
+#: of the bake reads and adds to (one file for all local workers, which
+#: rpict locks while writing; a Dask worker's own): the faces of a node and
+#: its neighbours share their indirect light, so no seam comes from values
+#: interpolated differently per face, and no worker computes them again.
+PRESETS = {
+    "draft": {"args": [], "ssaa": 1},
+    "good": {"args": ["-ab", "2", "-aa", "0.15", "-ar", "128", "-ad", "1024", "-as", "256",
+                      "-lw", "0.002"], "ssaa": 2},
+    "best": {"args": ["-ab", "3", "-aa", "0.1", "-ar", "256", "-ad", "2048", "-as", "512",
+                      "-lw", "0.001"], "ssaa": 3},
+}
 
 
 def _tool(name: str) -> str:
@@ -88,19 +106,28 @@ class RadianceRenderer(Renderer):
     hdr = True
     scene_code = True
 
-    def __init__(self, scene, up: str = "z", options=(), allow_commands: bool = False):
-        super().__init__(scene, up, options, allow_commands)
-        if up != "z":
+    def __init__(self, scene, up: str = "z", options=(), allow_commands: bool = False, **more):
+        super().__init__(scene, up, options, allow_commands, **more)
+        self.model = self.scene.suffix.lower() not in (".rad", ".oct")
+        if up != "z" and not self.model:
             raise TourError(f"{self.scene}: Radiance scenes are z-up already; drop --up y")
-        self.config, self.args = parse_options(options, {"ssaa": 1}, str(self.scene))
+        preset = PRESETS[self.preset]
+        defaults = {"ssaa": preset["ssaa"], **(SKY if self.model else {})}
+        self.config, args = parse_options(options, defaults, str(self.scene))
+        self.args = [*preset["args"], *args]  # the user's switches come last and win
         self.scene = self.scene.resolve()
-        commands = [] if allow_commands else scene_commands(self.scene)
+        commands = [] if allow_commands or self.model else scene_commands(self.scene)
         if commands:
             c = commands[0]
             raise TourError(f"{c.file}:{c.line}: the scene runs the command {c.text!r}; {ALLOW}")
         self.rpict = _tool("rpict")
         self.tmp = scratch.make(self.name, self)
+        if preset["args"]:  # one ambient file for the whole bake where its workers share a disk
+            ambient = (self.shared or self.tmp) / "ambient.amb"
+            self.args = ["-af", str(ambient), *self.args]
         try:
+            if self.model:  # a model: our own scene of it, under a gensky sky
+                self.scene = convert(self.scene, up, self.tmp, self.config, _tool)
             self._compile()
         except BaseException:
             self.close()
@@ -146,6 +173,8 @@ class RadianceRenderer(Renderer):
                             f"not {k * w}x{k * h}; do not pass -x/-y/-pa through --option")
         if k > 1:
             image = cv2.resize(image, (w, h), interpolation=cv2.INTER_AREA)
+        if self.model:  # daylight is bright: expose a converted model's interior
+            image *= np.float32(2.0 ** self.config["exposure"])
         return image
 
     def view_depth(self, eye, forward, up, fov: float, size: tuple[int, int]) -> np.ndarray:
@@ -186,7 +215,7 @@ class RadianceRenderer(Renderer):
 
     @classmethod
     def fingerprint(cls) -> dict:
-        return {"args": DEFAULT_ARGS}
+        return {"args": DEFAULT_ARGS, "presets": PRESETS, "sky": SKY, "model": MODEL_VERSION}
 
     def close(self) -> None:
         scratch.close(getattr(self, "tmp", None))

@@ -12,10 +12,16 @@ undersides flush with its underside) would z-fight into stripes: each actor
 gets a depth offset by its size, so a smaller part is drawn over a larger
 one it is flush with, and the clipping range is fitted to the model around
 each eye for the best depth precision.
+
+Quality presets (PRESETS, ``--quality``) add a world-fixed sky or HDR
+environment (vtk_environment.py), a sun with shadow maps and sky fills, SSAO
+and filmic tone mapping; all of them are per pixel of what it sees, so the
+faces still meet without seams.
 """
 
 from __future__ import annotations
 
+import contextlib
 import math
 
 import cv2
@@ -24,12 +30,15 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkFloatArray
 from vtkmodules.vtkRenderingCore import vtkLight, vtkMapper, vtkRenderer
 from vtkmodules.vtkRenderingOpenGL2 import (vtkCameraPass, vtkRenderPassCollection,
-                                            vtkSequencePass, vtkShadowMapBakerPass,
-                                            vtkShadowMapPass)
+                                            vtkRenderStepsPass, vtkSequencePass,
+                                            vtkShadowMapBakerPass, vtkShadowMapPass,
+                                            vtkSSAOPass, vtkToneMappingPass)
 
 from ..render_window import render_window, window_pixels
 from .base import Renderer, parse_options
-from .vtk_scene import load_actors
+from .vtk_environment import (BOUNCE, GROUND, HORIZON, SKY_COLOUR, SUN, SUN_COLOUR, ZENITH,
+                              environment_faces, skybox, sun_and_sky)
+from .vtk_scene import load_actors, vtk_messages
 
 DEFAULTS = {
     "ssaa": 2,          # supersampling factor per axis
@@ -39,6 +48,25 @@ DEFAULTS = {
     "ambient": 0.45,    # ambient share of each material's colour
     "background": "0.78,0.85,0.93",
     "guard": 8,         # guard-band pixels (at face size) when SSAO is on
+    "sky": False,       # the environment as a skybox, seen through windows
+    "sun": 1.1,         # with the sky: the sun's intensity ...
+    "sky_lights": 4,    # ... and the directional lights standing for the sky
+    "sky_share": 0.6,   # ... which share this intensity
+    "shadow_size": 2048,  # shadow-map pixels per side
+    "tone": False,      # filmic tone mapping (renders in floating point)
+    "exposure": 1.0,    # its exposure
+    "open": "",         # parts left out (opened doors): a name pattern, `tour bake --open`
+}
+
+#: --quality presets: settings that differ from DEFAULTS (draft is DEFAULTS;
+#: --option key=value still wins). good: a sky through the windows, a sun
+#: casting shadow maps, four sky fill lights, tone mapping, 2x2 supersampling;
+#: best: eight fill lights, finer shadow maps and SSAO (about 7x slower).
+PRESETS = {
+    "draft": {},
+    "good": {"sky": True, "shadows": True, "tone": True, "ambient": 0.3},
+    "best": {"sky": True, "shadows": True, "tone": True, "ambient": 0.3, "ssao": True,
+             "sky_lights": 8, "shadow_size": 4096},
 }
 
 #: default world lights (direction *toward* the light, intensity) for files
@@ -61,15 +89,16 @@ class VTKRenderer(Renderer):
 
     name = "vtk"
 
-    def __init__(self, scene, up: str = "z", options=()):
-        super().__init__(scene, up, options)
-        self.config, rest = parse_options(options, DEFAULTS, f"{self.scene}")
+    def __init__(self, scene, up: str = "z", options=(), **more):
+        super().__init__(scene, up, options, **more)
+        self.config, rest = parse_options(options, {**DEFAULTS, **PRESETS[self.preset]},
+                                          f"{self.scene}")
         if rest:
             from ..errors import TourError
 
             raise TourError(f"{self.scene}: the vtk renderer has no option "
                             f"{rest[0]!r}; it knows {', '.join(k + '=' for k in DEFAULTS)}")
-        actors, lights = load_actors(self.scene, up)
+        actors, lights = load_actors(self.scene, up, self.config["open"] or None)
         self.actors = actors
         self.renderer = vtkRenderer()
         self.renderer.AutomaticLightCreationOff()
@@ -81,27 +110,38 @@ class VTKRenderer(Renderer):
             _material(actor, self.config["ambient"])
             self.renderer.AddActor(actor)
         _layer_by_size(actors)
+        c = self.config
+        bounds = self.renderer.ComputeVisiblePropBounds()
+        if c["sky"] or self.environment:  # an --environment shows at every preset
+            self.renderer.AddActor(skybox(environment_faces(self.environment)))
+            if not lights:
+                centre = [(bounds[i] + bounds[i + 1]) / 2 for i in (0, 2, 4)]
+                reach = 100.0 * (math.dist(bounds[0::2], bounds[1::2]) or 1.0)
+                lights = sun_and_sky(c["sun"], c["sky_lights"], c["sky_share"], centre, reach)
         for light in lights or _default_lights():
             light.SetLightTypeToSceneLight()
             self.renderer.AddLight(light)
-        if self.config["ssao"]:
+        self.passes = None
+        if c["shadows"] or c["tone"]:
+            # kept, with the chain without tone mapping that untoned() swaps in
+            self.passes = (_passes(c), _passes({**c, "tone": False}) if c["tone"] else None)
+            self.renderer.SetPass(self.passes[0])
+        elif c["ssao"]:
             self.renderer.UseSSAOOn()
-            self.renderer.SetSSAORadius(self.config["ssao_radius"])
+            self.renderer.SetSSAORadius(c["ssao_radius"])
             self.renderer.SetSSAOBias(0.01)
             self.renderer.SetSSAOKernelSize(64)
             self.renderer.SSAOBlurOn()
-        if self.config["shadows"]:
-            _shadow_passes(self.renderer)
         self.window = render_window()
         self.window.AddRenderer(self.renderer)
-        bounds = self.renderer.ComputeVisiblePropBounds()
         self.extent = math.dist(bounds[0::2], bounds[1::2]) or 1.0
         self.corners = np.array([(x, y, z) for x in bounds[0:2] for y in bounds[2:4]
                                  for z in bounds[4:6]], float)
 
     @classmethod
     def fingerprint(cls) -> dict:
-        return {"defaults": DEFAULTS, "lights": DEFAULT_LIGHTS, "near": NEAR,
+        return {"defaults": DEFAULTS, "presets": PRESETS, "lights": DEFAULT_LIGHTS,
+                "sky": [ZENITH, HORIZON, GROUND, SUN, SUN_COLOUR, SKY_COLOUR, BOUNCE], "near": NEAR,
                 "layers": [LAYER_OFFSET, LAYER_LEVELS], "far": "fitted"}
 
     def view(self, eye, forward, up, fov: float, size: tuple[int, int]) -> np.ndarray:
@@ -128,7 +168,10 @@ class VTKRenderer(Renderer):
         mode = vtkMapper.GetResolveCoincidentTopology()
         vtkMapper.SetResolveCoincidentTopologyToPolygonOffset()
         try:
-            self.window.Render()
+            # SSAO over shadow maps makes VTK warn about draw buffers on every
+            # frame (harmless: the pixels are right); keep them off stderr
+            with vtk_messages():
+                self.window.Render()
         finally:
             vtkMapper.SetResolveCoincidentTopology(mode)
         image = window_pixels(self.window)
@@ -177,8 +220,27 @@ class VTKRenderer(Renderer):
         camera.SetViewAngle(fov)
         far = float(np.linalg.norm(self.corners - eye, axis=1).max()) * 1.01 + 0.1
         camera.SetClippingRange(NEAR, max(far, 2 * NEAR))
+    @contextlib.contextmanager
+    def untoned(self):
+        """Renders inside draw without the tone-mapping pass, which draws into
+        a framebuffer of its own and leaves the window's z-buffer empty (all
+        1.0): for reading depth. Shadows and SSAO stay as they are."""
+        if self.passes is None or self.passes[1] is None:
+            yield
+            return
+        self.renderer.SetPass(self.passes[1])
+        try:
+            yield
+        finally:
+            self.renderer.SetPass(self.passes[0])
 
     def close(self) -> None:
+        # passes hold GL objects: free them while the context lives
+        for chain in self.passes or ():
+            if chain is not None:
+                chain.ReleaseGraphicsResources(self.window)
+        self.renderer.SetPass(None)
+        self.passes = None
         self.window.Finalize()
 
 
@@ -237,15 +299,38 @@ def _layer_by_size(actors) -> None:
             factor * level, units * level)
 
 
-def _shadow_passes(renderer) -> None:
-    baker = vtkShadowMapBakerPass()
-    shadows = vtkShadowMapPass()
-    shadows.SetShadowMapBakerPass(baker)
-    passes = vtkRenderPassCollection()
-    passes.AddItem(baker)
-    passes.AddItem(shadows)
+def _passes(config):
+    """The render passes of the presets: shadow maps (every scene light casts
+    its own), screen-space ambient occlusion over them, filmic tone mapping
+    last; each pixel's result depends only on what it sees, so faces match
+    at their edges."""
+    steps = vtkRenderPassCollection()
+    if config["shadows"]:
+        baker = vtkShadowMapBakerPass()
+        baker.SetResolution(int(config["shadow_size"]))
+        shadows = vtkShadowMapPass()
+        shadows.SetShadowMapBakerPass(baker)
+        steps.AddItem(baker)
+        steps.AddItem(shadows)
+    else:
+        steps.AddItem(vtkRenderStepsPass())
     seq = vtkSequencePass()
-    seq.SetPasses(passes)
-    camera_pass = vtkCameraPass()
-    camera_pass.SetDelegatePass(seq)
-    renderer.SetPass(camera_pass)
+    seq.SetPasses(steps)
+    top = vtkCameraPass()
+    top.SetDelegatePass(seq)
+    if config["ssao"]:
+        ssao = vtkSSAOPass()
+        ssao.SetRadius(config["ssao_radius"])
+        ssao.SetBias(0.01)
+        ssao.SetKernelSize(64)
+        ssao.BlurOn()
+        ssao.SetDelegatePass(top)
+        top = ssao
+    if config["tone"]:
+        tone = vtkToneMappingPass()
+        tone.SetToneMappingType(vtkToneMappingPass.GenericFilmic)
+        tone.SetGenericFilmicDefaultPresets()
+        tone.SetExposure(config["exposure"])
+        tone.SetDelegatePass(top)
+        top = tone
+    return top
