@@ -196,10 +196,12 @@ class _Strips:
         return self.cache[key]
 
 
-def _edge_score(strips: _Strips, config: dict, e: Edge) -> tuple[float, float, float]:
+def _edge_score(strips: _Strips, config: dict, e: Edge) -> tuple[float, float, float, float]:
     """(second-difference residual, mean inner step, residual with its slow
-    variation along the edge removed) across one edge. The last forgives a
-    real step that happens to run along the edge, such as a floor-tile line."""
+    variation along the edge removed, the median of that along the edge)
+    across one edge. The last two forgive a real step that happens to run
+    along the edge, such as a floor-tile line; the median also forgives the
+    crossings of such a step (a railing in front of a room's corner)."""
     key = (e, config[e.a], config[e.b])
     if key in strips.edge_scores:
         return strips.edge_scores[key]
@@ -214,9 +216,11 @@ def _edge_score(strips: _Strips, config: dict, e: Edge) -> tuple[float, float, f
     w = max(3, residual.shape[0] // 32)
     c = np.cumsum(np.pad(residual, ((w // 2, w - 1 - w // 2), (0, 0)), mode="edge"), axis=0)
     slow = (c[w - 1:] - np.concatenate([np.zeros_like(c[:1]), c[:-w]])) / w
+    local = np.abs(residual - slow)
     out = (float(np.abs(residual).mean()),
            float((np.abs(inner_a) + np.abs(inner_b)).mean() / 2),
-           float(np.abs(residual - slow).mean()))
+           float(local.mean()),
+           float(np.median(local.mean(axis=-1))))
     strips.edge_scores[key] = out
     return out
 
@@ -229,6 +233,7 @@ class Seams:
     inner: dict[Edge, float]
     local: dict[Edge, float]
     contrast: float
+    steady: dict[Edge, float] | None = None
 
     def mismatch(self, e: Edge) -> float:
         """How badly an edge disagrees, in inner steps (0 when it continues)."""
@@ -247,6 +252,16 @@ class Seams:
     def disagreeing(self) -> list[Edge]:
         return [e for e in EDGES if not self.agrees(e)]
 
+    def scene_edges(self, edges: list[Edge]) -> list[Edge]:
+        """Those of the disagreeing ``edges`` that a real edge of the scene
+        lying along the cube's edge explains (a room's corner, a wall meeting
+        the ceiling 45° above the eye): the step across is steady along most
+        of the edge, and it is the only disagreeing edge of both its faces. A
+        wrong face breaks most of its four edges, never only one."""
+        count = {f: sum(f in (e.a, e.b) for e in edges) for f in g.FACES}
+        return [e for e in edges if count[e.a] == 1 and count[e.b] == 1
+                and self.steady[e] <= AGREE_STEPS * self.inner[e] + AGREE_CONTRAST * self.contrast]
+
 
 def score(faces: dict[str, np.ndarray], config: dict | None = None,
           strips: _Strips | None = None) -> Seams:
@@ -254,10 +269,10 @@ def score(faces: dict[str, np.ndarray], config: dict | None = None,
     (source face, transform)`` puts a transformed source face in a slot."""
     strips = strips or _Strips(faces)
     config = config or {f: (f, "identity") for f in g.FACES}
-    residual, inner, local = {}, {}, {}
+    residual, inner, local, steady = {}, {}, {}, {}
     for e in EDGES:
-        residual[e], inner[e], local[e] = _edge_score(strips, config, e)
-    return Seams(residual, inner, local, strips.contrast)
+        residual[e], inner[e], local[e], steady[e] = _edge_score(strips, config, e)
+    return Seams(residual, inner, local, strips.contrast, steady)
 
 
 def _candidates(files: dict):
@@ -311,7 +326,10 @@ def problems(faces, files: dict | None = None, limit: int = 3) -> list[Problem]:
         config, problem = fix
         found.append(problem)
         faces = {slot: TRANSFORMS[t](faces[src]) for slot, (src, t) in config.items()}
-    left = [e for e in score(faces).disagreeing() if e.a not in flat and e.b not in flat]
+    s = score(faces)
+    left = [e for e in s.disagreeing() if e.a not in flat and e.b not in flat]
+    scene = s.scene_edges(left)
+    left = [e for e in left if e not in scene]
     if left:
         pairs = [(files[e.a][0], files[e.b][0]) for e in left]
         found.append(Problem(
