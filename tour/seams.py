@@ -91,6 +91,9 @@ class Problem:
         return out
 
 
+#: Faces smaller than this are too coarse to tell a real edge of the scene
+#: along a cube edge (a steady step) from a wrong face: none is forgiven.
+SCENE_EDGE_SIZE = 32
 #: A candidate fix must lower the score of the edges it changes below this fraction.
 IMPROVEMENT = 0.8
 #: A seam agrees when its score is at most this many inner steps ...
@@ -328,7 +331,7 @@ def problems(faces, files: dict | None = None, limit: int = 3) -> list[Problem]:
         faces = {slot: TRANSFORMS[t](faces[src]) for slot, (src, t) in config.items()}
     s = score(faces)
     left = [e for e in s.disagreeing() if e.a not in flat and e.b not in flat]
-    scene = s.scene_edges(left)
+    scene = s.scene_edges(left) if faces["px"].shape[0] >= SCENE_EDGE_SIZE else []
     left = [e for e in left if e not in scene]
     if left:
         pairs = [(files[e.a][0], files[e.b][0]) for e in left]
