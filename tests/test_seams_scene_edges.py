@@ -1,0 +1,96 @@
+"""A real edge of the scene lying along a cube edge (a room's corner or a
+wall meeting the ceiling exactly 45° from the eye, common on a baked grid) is
+no broken cube: validate is clean on the demo house and on a fresh box-room
+bake, while the same faces turned or exchanged are still reported."""
+
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from cli_runs import ROOT, tour_cli as cli
+from test_renderers_exact import _box_obj
+from tour import geometry as g
+from tour import seams
+
+HOUSE = ROOT / "assets" / "house" / "nodes"
+
+
+def demo_faces(node: str) -> dict:
+    return {f: np.asarray(Image.open(HOUSE / node / f"{f}.jpg").convert("RGB")) for f in g.FACES}
+
+
+@pytest.mark.slow
+def test_validate_is_clean_on_the_demo_house():
+    r = cli("validate", ROOT / "tours" / "house.yaml")
+    assert (r.returncode, r.stderr) == (0, "")
+
+
+@pytest.mark.parametrize("node, a, b", [("floor0-03", "ny", "pz"),   # a lintel 45° above
+                                        ("floor1-13", "px", "ny"),   # a corner behind a railing
+                                        ("floor0-16", "px", "pz")])  # wall meets ceiling
+def test_a_scene_edge_along_a_cube_edge_is_clean_but_a_turn_or_exchange_is_not(node, a, b):
+    faces = demo_faces(node)
+    # the edge does disagree by the plain score: a real step lies along it
+    assert [(e.a, e.b) for e in seams.score(faces).disagreeing()] == [(a, b)]
+    assert seams.problems(faces) == []
+    turned = dict(faces, **{a: np.ascontiguousarray(np.rot90(faces[a]))})
+    assert [p.kind for p in seams.problems(turned)] in (["turn"], ["disagree"])
+    assert [p.kind for p in seams.problems(turned, limit=0)] == ["disagree"]
+    swapped = dict(faces, **{a: faces[b], b: faces[a]})
+    assert [p.kind for p in seams.problems(swapped)] in (["exchange"], ["disagree"])
+    assert [p.kind for p in seams.problems(swapped, limit=0)] == ["disagree"]
+
+
+def test_a_steady_step_is_forgiven_only_as_the_one_bad_edge_of_both_its_faces():
+    e1, e2, e3 = (next(e for e in seams.EDGES if (e.a, e.b) == pair)
+                  for pair in (("px", "ny"), ("px", "pz"), ("nx", "py")))
+    zero = {e: 0.0 for e in seams.EDGES}
+    steady = {**zero, e1: 0.01}
+    s = seams.Seams({**zero, e1: 0.5, e2: 0.5, e3: 0.5}, dict(zero), dict(zero),
+                    contrast=0.5, steady=steady)
+    limit = seams.AGREE_CONTRAST * 0.5   # inner steps 0
+    assert s.disagreeing() == [e1, e2, e3] and 0.01 <= limit
+    assert s.scene_edges([e1, e3]) == [e1, e3]
+    assert s.scene_edges([e1, e2, e3]) == [e3]           # px has two bad edges
+    assert seams.Seams(s.residual, s.inner, s.local, 0.5,
+                       {**steady, e1: np.nextafter(limit, 1)}).scene_edges([e1]) == []
+
+
+def test_faces_under_32_px_forgive_no_scene_edge():
+    import cv2
+
+    # floor0-16's wall meeting the ceiling, at 24 px: a steady step on its own
+    faces = {f: cv2.resize(a, (24, 24), interpolation=cv2.INTER_AREA)
+             for f, a in demo_faces("floor0-16").items()}
+    assert seams.SCENE_EDGE_SIZE == 32
+    s = seams.score(faces)
+    assert s.scene_edges(s.disagreeing()) == s.disagreeing() != []
+    assert [p.kind for p in seams.problems(faces)] == ["disagree"]
+
+
+def test_a_fresh_box_room_bake_is_clean_and_a_broken_node_is_not(tmp_path):
+    scene = _box_obj(tmp_path / "room.obj")
+    out = tmp_path / "room"
+    r = cli("bake", scene, "-o", out, "--grid", "2.5", "--size", "64")
+    assert r.returncode == 0, r.stderr
+    node = out / "nodes" / "floor0-02"
+    faces = {f: np.asarray(Image.open(node / f"{f}.jpg")) for f in g.FACES}
+    # the eye is 0.5 m from two walls: their corner lies along the px/ny edge
+    assert ("px", "ny") in [(e.a, e.b) for e in seams.score(faces).disagreeing()]
+    r = cli("validate", out / "tour.yaml")
+    assert (r.returncode, r.stderr) == (0, "")
+    keep = tmp_path / "keep"
+    shutil.copytree(node, keep)
+    # (px and ny, plain walls half a metre away, show no turn at all: not checked)
+    Image.open(keep / "nz.jpg").rotate(90).save(node / "nz.jpg", quality=95)
+    r = cli("validate", out / "tour.yaml")
+    assert r.returncode == 2 and "node floor0-02: nz.jpg looks rotated" in r.stderr, r.stderr
+    shutil.copy(keep / "nz.jpg", node / "nz.jpg")
+    shutil.copy(keep / "ny.jpg", node / "nx.jpg")
+    shutil.copy(keep / "nx.jpg", node / "ny.jpg")
+    r = cli("validate", out / "tour.yaml")
+    assert r.returncode == 2 and "node floor0-02: nx.jpg and ny.jpg look swapped" in r.stderr, \
+        r.stderr
