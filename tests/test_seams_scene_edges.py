@@ -44,19 +44,20 @@ def test_a_scene_edge_along_a_cube_edge_is_clean_but_a_turn_or_exchange_is_not(n
     assert [p.kind for p in seams.problems(swapped, limit=0)] == ["disagree"]
 
 
-def test_a_steady_step_is_forgiven_only_as_the_one_bad_edge_of_both_its_faces():
-    e1, e2, e3 = (next(e for e in seams.EDGES if (e.a, e.b) == pair)
-                  for pair in (("px", "ny"), ("px", "pz"), ("nx", "py")))
+def test_a_steady_step_is_forgiven_on_at_most_two_edges_a_face_and_three_in_all():
+    pairs = (("px", "ny"), ("px", "pz"), ("px", "py"), ("nx", "py"), ("ny", "nz"))
+    e1, e2, e3, e4, e5 = (next(e for e in seams.EDGES if (e.a, e.b) == p) for p in pairs)
     zero = {e: 0.0 for e in seams.EDGES}
-    steady = {**zero, e1: 0.01}
-    s = seams.Seams({**zero, e1: 0.5, e2: 0.5, e3: 0.5}, dict(zero), dict(zero),
-                    contrast=0.5, steady=steady)
+    s = seams.Seams({e: 0.5 for e in seams.EDGES}, dict(zero), dict(zero), contrast=0.5,
+                    steady={**zero, e1: 0.01})
     limit = seams.AGREE_CONTRAST * 0.5   # inner steps 0
-    assert s.disagreeing() == [e1, e2, e3] and 0.01 <= limit
-    assert s.scene_edges([e1, e3]) == [e1, e3]
-    assert s.scene_edges([e1, e2, e3]) == [e3]           # px has two bad edges
-    assert seams.Seams(s.residual, s.inner, s.local, 0.5,
-                       {**steady, e1: np.nextafter(limit, 1)}).scene_edges([e1]) == []
+    assert 0.01 <= limit and seams.MAX_SCENE_EDGES == 3
+    assert s.scene_edges([e1, e4]) == [e1, e4]
+    assert s.scene_edges([e1, e2]) == [e1, e2]            # a cube corner's two edges
+    assert s.scene_edges([e1, e2, e3]) == []             # px has three bad edges
+    assert s.scene_edges([e1, e2, e4, e5]) == []          # more than three in all
+    over = seams.Seams(s.residual, s.inner, s.local, 0.5, {**zero, e1: np.nextafter(limit, 1)})
+    assert over.scene_edges([e1, e4]) == [e4]
 
 
 def test_faces_under_32_px_forgive_no_scene_edge():

@@ -94,6 +94,8 @@ class Problem:
 #: Faces smaller than this are too coarse to tell a real edge of the scene
 #: along a cube edge (a steady step) from a wrong face: none is forgiven.
 SCENE_EDGE_SIZE = 32
+#: ... and more disagreeing edges than a room's corner has are a broken cube.
+MAX_SCENE_EDGES = 3
 #: A candidate fix must lower the score of the edges it changes below this fraction.
 IMPROVEMENT = 0.8
 #: A seam agrees when its score is at most this many inner steps ...
@@ -258,11 +260,14 @@ class Seams:
     def scene_edges(self, edges: list[Edge]) -> list[Edge]:
         """Those of the disagreeing ``edges`` that a real edge of the scene
         lying along the cube's edge explains (a room's corner, a wall meeting
-        the ceiling 45° above the eye): the step across is steady along most
-        of the edge, and it is the only disagreeing edge of both its faces. A
-        wrong face breaks most of its four edges, never only one."""
+        the ceiling 45° from the eye, common on a baked grid): the step across
+        is steady along most of the edge, at most two edges of each face
+        disagree and at most three in all (a room's corner at a cube corner).
+        A wrong face breaks most of its four edges, and more than three."""
+        if len(edges) > MAX_SCENE_EDGES:
+            return []
         count = {f: sum(f in (e.a, e.b) for e in edges) for f in g.FACES}
-        return [e for e in edges if count[e.a] == 1 and count[e.b] == 1
+        return [e for e in edges if count[e.a] <= 2 and count[e.b] <= 2
                 and self.steady[e] <= AGREE_STEPS * self.inner[e] + AGREE_CONTRAST * self.contrast]
 
 
