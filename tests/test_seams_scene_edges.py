@@ -95,3 +95,41 @@ def test_a_fresh_box_room_bake_is_clean_and_a_broken_node_is_not(tmp_path):
     r = cli("validate", out / "tour.yaml")
     assert r.returncode == 2 and "node floor0-02: nx.jpg and ny.jpg look swapped" in r.stderr, \
         r.stderr
+
+
+FZK = Path("/usr/share/assimp/models/IFC/AC14-FZK-Haus.ifc")
+CORNERS = """\
+name: corners
+start: a
+nodes:
+- id: a
+  position: [1, 1, 1.6]
+  links: [b]
+- id: b
+  position: [11, 1, 1.6]
+"""
+
+
+@pytest.mark.skipif(not FZK.exists(), reason="needs Debian's assimp-testmodels")
+def test_a_fresh_fzk_bake_with_room_corners_at_cube_corners_is_clean_and_broken_is_not(tmp_path):
+    """Eyes 1 m from two walls, 1.6 m over the floor: a's floor corner lies along
+    three cube edges (nx/ny, nx/nz, ny/nz), b's two wall corners along px/ny, px/py."""
+    (tmp_path / "t.yaml").write_text(CORNERS)
+    out = tmp_path / "out"
+    r = cli("bake", FZK, "-o", out, "--tour", tmp_path / "t.yaml", "--up", "y", "--size", "128")
+    assert r.returncode == 0, r.stderr
+    for node, pairs in (("a", {("nx", "ny"), ("nx", "nz"), ("ny", "nz")}),
+                        ("b", {("px", "ny"), ("px", "py")})):
+        faces = {f: np.asarray(Image.open(out / "nodes" / node / f"{f}.jpg")) for f in g.FACES}
+        assert {(e.a, e.b) for e in seams.score(faces).disagreeing()} == pairs
+    r = cli("validate", out / "tour.yaml")
+    assert (r.returncode, r.stderr) == (0, ""), r.stderr
+    a, b = out / "nodes" / "a", out / "nodes" / "b"
+    Image.open(a / "pz.jpg").rotate(90).save(a / "pz.jpg", quality=95)
+    (b / "px.jpg").rename(tmp_path / "px.jpg")
+    (b / "nx.jpg").rename(b / "px.jpg")
+    (tmp_path / "px.jpg").rename(b / "nx.jpg")
+    r = cli("validate", out / "tour.yaml")
+    lines = r.stderr.splitlines()
+    assert r.returncode == 2 and len(lines) == 2, r.stderr
+    assert "node a: pz.jpg" in lines[0] and "node b: " in lines[1], r.stderr
