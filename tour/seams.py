@@ -8,7 +8,9 @@ one face to the first of the next is about the step between neighbouring
 pixels inside either face. So each edge is scored by how far that step is
 from the mean of the two inner steps (a second difference, which is small on
 gradients and large where unrelated content meets), in units of the cube's
-own contrast.
+own contrast. A real edge of the scene may lie exactly along a cube edge (a
+room's corner 45° from an eye on a baked grid): a step steady along the edge,
+on a few edges only, is that and not a broken cube (Seams.scene_edges).
 """
 
 from __future__ import annotations
