@@ -8,7 +8,9 @@ one face to the first of the next is about the step between neighbouring
 pixels inside either face. So each edge is scored by how far that step is
 from the mean of the two inner steps (a second difference, which is small on
 gradients and large where unrelated content meets), in units of the cube's
-own contrast.
+own contrast. A real edge of the scene may lie exactly along a cube edge (a
+room's corner 45° from an eye on a baked grid): a step steady along the edge,
+on a few edges only, is that and not a broken cube (Seams.scene_edges).
 """
 
 from __future__ import annotations
@@ -91,6 +93,11 @@ class Problem:
         return out
 
 
+#: Faces smaller than this are too coarse to tell a real edge of the scene
+#: along a cube edge (a steady step) from a wrong face: none is forgiven.
+SCENE_EDGE_SIZE = 32
+#: ... and more disagreeing edges than a room's corner has are a broken cube.
+MAX_SCENE_EDGES = 3
 #: A candidate fix must lower the score of the edges it changes below this fraction.
 IMPROVEMENT = 0.8
 #: A seam agrees when its score is at most this many inner steps ...
@@ -196,10 +203,12 @@ class _Strips:
         return self.cache[key]
 
 
-def _edge_score(strips: _Strips, config: dict, e: Edge) -> tuple[float, float, float]:
+def _edge_score(strips: _Strips, config: dict, e: Edge) -> tuple[float, float, float, float]:
     """(second-difference residual, mean inner step, residual with its slow
-    variation along the edge removed) across one edge. The last forgives a
-    real step that happens to run along the edge, such as a floor-tile line."""
+    variation along the edge removed, the median of that along the edge)
+    across one edge. The last two forgive a real step that happens to run
+    along the edge, such as a floor-tile line; the median also forgives the
+    crossings of such a step (a railing in front of a room's corner)."""
     key = (e, config[e.a], config[e.b])
     if key in strips.edge_scores:
         return strips.edge_scores[key]
@@ -214,9 +223,11 @@ def _edge_score(strips: _Strips, config: dict, e: Edge) -> tuple[float, float, f
     w = max(3, residual.shape[0] // 32)
     c = np.cumsum(np.pad(residual, ((w // 2, w - 1 - w // 2), (0, 0)), mode="edge"), axis=0)
     slow = (c[w - 1:] - np.concatenate([np.zeros_like(c[:1]), c[:-w]])) / w
+    local = np.abs(residual - slow)
     out = (float(np.abs(residual).mean()),
            float((np.abs(inner_a) + np.abs(inner_b)).mean() / 2),
-           float(np.abs(residual - slow).mean()))
+           float(local.mean()),
+           float(np.median(local.mean(axis=-1))))
     strips.edge_scores[key] = out
     return out
 
@@ -229,6 +240,7 @@ class Seams:
     inner: dict[Edge, float]
     local: dict[Edge, float]
     contrast: float
+    steady: dict[Edge, float] | None = None
 
     def mismatch(self, e: Edge) -> float:
         """How badly an edge disagrees, in inner steps (0 when it continues)."""
@@ -247,6 +259,19 @@ class Seams:
     def disagreeing(self) -> list[Edge]:
         return [e for e in EDGES if not self.agrees(e)]
 
+    def scene_edges(self, edges: list[Edge]) -> list[Edge]:
+        """Those of the disagreeing ``edges`` that a real edge of the scene
+        lying along the cube's edge explains (a room's corner, a wall meeting
+        the ceiling 45° from the eye, common on a baked grid): the step across
+        is steady along most of the edge, at most two edges of each face
+        disagree and at most three in all (a room's corner at a cube corner).
+        A wrong face breaks most of its four edges, and more than three."""
+        if len(edges) > MAX_SCENE_EDGES:
+            return []
+        count = {f: sum(f in (e.a, e.b) for e in edges) for f in g.FACES}
+        return [e for e in edges if count[e.a] <= 2 and count[e.b] <= 2
+                and self.steady[e] <= AGREE_STEPS * self.inner[e] + AGREE_CONTRAST * self.contrast]
+
 
 def score(faces: dict[str, np.ndarray], config: dict | None = None,
           strips: _Strips | None = None) -> Seams:
@@ -254,10 +279,10 @@ def score(faces: dict[str, np.ndarray], config: dict | None = None,
     (source face, transform)`` puts a transformed source face in a slot."""
     strips = strips or _Strips(faces)
     config = config or {f: (f, "identity") for f in g.FACES}
-    residual, inner, local = {}, {}, {}
+    residual, inner, local, steady = {}, {}, {}, {}
     for e in EDGES:
-        residual[e], inner[e], local[e] = _edge_score(strips, config, e)
-    return Seams(residual, inner, local, strips.contrast)
+        residual[e], inner[e], local[e], steady[e] = _edge_score(strips, config, e)
+    return Seams(residual, inner, local, strips.contrast, steady)
 
 
 def _candidates(files: dict):
@@ -311,7 +336,10 @@ def problems(faces, files: dict | None = None, limit: int = 3) -> list[Problem]:
         config, problem = fix
         found.append(problem)
         faces = {slot: TRANSFORMS[t](faces[src]) for slot, (src, t) in config.items()}
-    left = [e for e in score(faces).disagreeing() if e.a not in flat and e.b not in flat]
+    s = score(faces)
+    left = [e for e in s.disagreeing() if e.a not in flat and e.b not in flat]
+    scene = s.scene_edges(left) if faces["px"].shape[0] >= SCENE_EDGE_SIZE else []
+    left = [e for e in left if e not in scene]
     if left:
         pairs = [(files[e.a][0], files[e.b][0]) for e in left]
         found.append(Problem(
