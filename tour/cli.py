@@ -21,6 +21,16 @@ def _size(text: str) -> tuple[int, int]:
     return w, h
 
 
+def _bake_size(text: str):
+    """A face size N, or a frame size WxH (for --object)."""
+    if "x" in text.lower():
+        return _size(text)
+    try:
+        return int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"size must be N or WIDTHxHEIGHT, not {text!r}") from None
+
+
 def _view_options(p: argparse.ArgumentParser) -> None:
     g = p.add_argument_group("view (degrees; default: the node's initial view)")
     g.add_argument("--yaw", type=float, help="clockwise from north (+y)")
@@ -82,7 +92,8 @@ def parser() -> argparse.ArgumentParser:
     where.add_argument("--tour", help="place nodes as in this tour file")
     where.add_argument("--grid", type=float, metavar="SPACING", help="place nodes on a grid (metres)")
     p.add_argument("--eye", type=float, default=1.6, metavar="HEIGHT", help="eye height (default 1.6 m)")
-    p.add_argument("--size", type=int, default=1024, help="face size N (default 1024)")
+    p.add_argument("--size", type=_bake_size, default=None,
+                   help="face size N (default 1024); with --object a frame size WxH (default 1024x768)")
     p.add_argument("--renderer", choices=("vtk", "povray", "radiance"), help="default: by file type")
     p.add_argument("--up", choices=("y", "z"), default="z", help="the model's up axis (default z)")
     scale = p.add_mutually_exclusive_group()
@@ -95,6 +106,20 @@ def parser() -> argparse.ArgumentParser:
                    help="pass an option through to the renderer (repeatable)")
     p.add_argument("--allow-scene-commands", action="store_true",
                    help="let the scene run commands (Radiance ! lines) with your permissions")
+    o = p.add_argument_group("object node (frames around the model, as QuickTime VR object movies)")
+    o.add_argument("--object", metavar="ID", help="bake object node ID instead of the nodes' faces")
+    o.add_argument("--center", type=float, nargs=3, metavar=("X", "Y", "Z"),
+                   help="the point the frames look at (default: the model's box centre)")
+    o.add_argument("--radius", type=float, metavar="R",
+                   help="metres from the centre to the camera (default: the box fits every frame)")
+    o.add_argument("--columns", type=int, default=36, help="frames around (default 36, every 10°)")
+    o.add_argument("--rows", type=int, default=5, help="tilt steps (default 5)")
+    o.add_argument("--tilt", type=float, nargs=2, default=(60.0, -20.0), metavar=("A", "B"),
+                   help="tilt of the first and last row, degrees down (default 60 -20)")
+    o.add_argument("--frame-fov", type=float, default=40.0, metavar="DEG",
+                   help="vertical field of view of the frames (default 40)")
+    o.add_argument("--cut", type=float, metavar="Z",
+                   help="leave out the model above height Z (a dollhouse of a storey)")
 
     p = sub.add_parser("snapshot", help="export views of a tour, headless")
     p.add_argument("tour")
@@ -193,9 +218,26 @@ def dispatch(a) -> int:
             cache_mb=a.cache_mb)
         return 0
     if a.command == "bake":
+        if a.object is not None:
+            from .bake.objects import bake_object
+
+            if a.tour is not None or a.grid is not None:
+                raise TourError("--object bakes one object node: leave out --tour and --grid")
+            size = a.size or (1024, 768)
+            bake_object(a.scene, a.output, a.object, center=a.center, radius=a.radius,
+                        columns=a.columns, rows=a.rows, tilt=tuple(a.tilt),
+                        size=size if isinstance(size, tuple) else (size, size),
+                        fov=a.frame_fov, cut=a.cut, renderer=a.renderer, up=a.up,
+                        workers=a.workers, scheduler=a.scheduler, force=a.force,
+                        options=a.option, tour_file=a.tour_file,
+                        allow_scene_commands=a.allow_scene_commands)
+            return 0
         from .bake import bake
 
-        bake(a.scene, a.output, tour=a.tour, grid=a.grid, eye=a.eye, size=a.size,
+        if isinstance(a.size, tuple):
+            raise TourError(f"--size {a.size[0]}x{a.size[1]}: faces are square; give one "
+                            "number N (WxH is for --object frames)")
+        bake(a.scene, a.output, tour=a.tour, grid=a.grid, eye=a.eye, size=a.size or 1024,
              renderer=a.renderer, up=a.up, workers=a.workers, scheduler=a.scheduler,
              force=a.force, options=a.option, tour_file=a.tour_file,
              allow_scene_commands=a.allow_scene_commands)

@@ -48,7 +48,21 @@ def info(path) -> str:
         lines.append(" ".join(parts))
     graph = tour.adjacency()
     for nid, node in tour.nodes.items():
-        if node.faces is None:
+        extra = []
+        if node.kind == "object" and node.object is not None:
+            from .object_frames import frame_problems
+
+            o = node.object
+            found, problems = frame_problems(o, decode=False)
+            if problems:
+                raise TourError(f"{reading.where(node=nid)}{reading.relative(problems[0])}")
+            size = "none"
+            extra = ["kind=object", f"frame_size={found[0]}x{found[1]}",
+                     f"grid={o.columns}x{o.rows}",
+                     "pan=" + ",".join(_num(v) for v in o.pan),
+                     "tilt=" + ",".join(_num(v) for v in o.tilt),
+                     f"wrap={'yes' if o.wrap else 'no'}", f"hotspots={len(o.hotspots)}"]
+        elif node.faces is None:
             size = "none"
         else:
             try:
@@ -62,6 +76,7 @@ def info(path) -> str:
                  "links=" + q(",".join(graph[nid]))]
         if one_way:
             parts.append("one_way=" + q(",".join(one_way)))
+        parts += extra
         lines.append(" ".join(parts))
         lines += [f"link {q(nid)} number={i} to={q(target)}"
                   for i, target in enumerate(graph[nid], 1)]

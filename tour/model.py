@@ -45,6 +45,41 @@ class Floor:
 
 
 @dataclass
+class ObjectHotspot:
+    """A spot on an object node's object: the 3D ``point`` (world metres)
+    drawn in every frame where it projects, leading to node ``target``."""
+
+    target: str
+    point: tuple[float, float, float]
+    title: str = ""
+
+
+@dataclass
+class ObjectGrid:
+    """The frames of an object node (``kind: object``): ``columns`` × ``rows``
+    images over pan and tilt (see tour.orbit for the cameras). ``frames`` is
+    a pattern with ``{column}`` and ``{row}`` (format specs allowed, such as
+    ``{column:02d}``), made absolute; ``pan`` and ``tilt`` are (first frame,
+    step) in degrees; ``frame`` the initial (column, row)."""
+
+    frames: str
+    columns: int
+    rows: int
+    center: tuple[float, float, float]
+    distance: float
+    pan: tuple[float, float] = (0.0, 10.0)
+    tilt: tuple[float, float] = (30.0, 0.0)
+    wrap: bool = True
+    frame: tuple[int, int] = (0, 0)
+    fov: float = 40.0
+    hotspots: list[ObjectHotspot] = field(default_factory=list)
+
+    def path(self, column: int, row: int) -> Path:
+        """The file of frame (column, row)."""
+        return Path(self.frames.format(column=column, row=row))
+
+
+@dataclass
 class Node:
     """An eye position and the six faces seen from it.
 
@@ -67,6 +102,9 @@ class Node:
     naming: str | None = None
     layout: str | None = None
     convention: str | None = None
+    #: "cube" (six faces) or "object" (a grid of frames in ``object``)
+    kind: str = "cube"
+    object: ObjectGrid | None = None
 
     def label(self) -> str:
         return self.title or self.id

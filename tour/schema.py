@@ -257,6 +257,41 @@ def _numeric(text: str) -> bool:
         return False
 
 
+class Whole(Number):
+    """A whole number (a count or an index), read as an int."""
+
+    what = "a whole number"
+
+    def json(self, defs):
+        return {**super().json(defs), "type": "integer"}
+
+    def check(self, value, name, line, report):
+        x = super().check(value, name, line, report)
+        if x is INVALID:
+            return x
+        if not float(x).is_integer():
+            report.add(line, f"{name} is {value}, not a whole number: write one like 36")
+            return INVALID
+        return int(x)
+
+
+class Word(Text):
+    """One of a few words."""
+
+    def __init__(self, doc, words: tuple[str, ...]):
+        super().__init__(doc)
+        self.words = words
+        self.what = "one of " + ", ".join(words)
+
+    def json(self, defs):
+        return {"type": "string", "enum": list(self.words), "description": self.doc}
+
+    def check(self, value, name, line, report):
+        if value not in self.words:
+            return self._wrong(value, name, line, report, f"write {self.what}")
+        return value
+
+
 class Flag(Kind):
     what = "true or false"
 
@@ -500,6 +535,51 @@ FACES_SOURCE = Either(
            FilePath("An image file."), min_items=6, max_items=6, what="a list of six paths"),
     what="a path or a list of six paths")
 
+def _pair(doc):
+    return ListOf(doc, Number("Degrees."), min_items=2, max_items=2,
+                  what="a list [first, step]")
+
+
+OBJECT_HOTSPOT = Record("A spot on the object that leads to a node.", {
+    "to": Field(Id("Id of the node the spot leads to."), required=True),
+    "point": Field(ListOf("The spot's world position [x, y, z] in metres.",
+                          Number("A coordinate in metres."), min_items=3, max_items=3,
+                          what="a list [x, y, z]"), required=True),
+    "title": Field(Text("A name shown beside the spot (default: the node's title).")),
+}, ref="object_hotspot")
+
+OBJECT = Record(
+    "The frames of an object node: a grid of views over pan and tilt, all looking "
+    "at the centre from the same distance (as QuickTime VR object movies).",
+    {
+        "frames": Field(FilePath("Pattern of the frame files with {column} and {row}, such "
+                                 "as house/{row}_{column}.jpg, relative to the tour file."),
+                        required=True),
+        "columns": Field(Whole("Frames around (pan steps).", minimum=1, maximum=3600),
+                         required=True),
+        "rows": Field(Whole("Frames up and down (tilt steps).", minimum=1, maximum=180),
+                      required=True),
+        "center": Field(ListOf("The point every frame looks at, [x, y, z] in metres.",
+                               Number("A coordinate in metres."), min_items=3, max_items=3,
+                               what="a list [x, y, z]"), required=True),
+        "distance": Field(Number("Metres from the centre to the camera.", above=0),
+                          required=True),
+        "pan": Field(_pair("Pan of column 0 and the step per column, in degrees "
+                           "(default [0, 360/columns]); pan 90 stands west looking east.")),
+        "tilt": Field(_pair("Tilt of row 0 and the step per row, in degrees (default "
+                            "[30, 0]); positive tilt looks down from above.")),
+        "wrap": Field(Flag("True (default): turning past the last column comes back to the "
+                           "first.")),
+        "frame": Field(ListOf("The initial frame [column, row] (default [0, 0]).",
+                              Whole("An index from 0.", minimum=0), min_items=2, max_items=2,
+                              what="a list [column, row]")),
+        "fov": Field(Number("Vertical field of view of the frames in degrees (default 40).",
+                            above=0, below=180)),
+        "hotspots": Field(ListOf("Spots on the object that lead into the tour.", OBJECT_HOTSPOT,
+                                 what="a list of hotspots", partial=True)),
+    },
+    ref="object")
+
 NODE = Record(
     "An eye position and the six faces seen from it.",
     {
@@ -518,8 +598,12 @@ NODE = Record(
         "yaw_offset": Field(Number("World yaw, in degrees, that the faces' own yaw 0 looks along.")),
         "links": Field(ListOf("Nodes reachable from here; links work both ways unless one_way.",
                               LINK, what="a list of node ids", partial=True)),
+        "kind": Field(Word("cube (default): six faces seen from the eye; object: a grid of "
+                           "frames of an object turned in front of you (under object:).",
+                           ("cube", "object"))),
+        "object": Field(OBJECT),
     },
-    ref="node", label="id")
+    ref="node", label="id", needs={"object": ["kind"]})
 
 FLOOR = Record(
     "A storey: its height and an optional plan image with the world extent it covers.",

@@ -20,7 +20,7 @@ import yaml
 from . import readable
 from .atomic import write_atomic
 from .errors import TourError
-from .model import Floor, Link, Node, Tour, View
+from .model import Floor, Link, Node, ObjectGrid, ObjectHotspot, Tour, View
 from .schema import INVALID, TOUR, Id, Report, YamlList, YamlMap, shown_id
 
 #: Tour files larger than this are refused unread (a tour of 10 000 nodes is ~2 MB).
@@ -392,6 +392,8 @@ def _node(n: YamlMap, base: Path, floors: dict, declared: dict, report: Report) 
         elif faces is not None:
             faces = _absolute(base, faces)
         view = View(**n["view"]) if "view" in n else None
+        kind = n.get("kind", "cube")
+        grid = _object(n, base, declared, report) if kind == "object" else None
         if "position" not in n:
             return None
         position = n["position"]
@@ -399,9 +401,72 @@ def _node(n: YamlMap, base: Path, floors: dict, declared: dict, report: Report) 
                     z=position[2] if len(position) > 2 else None, faces=faces,
                     title=n.get("title", ""), view=view, yaw_offset=n.get("yaw_offset", 0.0),
                     floor=floor, links=links, naming=n.get("naming"), layout=n.get("layout"),
-                    convention=n.get("convention"))
+                    convention=n.get("convention"), kind=kind, object=grid)
     finally:
         report.node = None
+
+
+def _object(n: YamlMap, base: Path, declared: dict, report: Report) -> ObjectGrid | None:
+    """The frames of a ``kind: object`` node, or None (reported) when unusable."""
+    line = n.line
+    if "faces" in n:
+        report.add(n.lines["faces"], "an object node has frames, not faces: remove 'faces:' "
+                                     "(the frames go under object:)")
+    if "object" not in n:
+        report.add(line, "'kind: object' needs 'object:' (its frames: frames, columns, rows, "
+                         "center, distance)")
+        return None
+    o = n["object"]
+    if not all(k in o for k in ("frames", "columns", "rows", "center", "distance")):
+        return None  # the missing key is reported already
+    at = o.lines
+    problem = frame_pattern_problem(o["frames"], o["columns"], o["rows"])
+    if problem:
+        report.add(at.get("frames", line), f"object.frames {o['frames']!r} {problem}")
+        return None
+    frame = tuple(o.get("frame", (0, 0)))
+    if not (frame[0] < o["columns"] and frame[1] < o["rows"]):
+        report.add(at.get("frame", line), f"object.frame {list(frame)} lies outside the grid of "
+                                          f"{o['columns']} columns and {o['rows']} rows: "
+                                          "count from 0")
+        frame = (0, 0)
+    hotspots = []
+    for i, h in enumerate(o.get("hotspots", [])):
+        if "to" not in h or "point" not in h:
+            continue
+        if h["to"] not in declared:
+            report.add(o["hotspots"].lines[i], f"object.hotspots[{i}] leads to {h['to']}, which "
+                                               f"is not a node: use one of {_some(declared)}")
+            continue
+        hotspots.append(ObjectHotspot(h["to"], tuple(h["point"]), h.get("title", "")))
+    return ObjectGrid(frames=str(_absolute(base, o["frames"])), columns=o["columns"],
+                      rows=o["rows"], center=tuple(o["center"]), distance=o["distance"],
+                      pan=tuple(o.get("pan", (0.0, 360.0 / o["columns"]))),
+                      tilt=tuple(o.get("tilt", (30.0, 0.0))), wrap=o.get("wrap", True),
+                      frame=frame, fov=o.get("fov", 40.0), hotspots=hotspots)
+
+
+def frame_pattern_problem(pattern: str, columns: int, rows: int) -> str | None:
+    """What makes ``pattern`` unable to name a grid's frames, or None: only
+    {column} and {row} fields, each present when the grid has more than one
+    of them."""
+    import string
+
+    try:
+        fields = {f for _, f, _, _ in string.Formatter().parse(pattern) if f is not None}
+        pattern.format(column=0, row=0)
+    except (ValueError, KeyError, IndexError, AttributeError):
+        return ("is not a pattern of {column} and {row} (a format such as {column:02d} is "
+                "allowed): fix the braces")
+    other = fields - {"column", "row"}
+    if other:
+        return (f"has the field {{{sorted(other)[0]}}}: a frame pattern knows only {{column}} "
+                "and {row}")
+    for name, count in (("column", columns), ("row", rows)):
+        if count > 1 and name not in fields:
+            return (f"has no {{{name}}} but the grid has {count} {name}s: put {{{name}}} in "
+                    "the file name")
+    return None
 
 
 # --- writing -----------------------------------------------------------------------
@@ -460,8 +525,22 @@ def to_document(tour: Tour, path) -> dict:
         if n.links:
             out["links"] = [{"to": l.target, "one_way": True} if l.one_way else l.target
                             for l in n.links]
+        if n.kind == "object" and n.object is not None:
+            out["kind"] = "object"
+            out["object"] = _object_document(n.object, rel, num)
         doc["nodes"].append(out)
     return doc
+
+
+def _object_document(o: ObjectGrid, rel, num) -> dict:
+    out = {"frames": rel(o.frames), "columns": o.columns, "rows": o.rows,
+           "center": [num(v) for v in o.center], "distance": num(o.distance),
+           "pan": [num(v) for v in o.pan], "tilt": [num(v) for v in o.tilt],
+           "wrap": bool(o.wrap), "frame": [int(v) for v in o.frame], "fov": num(o.fov)}
+    if o.hotspots:
+        out["hotspots"] = [{"to": h.target, "point": [num(v) for v in h.point],
+                            **({"title": h.title} if h.title else {})} for h in o.hotspots]
+    return out
 
 
 def save(tour: Tour, path) -> Path:

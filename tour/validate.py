@@ -80,6 +80,12 @@ def _floors(tour: Tour, reading) -> list[str]:
 
 def _faces(tour: Tour, node, reading, notes: list) -> list[str]:
     where = reading.where(node=node.id)
+    if node.kind == "object":
+        if node.object is None:
+            return []  # reported by the reading
+        from .object_frames import frame_problems
+
+        return [f"{where}{reading.relative(p)}" for p in frame_problems(node.object)[1]]
     if node.faces is None:
         return [f"{where}has no faces: add 'faces:' (a folder, a pattern such as "
                 f"{node.id}/{{face}}.jpg, six files or one layout image)"]

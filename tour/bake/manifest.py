@@ -27,6 +27,9 @@ from ..schema import id_problem
 
 NAME = "manifest.json"
 _FILE = re.compile(r"nodes/([^/]+)/([a-z]{2})\.[a-z]{3}")
+#: an object node's frame (row_column), under objects/ID/ (see tour.bake.objects)
+_FRAME_FILE = re.compile(r"objects/([^/]+)/([0-9]{1,4}_[0-9]{1,4})\.[a-z]{3}")
+_FRAME_NAME = re.compile(r"[0-9]{1,4}_[0-9]{1,4}")
 _DIGEST = re.compile(r"[0-9a-f]{64}")
 #: Temporaries of bakes before the mark (``tour.atomic.MARK``): named after
 #: the faces, plans and manifest they were to become.
@@ -111,13 +114,14 @@ class Manifest:
             raise self._damaged("'faces' is not a mapping")
         for key, entry in faces.items():
             node, _, face = key.partition("/")
-            if id_problem(node) or face not in g.FACES:
+            frame = _FRAME_NAME.fullmatch(face) is not None
+            if id_problem(node) or not (face in g.FACES or frame):
                 raise self._damaged(f"the entry {_short(key)} is not a node/face")
             if (not isinstance(entry, dict) or not isinstance(entry.get("settings"), str)
                     or not isinstance(entry.get("files"), dict)):
                 raise self._damaged(f"the entry {_short(key)} is not of settings and files")
             for rel, digest in entry["files"].items():
-                m = _FILE.fullmatch(rel) if isinstance(rel, str) else None
+                m = (_FRAME_FILE if frame else _FILE).fullmatch(rel) if isinstance(rel, str) else None
                 if m is None or m.groups() != (node, face):
                     raise self._damaged(f"the entry {_short(key)} names {_short(rel)}, not a "
                                         f"face of that node inside {self.folder}")
@@ -166,7 +170,8 @@ class Manifest:
         ``keep`` (the grid moved), so the folder holds only this tour. Only
         files still holding what was recorded go; a file changed since is
         the user's and stays."""
-        gone = [k for k in self.faces if k.split("/")[0] not in keep]
+        gone = [k for k in self.faces if k.split("/")[0] not in keep
+                and k.split("/")[1] in g.FACES]  # object frames: see forget_frames
         for key in gone:
             for rel, digest in self.faces.pop(key).get("files", {}).items():
                 path = self.folder / rel
@@ -178,6 +183,21 @@ class Manifest:
             if d.is_dir() and not d.is_symlink() and not any(d.iterdir()):
                 inside(self.folder, d)
                 d.rmdir()
+        if gone:
+            self.save()
+
+    def forget_frames(self, node: str, keep: set[str]) -> None:
+        """Delete the frames an earlier bake of object ``node`` made that are
+        not in ``keep`` (the grid changed); as forget_nodes, only files still
+        holding what was recorded."""
+        gone = [k for k in self.faces if k.split("/")[0] == node
+                and k.split("/")[1] not in g.FACES and k.split("/")[1] not in keep]
+        for key in gone:
+            for rel, digest in self.faces.pop(key).get("files", {}).items():
+                path = self.folder / rel
+                inside(self.folder, path)
+                if _regular(path) and file_digest(path) == digest:
+                    path.unlink()
         if gone:
             self.save()
 

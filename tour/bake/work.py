@@ -26,18 +26,27 @@ class NodeJob:
     up: str = "z"
     options: list[str] = field(default_factory=list)
     allow_commands: bool = False
+    #: an object node's frames instead of faces: name -> (eye, forward, up,
+    #: fov, (w, h)), rendered with the model cut above ``cut`` metres if set
+    views: dict | None = None
+    cut: float | None = None
 
 
 def render_node(job: NodeJob) -> dict:
     """Render ``job.faces``: {"node", "faces": {face: array}, "seconds"}."""
-    key = (job.renderer, job.scene, job.up, tuple(job.options), job.allow_commands)
+    key = (job.renderer, job.scene, job.up, tuple(job.options), job.allow_commands, job.cut)
     if key not in _OPEN:
         close_renderers()
         _OPEN[key] = open_renderer(job.scene, job.renderer, job.up, job.options,
                                    job.allow_commands)
+        if job.cut is not None:
+            _OPEN[key].cut_above(job.cut)
     renderer = _OPEN[key]
     start = time.perf_counter()
-    faces = {face: renderer.face(job.eye, face, job.size) for face in job.faces}
+    if job.views is not None:
+        faces = {name: renderer.view(*job.views[name]) for name in job.faces}
+    else:
+        faces = {face: renderer.face(job.eye, face, job.size) for face in job.faces}
     return {"node": job.node, "faces": faces, "seconds": time.perf_counter() - start}
 
 

@@ -65,6 +65,12 @@ class Renderer:
         forward, _, up = g.frame(face)
         return self.view(eye, forward, up, 90.0, (n, n))
 
+    def cut_above(self, z: float) -> None:
+        """Leave out the model above height ``z`` (an object node's
+        ``--cut``, a dollhouse): back-ends that can say so override this."""
+        raise TourError(f"{self.scene}: the {self.name} renderer cannot cut the model "
+                        "(--cut); use --renderer vtk")
+
     @classmethod
     def fingerprint(cls) -> dict:
         """The back-end's own defaults that change pixels (lights, tool

@@ -137,6 +137,17 @@ class VTKRenderer(Renderer):
             image = image[guard:guard + h, guard:guard + w]
         return np.ascontiguousarray(image)
 
+    def cut_above(self, z: float) -> None:
+        """Clip every actor at height ``z``: what lies above is not drawn."""
+        from vtkmodules.vtkCommonDataModel import vtkPlane
+
+        plane = vtkPlane()
+        plane.SetOrigin(0.0, 0.0, z)
+        plane.SetNormal(0.0, 0.0, -1.0)  # keeps the side the normal points to
+        for actor in self.actors:
+            actor.GetMapper().AddClippingPlane(plane)
+        self.corners[:, 2] = np.minimum(self.corners[:, 2], z)
+
     def close(self) -> None:
         self.window.Finalize()
 
