@@ -26,9 +26,36 @@ def _turn(v, dyaw: float = 0.0, dpitch: float = 0.0, shift: bool = False) -> Non
 
 def turn(v, action: str, steps: float, shift: bool = False) -> None:
     """Turn as the key of ``action`` does, by ``steps`` steps (a fraction
-    while a key is held: see held.py)."""
+    while a key is held: see held.py); at an object node a step is a frame."""
     dyaw, dpitch = TURNS[action]
+    if v.scene.objects.active:
+        v.scene.objects.step(*v.scene.objects.toward(dyaw * steps, dpitch * steps))
+        v.scene.set_look(v.scene.look)
+        return
     _turn(v, dyaw * steps, dpitch * steps, shift)
+
+
+def _object_key(v, action: str) -> bool:
+    """The keys that act on an object node: arrows step a frame (Right: pan
+    grows; Up: tilt grows, seen more from above), + and - zoom by cropping,
+    Space spins; True if the key was taken."""
+    objects = v.scene.objects
+    if not objects.active:
+        if action == "spin":
+            v.scene.hud.say("Space spins object nodes; this node is a cube")
+            return True
+        return False
+    if action in TURNS:
+        dc, dr = objects.toward(*TURNS[action])
+        objects.go(objects.column + int(dc), objects.row + int(dr))
+    elif action in ("narrow", "widen"):
+        objects.zoom_by(1 if action == "narrow" else -1)
+    elif action == "spin":
+        objects.spin()
+    else:
+        return False
+    v.scene.set_look(v.scene.look)
+    return True
 
 
 def _toggle(v, name: str) -> bool:
@@ -145,10 +172,13 @@ ACTIONS = {
     "snapshot": lambda v, k, s: _snapshot(v),
     "toggle_fullscreen": lambda v, k, s: _fullscreen(v),
     "quit": lambda v, k, s: quit_viewer(v),
+    "spin": lambda v, k, s: None,   # object nodes only: see _object_key
 }
 
 
 def run_action(v, action: str, keysym: str = "", shift: bool = False) -> None:
+    if _object_key(v, action):
+        return
     ACTIONS[action](v, keysym, shift)
 
 
@@ -199,6 +229,11 @@ def click(v, x: float, y: float, button: str = "left") -> None:
             v.goto(node_id)
         return
     w, h = v.size
+    if scene.objects.active:
+        target = scene.objects.hit(v.size, x, y)
+        if target is not None:
+            v.goto(target)
+        return
     hit = scene.hotspots.pick(pixel_direction(scene.look, w, h, x, y))
     if hit is not None:
         v.goto(hit.target)

@@ -259,6 +259,16 @@ class Hotspots:
         self.visible = on
         self._apply_visibility()
 
+    def hide_all(self) -> None:
+        """No markers at all (an object node draws its own), until ``show``."""
+        for h in self.items:
+            for a in h.actors:
+                a.SetVisibility(False)
+        if self.hovered is not None:
+            self.hovered.highlight(False)
+        self.items, self.hovered = [], None
+        self._points = np.zeros((0, 3))
+
     def pick(self, ray: np.ndarray) -> Hotspot | None:
         """The nearest marker a ray from the eye meets."""
         if not self.visible:

@@ -24,6 +24,7 @@ BINDINGS = [
     (("Next",), "PageDown", "floor_down", "plan of the floor below"),
     (tuple("123456789"), "1-9", "link", "jump along the n-th link"),
     (("BackSpace",), "Backspace", "back", "back through the history"),
+    (("space",), "Space", "spin", "spin an object node (on and off)"),
     (("h", "question"), "h ?", "toggle_help", "this help"),
     (("F",), "F", "toggle_fps", "frames per second"),
     (("s",), "s", "snapshot", "save a PNG of the view"),
@@ -32,7 +33,7 @@ BINDINGS = [
 ]
 
 MOUSE_HELP = [
-    ("left-drag", "turn (grab the picture)"),
+    ("left-drag", "turn (grab the picture; at an object node, turn and tilt it)"),
     ("middle-drag", "roll"),
     ("wheel", "aperture"),
     ("click a hotspot", "jump to that node"),

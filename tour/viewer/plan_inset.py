@@ -256,9 +256,14 @@ class PlanInset:
 
     # --- live state ---------------------------------------------------------
 
-    def set_cone(self, node_id: str, yaw: float, hfov: float) -> None:
-        """The view cone at a node: apex at the node, spanning yaw ± hfov/2."""
+    def set_cone(self, node_id: str, yaw: float, hfov: float, at=None) -> None:
+        """The view cone at a node: apex at the node (or at the plan point
+        ``at``, an object node's camera), spanning yaw ± hfov/2."""
         n = self.tour.nodes[node_id]
+        if at is not None:
+            from types import SimpleNamespace
+
+            n = SimpleNamespace(x=at[0], y=at[1], floor=n.floor)
         on_floor = self.floor is None or n.floor == self.floor
         self._cone.SetVisibility(self.visible and on_floor)
         xmin, ymin, xmax, ymax = self._extent

@@ -18,6 +18,7 @@ from .construction import cube_edges
 from .hotspots import Hotspots
 from .hud import Hud
 from .menu import Menu
+from .object_node import ObjectView
 from .plan_inset import PlanInset
 from .skybox import UPLOAD_BYTES, Pyramid, Skybox, TexturePool
 from .transition import Fade
@@ -74,6 +75,8 @@ class Scene:
         self.look = Look()
         self.node: str | None = None
         self.yaw_offset = 0.0
+        self.objects = ObjectView(self.sky_renderer)
+        self._construction = False
 
     @property
     def size(self) -> tuple[int, int]:
@@ -88,6 +91,8 @@ class Scene:
     def full_resolution(self) -> bool:
         """Whether the node shown is drawn from its full decode (not the quick
         preview) at the pyramid level the current fov needs."""
+        if self.objects.active:
+            return True
         sky = self.sky
         return (sky.pyramid is not None and not sky.pyramid.preview and not sky.pending
                 and sky.level == sky.pyramid.level_for(self.look.fov, self.size[1]))
@@ -102,7 +107,10 @@ class Scene:
         for s in self.skies:
             if s.visible:
                 s.relevel(look.fov, h)
-        if self.node is not None:
+        if self.node is not None and self.objects.active:
+            x, y, yaw = self.objects.camera_on_plan(self.plan.extent(self.plan.floor))
+            self.plan.set_cone(self.node, yaw, self.objects.horizontal_fov(self.size), at=(x, y))
+        elif self.node is not None:
             self.plan.set_cone(self.node, look.yaw, g.horizontal_fov(look.fov, w, h))
         self.hotspots.place(look, (w, h), self.hud.boxes() + self.plan.keepouts())
 
@@ -111,6 +119,10 @@ class Scene:
         hotspots, its floor's plan and its title. Faces not uploaded yet are
         drawn from a smaller level at first (see Skybox; ``upgrade``)."""
         node = self.tour.nodes[node_id]
+        if self.objects.active:  # from an object node: no cube to fade from
+            self.objects.hide()
+            self.edges.SetVisibility(self._construction)
+            fade = False
         old, new = self.sky, self.skies[1 - self.current_sky]
         fading = fade and self.fade.mode == "fade" and old.pyramid is not None
         new.show(pyramid, self.look.fov, self.size[1], node.yaw_offset, uploads=0)
@@ -132,6 +144,27 @@ class Scene:
         self.hud.set_title(node.label(), (floor.name or floor.id) if floor else None)
         # The title names the node too: window managers, and scripts driving
         # the window (xdotool search --name), can tell where the viewer is.
+        self.window.SetWindowName(f"tour: {self.tour.name} - {node_id}")
+        self.set_look(self.look)
+
+    def show_object(self, node_id: str) -> None:
+        """Show an object node (see object_node.py): its frame as the
+        background, no cube, its camera in the plan inset; TourError (and
+        nothing changed) if its initial frame cannot be read."""
+        node = self.tour.nodes[node_id]
+        titles = {h.target: h.title or self.tour.nodes[h.target].label()
+                  for h in node.object.hotspots if h.target in self.tour.nodes}
+        self.objects.show(node, titles)
+        self.finish_fade()
+        for s in self.skies:
+            s.set_visible(False)
+        self.edges.SetVisibility(False)
+        self.hotspots.hide_all()
+        self.node, self.yaw_offset = node_id, 0.0
+        self.plan.current = node_id
+        self.plan.show(node.floor if self.tour.floors else None, self.size)
+        floor = self.tour.floors.get(node.floor) if node.floor else None
+        self.hud.set_title(node.label(), (floor.name or floor.id) if floor else None)
         self.window.SetWindowName(f"tour: {self.tour.name} - {node_id}")
         self.set_look(self.look)
 
@@ -181,7 +214,8 @@ class Scene:
     # --- toggles ------------------------------------------------------------
 
     def set_construction(self, on: bool) -> None:
-        self.edges.SetVisibility(on)
+        self._construction = on
+        self.edges.SetVisibility(on and not self.objects.active)
 
     def set_chrome(self, on: bool) -> None:
         """Show or hide the HUD layer (title, help, fps, messages, menu)."""
@@ -191,6 +225,8 @@ class Scene:
 
     def render(self) -> None:
         self.step()
+        if self.objects.active:
+            self.objects.draw(self.size)
         self.window.Render()
 
     def screenshot(self) -> np.ndarray:

@@ -45,6 +45,8 @@ class State:
     menu: bool = False
     prompt: str | None = None
     closed: bool = False
+    #: (column, row) shown at an object node, None at a cube node
+    frame: tuple[int, int] | None = None
 
 
 class Viewer:
@@ -80,7 +82,7 @@ class Viewer:
         tour.node(start)  # TourError naming the nodes if there is no such node
         # Bad faces at the start are an error before any window exists.
         try:
-            first = self.cache.load_now(start)
+            first = None if self._is_object(start) else self.cache.load_now(start)
         except TourError:
             self.cache.close()
             raise
@@ -91,7 +93,8 @@ class Viewer:
         self.node = start
         self.floor = tour.nodes[start].floor
         self._jump(start, strict=True, pyramid=first)
-        self.cache.prefetch_previews([n for n in tour.nodes if n != start])
+        self.cache.prefetch_previews([n for n in tour.nodes
+                                      if n != start and not self._is_object(n)])
         self.reset()
         if view:
             self.look(**view)
@@ -102,9 +105,11 @@ class Viewer:
     def state(self) -> State:
         k = self._toggles
         look = self.scene.look
+        objects = self.scene.objects
         return State(self.node, look.yaw, look.pitch, look.roll, look.fov, self.floor,
                      k["construction"], k["plan"], k["help"], k["fps"], k["fullscreen"],
-                     self.scene.menu.open, self._prompt, self.closed)
+                     self.scene.menu.open, self._prompt, self.closed,
+                     objects.frame if objects.active else None)
 
     @property
     def size(self) -> tuple[int, int]:
@@ -126,7 +131,12 @@ class Viewer:
         self.scene.set_look(self.scene.look.changed(yaw=yaw, pitch=pitch, roll=roll, fov=fov))
 
     def reset(self) -> None:
-        """The node's initial view (its ``view:``), keeping nothing."""
+        """The node's initial view (its ``view:``, an object node's initial
+        frame), keeping nothing."""
+        if self.scene.objects.active:
+            self.scene.objects.reset()
+            self.scene.set_look(self.scene.look)
+            return
         v = self.tour.nodes[self.node].view or View()
         self.scene.set_look(Look(v.yaw, v.pitch, v.roll, v.fov))
 
@@ -155,7 +165,33 @@ class Viewer:
         self.scene.hud.say("no earlier node in the history")
         return False
 
+    def _is_object(self, node_id: str) -> bool:
+        return self.tour.nodes[node_id].kind == "object"
+
+    def _cube_neighbours(self, node_id: str) -> list[str]:
+        return [n for n in self.tour.neighbours(node_id) if not self._is_object(n)]
+
+    def _jump_object(self, node_id: str, strict: bool) -> bool:
+        """Show an object node (no faces to decode: its frames are read as shown)."""
+        try:
+            self.scene.show_object(node_id)
+        except TourError as e:
+            if strict:
+                raise
+            self.scene.hud.say(f"cannot go to {self.tour.nodes[node_id].label()}: {e}")
+            return False
+        self._refining = None
+        self.node = node_id
+        self.floor = self.tour.nodes[node_id].floor
+        near = self._cube_neighbours(node_id) + [h.target for h in self.tour.nodes[node_id].object.hotspots
+                                                 if not self._is_object(h.target)]
+        self.cache.pinned = set()
+        self.cache.prefetch(list(dict.fromkeys(near)))
+        return True
+
     def _jump(self, node_id: str, strict: bool = False, pyramid=None) -> bool:
+        if self._is_object(node_id):
+            return self._jump_object(node_id, strict)
         pyramid, refining = pyramid or self.cache.get(node_id), None
         try:
             if pyramid is None:
@@ -179,7 +215,7 @@ class Viewer:
         self.node = node_id
         self.floor = self.tour.nodes[node_id].floor
         self.scene.show_node(node_id, pyramid, fade=not strict)
-        self.cache.prefetch(self.tour.neighbours(node_id))
+        self.cache.prefetch(self._cube_neighbours(node_id))
         return True
 
     def idle(self) -> bool:
@@ -211,6 +247,9 @@ class Viewer:
     def _poll(self) -> bool:
         """Swap in a full decode that has landed; True if the picture changed."""
         changed = self.scene.hud.tick()
+        if self.scene.objects.advance():
+            self.scene.set_look(self.scene.look)
+            changed = True
         if self._refining is not None and self._refining[1].done():
             node_id, future = self._refining
             self._refining = None
@@ -253,6 +292,11 @@ class Viewer:
         """Drag from p0 to p1: left turns (grab the picture), middle rolls."""
         w, h = self.size
         look = self.scene.look
+        if self.scene.objects.active:
+            if button == "left":  # turn the object (see object_node.py for the speed)
+                self.scene.objects.drag(p0, p1)
+                self.scene.set_look(look)
+            return
         if button == "left":
             self.scene.set_look(grab(look, w, h, p0, p1))
         elif button == "middle":
@@ -260,6 +304,9 @@ class Viewer:
 
     def scroll(self, clicks: int) -> None:
         """The wheel: each click forward narrows the aperture by ZOOM, backward widens."""
+        if self.scene.objects.active:
+            self.scene.objects.zoom_by(clicks)
+            return
         fov = self.scene.look.fov / ZOOM ** clicks
         self.look(fov=float(np.clip(fov, FOV_MIN, FOV_MAX)))
 
@@ -268,6 +315,8 @@ class Viewer:
         if self.scene.menu.open:
             return self.scene.menu.hover(x, y)
         w, h = self.size
+        if self.scene.objects.active:
+            return self.scene.objects.hover(self.size, x, y)
         ray = None if self.scene.plan.contains(x, y) else pixel_direction(self.scene.look, w, h, x, y)
         return self.scene.hotspots.hover(ray)
 
@@ -275,6 +324,9 @@ class Viewer:
         """Window pixel of the centre of the hotspot toward ``target`` (None if
         there is none or it is out of view)."""
         w, h = self.size
+        if self.scene.objects.active:
+            found = [(x, y) for t, x, y in self.scene.objects.spots(self.size) if t == target]
+            return found[0] if found else None
         for hs in self.scene.hotspots.items:
             if hs.target == target:
                 p = project(self.scene.look, w, h, hs.centre)
