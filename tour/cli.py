@@ -31,6 +31,16 @@ def _bake_size(text: str):
         raise argparse.ArgumentTypeError(f"size must be N or WIDTHxHEIGHT, not {text!r}") from None
 
 
+def _frame(text: str) -> tuple[int, int]:
+    try:
+        c, r = (int(v) for v in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"a frame is COLUMN,ROW, like 3,1, not {text!r}") from None
+    if c < 0 or r < 0:
+        raise argparse.ArgumentTypeError(f"a frame counts from 0, not {text!r}")
+    return c, r
+
+
 def _view_options(p: argparse.ArgumentParser) -> None:
     g = p.add_argument_group("view (degrees; default: the node's initial view)")
     g.add_argument("--yaw", type=float, help="clockwise from north (+y)")
@@ -131,6 +141,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--projection", choices=("rectilinear", "fisheye", "equirect", "cross"),
                    default="rectilinear")
     p.add_argument("--overlays", action="store_true", help="draw the plan inset and hotspots")
+    p.add_argument("--frame", type=_frame, metavar="C,R",
+                   help="at an object node, the frame: column,row (default: its initial frame)")
     p.add_argument("--exposure", type=float, default=0.0, metavar="EV")
     p.add_argument("-o", "--output", required=True, metavar="PATH")
 
@@ -247,7 +259,7 @@ def dispatch(a) -> int:
 
         snapshot_command(a.tour, a.output, node=a.node, every=a.all, view=_view_args(a),
                          size=a.size, projection=a.projection, overlays=a.overlays,
-                         exposure=a.exposure)
+                         exposure=a.exposure, frame=a.frame)
         return 0
     if a.command == "movie":
         from .export import movie

@@ -1,4 +1,5 @@
-"""`tour movie`: a 360° pan at a node, or a walk along a path of nodes.
+"""`tour movie`: a 360° pan at a node (a turntable at an object node: its
+columns in turn), or a walk along a path of nodes.
 
 Frames come from the viewer's scene, offscreen. A walk turns toward each
 next node at the pan's angular speed, then cross-fades into it as the
@@ -38,6 +39,15 @@ def plan_frames(t, node=None, path=None, turns=1.0, seconds=12.0, fps=30.0, view
     v = initial_view(t, nodes[0], view or {})
     rate = 360.0 * turns / seconds  # degrees per second
     frames = []
+    if len(nodes) == 1 and t.nodes[nodes[0]].kind == "object":
+        # a turntable: the columns go by, turns times round, at the initial row
+        grid = t.nodes[nodes[0]].object
+        count = max(1, round(seconds * fps))
+        c0, row = grid.frame
+        span = grid.columns * turns if grid.wrap else (grid.columns - 1 - c0)
+        for k in range(count):
+            frames.append((nodes[0], dict(v, frame=(c0 + int(span * k / count), row)), None))
+        return frames
     if len(nodes) == 1:
         count = max(1, round(seconds * fps))
         for k in range(count):

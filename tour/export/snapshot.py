@@ -42,18 +42,21 @@ def snapshot(tour, node: str | None = None, yaw: float | None = None,
              pitch: float | None = None, roll: float | None = None,
              fov: float | None = None, size: tuple[int, int] = (1920, 1080),
              projection: str = "rectilinear", overlays: bool = False,
-             exposure: float = 0.0) -> np.ndarray:
+             exposure: float = 0.0, frame: tuple[int, int] | None = None) -> np.ndarray:
     """One image (H×W×3 uint8) of a node: a view, a dome master, a panorama or a cross.
 
     ``size`` is (width, height) for rectilinear views; the fisheye is a
     square of the smaller side; equirect is width × width/2; the cross has
-    faces of width/4.
+    faces of width/4. At an object node ``frame`` = (column, row) picks the
+    frame (default: the node's initial one), drawn as the viewer draws it.
 
     >>> import tour
     >>> image = tour.snapshot("tours/house.yaml", yaw=90, size=(640, 360))  # doctest: +SKIP
     """
     t = _tour(tour)
     asked = {"yaw": yaw, "pitch": pitch, "roll": roll, "fov": fov}
+    if frame is not None:
+        asked["frame"] = tuple(frame)
     return _render(t, node or t.start, asked, size, projection, overlays, exposure)
 
 
@@ -61,9 +64,20 @@ def _render(t: Tour, node_id: str, asked: dict, size, projection: str, overlays:
             exposure: float, viewer=None) -> np.ndarray:
     """One node's image; rectilinear views reuse ``viewer`` when given."""
     t.node(node_id)
+    asked = dict(asked)
+    frame = asked.pop("frame", None)
     view = initial_view(t, node_id, asked)
     if projection not in PROJECTIONS:
         raise TourError(f"unknown projection {projection!r}: use one of {', '.join(PROJECTIONS)}")
+    if t.nodes[node_id].kind == "object":
+        if projection != "rectilinear":
+            raise TourError(f"node {node_id} is an object node: it has frames, not a cube to "
+                            f"project as {projection}; use --projection rectilinear (and --frame C,R)")
+        if frame is not None:
+            view["frame"] = frame
+    elif frame is not None:
+        raise TourError(f"node {node_id} is a cube node: --frame picks a frame of an object "
+                        "node; leave it out")
     if projection == "rectilinear":
         if viewer is None:
             with offscreen_viewer(t, size, node_id, overlays, exposure) as v:
@@ -89,8 +103,15 @@ def _render(t: Tour, node_id: str, asked: dict, size, projection: str, overlays:
 
 def _look(viewer, node_id: str, view: dict) -> np.ndarray:
     """The viewer at a node (full-resolution faces) and a view: its screenshot."""
+    view = dict(view)
+    frame = view.pop("frame", None)
     if viewer.state.node != node_id:
         if not viewer.goto(node_id):
+            if viewer.tour.nodes[node_id].kind == "object":
+                from ..viewer.object_node import check_frames
+
+                check_frames(viewer.tour.nodes[node_id])
+                raise TourError(f"node {node_id}: {viewer.message}")
             # The node's own error (it names the node and the file), not the
             # viewer's "cannot go to …" around it.
             try:
@@ -100,6 +121,9 @@ def _look(viewer, node_id: str, view: dict) -> np.ndarray:
             raise TourError(f"node {node_id}: {viewer.message}")
         viewer.settle()
     viewer.look(**view)
+    if viewer.tour.nodes[node_id].kind == "object":
+        grid = viewer.tour.nodes[node_id].object
+        viewer.show_frame(*(frame if frame is not None else grid.frame))
     return viewer.screenshot()
 
 
@@ -163,13 +187,17 @@ def offscreen_viewer(t: Tour, size, node_id: str, overlays: bool = False, exposu
 
 def snapshot_command(tour_path, output, node=None, every=False, view=None,
                      size=(1920, 1080), projection="rectilinear", overlays=False,
-                     exposure=0.0) -> list[Path]:
+                     exposure=0.0, frame=None) -> list[Path]:
     """`tour snapshot`: write one image, or with ``every`` one per node named
     by its id (``output`` a folder, or a pattern containing ``{node}``)."""
     from ..images import write_image
 
     t = _tour(tour_path)
-    view = view or {}
+    view = dict(view or {})
+    if frame is not None:
+        if every:
+            raise TourError("--frame picks a frame of one object node: give --node, not --all")
+        view["frame"] = tuple(frame)
     out = Path(output)
     if every:
         targets = [(n, path) for n, path in zip(t.nodes, node_paths(output, list(t.nodes)))]

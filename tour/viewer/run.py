@@ -38,7 +38,13 @@ def run(tour_path, node=None, view=None, size=(1280, 720), fullscreen=False,
     check_plans(t, tour_path)
     cache = tour_cache(t, cache_mb)
     try:
-        cache.load_now(node or t.start)   # bad faces: an error before any window
+        first = t.nodes[node or t.start]
+        if first.kind == "object":
+            from .object_node import check_frames
+
+            check_frames(first)            # a bad first frame: an error before any window
+        else:
+            cache.load_now(first.id)       # bad faces: an error before any window
     except TourError:
         cache.close()
         raise

@@ -140,6 +140,14 @@ class Viewer:
         v = self.tour.nodes[self.node].view or View()
         self.scene.set_look(Look(v.yaw, v.pitch, v.roll, v.fov))
 
+    def show_frame(self, column: int, row: int) -> None:
+        """At an object node, show frame (column, row): the column wraps if
+        the node's pan wraps, else it and the row stop at the grid's edges."""
+        if not self.scene.objects.active:
+            raise TourError(f"node {self.node} is a cube node; frames are shown at object nodes")
+        self.scene.objects.go(column, row)
+        self.scene.set_look(self.scene.look)
+
     # --- jumps --------------------------------------------------------------
 
     def goto(self, node_id: str) -> bool:
