@@ -452,16 +452,20 @@ def frame_pattern_problem(pattern: str, columns: int, rows: int) -> str | None:
     of them."""
     import string
 
+    braces = ("is not a pattern of {column} and {row} (a format such as {column:02d} is "
+              "allowed): fix the braces")
     try:
         fields = {f for _, f, _, _ in string.Formatter().parse(pattern) if f is not None}
-        pattern.format(column=0, row=0)
-    except (ValueError, KeyError, IndexError, AttributeError):
-        return ("is not a pattern of {column} and {row} (a format such as {column:02d} is "
-                "allowed): fix the braces")
+    except ValueError:
+        return braces
     other = fields - {"column", "row"}
     if other:
         return (f"has the field {{{sorted(other)[0]}}}: a frame pattern knows only {{column}} "
                 "and {row}")
+    try:
+        pattern.format(column=0, row=0)
+    except (ValueError, KeyError, IndexError, AttributeError):
+        return braces
     for name, count in (("column", columns), ("row", rows)):
         if count > 1 and name not in fields:
             return (f"has no {{{name}}} but the grid has {count} {name}s: put {{{name}}} in "

@@ -49,7 +49,7 @@ def _object_key(v, action: str) -> bool:
         dc, dr = objects.toward(*TURNS[action])
         objects.go(objects.column + int(dc), objects.row + int(dr))
     elif action in ("narrow", "widen"):
-        objects.zoom_by(1 if action == "narrow" else -1)
+        objects.zoom_by(1 if action == "narrow" else -1, v.size)
     elif action == "spin":
         objects.spin()
     else:

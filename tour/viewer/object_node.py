@@ -4,8 +4,9 @@ the node's grid drawn as the window's background, turned by dragging.
 Drag speed: every ``DRAG_PIXELS`` pixels of horizontal drag turn one column
 (right: the pan grows, so the object turns with the pointer, as QTVR's
 grabber), every ``DRAG_PIXELS`` of vertical drag one row (down: the tilt
-grows, the object is seen more from above). What is left of a drag below a frame's worth carries to the next
-drag, so a drag of N pixels from rest moves trunc(N / DRAG_PIXELS) frames.
+grows, the object is seen more from above). A drag of N pixels moves
+trunc(N / DRAG_PIXELS) frames however its moves are split; what is left
+below a frame's worth is dropped when a new drag starts.
 Columns wrap when the node's pan wraps; rows stop at the grid's edges.
 
 Zoom crops: at zoom 1 the whole frame fits the window (scaled down if it is
@@ -59,6 +60,7 @@ class ObjectView:
         self.spinning = False
         self._spin_from = 0.0
         self._carry = [0.0, 0.0]
+        self._drag_end = None
         self._frames: OrderedDict = OrderedDict()
         self._drawn = None
         self.hovered: str | None = None
@@ -119,10 +121,19 @@ class ObjectView:
                 tilt * (1 if self.grid.tilt[1] >= 0 else -1))
 
     def drag(self, p0, p1) -> None:
+        """A drag's move from p0 to p1; one that does not go on from where
+        the last ended starts a new drag."""
+        if self._drag_end != tuple(p0):
+            self._carry = [0.0, 0.0]
+        self._drag_end = tuple(p1)
         self.step(*self.toward((p1[0] - p0[0]) / DRAG_PIXELS, (p1[1] - p0[1]) / DRAG_PIXELS))
 
-    def zoom_by(self, clicks: float) -> None:
-        self.zoom = float(np.clip(self.zoom * ZOOM_STEP ** clicks, 1.0, 64.0))
+    def zoom_by(self, clicks: float, size) -> None:
+        """Zoom in (clicks > 0) or out, from the whole frame fitted to the
+        window up to its native size (one frame pixel per window pixel)."""
+        image = self.frame_image(self.grid, self.column, self.row)
+        fit = min(1.0, size[0] / image.shape[1], size[1] / image.shape[0])
+        self.zoom = float(np.clip(self.zoom * ZOOM_STEP ** clicks, 1.0, 1.0 / fit))
 
     def spin(self, on: bool | None = None) -> bool:
         self.spinning = (not self.spinning) if on is None else on
@@ -246,16 +257,18 @@ class ObjectView:
             crop = cv2.resize(crop, (q["w"], q["h"]), interpolation=cv2.INTER_AREA)
         out = np.zeros((H, W, 3), np.uint8)
         out[q["top"]:q["top"] + q["h"], q["left"]:q["left"] + q["w"]] = crop
-        for target, x, y in self.spots(size):
-            self._draw_spot(out, target, x, y)
+        spots = self.spots(size)
+        for target, x, y in spots:          # labels first: no label hides a spot
+            self._draw_label(out, target, x, y)
+        for target, x, y in spots:
+            # cv2 draws at integer centres; shift=4 gives 1/16-pixel precision
+            c = (int(round(x * 16)), int(round(y * 16)))
+            colour = SPOT_HOVER if target == self.hovered else SPOT_COLOUR
+            cv2.circle(out, c, (SPOT_RADIUS + 2) * 16, (255, 255, 255), -1, cv2.LINE_AA, 4)
+            cv2.circle(out, c, SPOT_RADIUS * 16, colour, -1, cv2.LINE_AA, 4)
         return out
 
-    def _draw_spot(self, out, target, x, y) -> None:
-        # cv2 draws at integer centres; shift=4 gives 1/16-pixel precision
-        c = (int(round(x * 16)), int(round(y * 16)))
-        colour = SPOT_HOVER if target == self.hovered else SPOT_COLOUR
-        cv2.circle(out, c, (SPOT_RADIUS + 2) * 16, (255, 255, 255), -1, cv2.LINE_AA, 4)
-        cv2.circle(out, c, SPOT_RADIUS * 16, colour, -1, cv2.LINE_AA, 4)
+    def _draw_label(self, out, target, x, y) -> None:
         title = self.titles.get(target, target)
         org = (int(x) + SPOT_RADIUS + 6, int(y) + 5)
         cv2.putText(out, title, org, cv2.FONT_HERSHEY_SIMPLEX, 0.5, (0, 0, 0), 3, cv2.LINE_AA)

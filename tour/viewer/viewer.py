@@ -313,7 +313,7 @@ class Viewer:
     def scroll(self, clicks: int) -> None:
         """The wheel: each click forward narrows the aperture by ZOOM, backward widens."""
         if self.scene.objects.active:
-            self.scene.objects.zoom_by(clicks)
+            self.scene.objects.zoom_by(clicks, self.size)
             return
         fov = self.scene.look.fov / ZOOM ** clicks
         self.look(fov=float(np.clip(fov, FOV_MIN, FOV_MAX)))

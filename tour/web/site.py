@@ -30,6 +30,7 @@ MARK = ".tour-web.json"
 MAX_FACE = 2048
 #: Our own files, copied from the package as they are.
 STATIC = {"tour-web.js": "viewer.js", "tour-web.css": "viewer.css",
+          "tour-object.js": "object.js",
           "vendor/psv.js": "vendor/psv.js", "vendor/psv.css": "vendor/psv.css",
           "LICENSES.txt": "vendor/LICENSES.txt"}
 FOV_MIN, FOV_MAX = 10.0, 120.0  # as the desktop viewer (tour/viewer/camera.py)
@@ -101,6 +102,56 @@ def png_uri(image: np.ndarray) -> str:
     buf = io.BytesIO()
     Image.fromarray(image).save(buf, "PNG", optimize=True)
     return "data:image/png;base64," + base64.b64encode(buf.getvalue()).decode("ascii")
+
+
+#: the longest side of an object node's frames on the page (default)
+MAX_FRAME = 1024
+
+
+def web_frames(node, o: Options) -> list[np.ndarray]:
+    """An object node's frames, row by row, 8-bit, at most ``face_size`` (or
+    MAX_FRAME) on their longer side."""
+    from PIL import Image
+
+    from ..export.snapshot import _to_8bit
+    from ..images import read_image
+
+    grid, out = node.object, []
+    longest = o.face_size or MAX_FRAME
+    for row in range(grid.rows):
+        for column in range(grid.columns):
+            image = _rgb(_to_8bit(read_image(grid.path(column, row)), o.exposure))
+            h, w = image.shape[:2]
+            if max(w, h) > longest:
+                k = longest / max(w, h)
+                image = np.asarray(Image.fromarray(image).resize(
+                    (max(1, round(w * k)), max(1, round(h * k))), Image.LANCZOS))
+            out.append(image)
+    return out
+
+
+def object_config(t: Tour, node, size) -> dict:
+    """What the page's object viewer (object.js) needs: the grid and, per
+    frame, where each hotspot is seen, as fractions of the frame's size."""
+    from .. import orbit
+
+    grid = node.object
+    spots = []
+    for row in range(grid.rows):
+        for column in range(grid.columns):
+            here = []
+            for h in grid.hotspots:
+                p = orbit.project(grid, column, row, size, h.point)
+                if p is not None and 0 <= p[0] < size[0] and 0 <= p[1] < size[1]:
+                    here.append([h.target, round((p[0] + 0.5) / size[0], 5),
+                                 round((p[1] + 0.5) / size[1], 5)])
+            spots.append(here)
+    from ..viewer.object_node import DRAG_PIXELS, SPIN_RATE
+
+    return {"columns": grid.columns, "rows": grid.rows, "wrap": grid.wrap,
+            "frame": list(grid.frame), "panStep": grid.pan[1], "tiltStep": grid.tilt[1],
+            "dragPixels": DRAG_PIXELS, "spinRate": SPIN_RATE, "spots": spots,
+            "titles": {h.target: h.title or t.nodes[h.target].label() for h in grid.hotspots}}
 
 
 def face_script(node_id: str, faces: dict[str, str]) -> str:
@@ -217,8 +268,10 @@ def script_name(index: int, node_id: str) -> str:
     return f"nodes/{index:03d}-{slug}.js"
 
 
-def config(t: Tour, o: Options, plans: dict) -> dict:
-    """Everything the page knows about the tour, inlined into index.html."""
+def config(t: Tour, o: Options, plans: dict, frame_sizes: dict | None = None) -> dict:
+    """Everything the page knows about the tour, inlined into index.html
+    (``frame_sizes``: each object node's frame size on the page)."""
+    frame_sizes = frame_sizes or {}
     nodes = {}
     for i, (nid, n) in enumerate(t.nodes.items()):
         v = n.view or View()
@@ -229,6 +282,9 @@ def config(t: Tour, o: Options, plans: dict) -> dict:
                       "view": {"yaw": v.yaw, "pitch": v.pitch, "fov": v.fov},
                       "plan": [round(x, 2), round(y, 2)],
                       "links": [hotspot(t, nid, target) for target in t.neighbours(nid)]}
+        if n.kind == "object":
+            nodes[nid]["kind"] = "object"
+            nodes[nid]["object"] = object_config(t, n, frame_sizes[nid])
     floors = {f: {"name": (t.floors[f].name or f) if f else "",
                   "width": plans[f]["size"][0], "height": plans[f]["size"][1]}
               for f in floor_ids(t)}
@@ -258,6 +314,7 @@ PAGE = """<!DOCTYPE html>
 <script>window.TOUR = {config};</script>
 <script src="plans.js"></script>
 <script src="vendor/psv.js"></script>
+<script src="tour-object.js"></script>
 <script src="tour-web.js"></script>
 </body>
 </html>
@@ -282,7 +339,6 @@ def build(tour, output, o: Options, progress: bool = True) -> list[Path]:
         image, extent = plan_image(t, f)
         plans[f] = {"size": (image.shape[1], image.shape[0]), "extent": extent}
         plan_uris[f] = png_uri(image)
-    cfg = config(t, o, plans)
     written: list[Path] = []
     fresh: list[Path] = []   # files this run made where there were none
 
@@ -298,9 +354,16 @@ def build(tour, output, o: Options, progress: bool = True) -> list[Path]:
     try:
         bar = tqdm(list(t.nodes.items()), desc="web", unit="node", leave=False,
                    disable=not progress or len(t.nodes) < 2 or None)
+        frame_sizes = {}
         for i, (nid, n) in enumerate(bar):
-            faces = {k: jpeg_uri(a, o.quality) for k, a in web_faces(n, o).items()}
+            if n.kind == "object":  # its frames, row by row, as {frames: [...]}
+                frames = web_frames(n, o)
+                frame_sizes[nid] = (frames[0].shape[1], frames[0].shape[0])
+                faces = {"frames": [jpeg_uri(a, o.quality) for a in frames]}
+            else:
+                faces = {k: jpeg_uri(a, o.quality) for k, a in web_faces(n, o).items()}
             put(script_name(i, nid), face_script(nid, faces).encode("ascii"))
+        cfg = config(t, o, plans, frame_sizes)
         put("plans.js", f"window.TOUR_PLANS = {_js(plan_uris)};\n".encode("ascii"))
         package = resources.files(__package__)
         for name, source in STATIC.items():

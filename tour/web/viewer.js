@@ -44,6 +44,7 @@
    * panoramas' images), so a jump only uploads textures. */
   function prefetch(id) {
     T.nodes[id].links.forEach(function (l) {
+      if (T.nodes[l.to].kind === 'object') return;  /* frames, not a panorama */
       load(l.to).then(function (f) {
         if (current === id) return viewer.textureLoader.preloadPanorama(panorama(f));
       }).catch(function () {});
@@ -108,8 +109,20 @@
     var fov = v.fov !== undefined ? v.fov : here ? here.fov : n.view.fov;
     current = id;
     document.body.dataset.loading = id;
+    if (n.kind === 'object') {   /* an object node: tour-object.js swaps its frames */
+      return load(id).then(function (f) {
+        if (current !== id) return false;
+        window.tourObject.show(id, f.frames, n.object, function (to) { goto(to, {}, true); });
+        shown(id);
+        return true;
+      }).catch(function (e) {
+        if (current === id) viewer.showError(n.title + ': ' + (e && e.message ? e.message : e));
+        return false;
+      });
+    }
     return load(id).then(function (f) {
       if (current !== id) return false;
+      window.tourObject.hide();
       return viewer.setPanorama(panorama(f), {
         position: { yaw: yaw * RAD, pitch: pitch * RAD },
         zoom: zoomOf(fov),
@@ -130,7 +143,7 @@
 
   function shown(id) {
     var n = T.nodes[id];
-    markers.setMarkers(hotspots(id));
+    markers.setMarkers(n.kind === 'object' ? [] : hotspots(id));
     showFloor(n.floor);
     document.getElementById('node-title').textContent = n.title;
     document.getElementById('node-floor').textContent = n.floor ? T.floors[n.floor].name : '';
