@@ -70,12 +70,16 @@ def _value(action: argparse.Action) -> list[str]:
     """A value a user would type for an option, of its type, not its default."""
     if action.choices:
         return [list(action.choices)[-1]]
+    if isinstance(action.nargs, int):
+        return ["2.5"] * action.nargs if action.type is float else ["3"] * action.nargs
     if action.type is float:
         return ["2.5"]
     if action.type is int:
         return ["3"]
-    if action.type is cli._size:
+    if action.type in (cli._size, cli._bake_size):
         return ["640x360"]
+    if action.type is cli._frame:
+        return ["3,1"]
     return [f"{action.dest}-value"]
 
 
