@@ -16,7 +16,7 @@ import vtk
 import tour
 from scene_models import _coloured, boxes_obj, psnr, walls_boxes, walls_model, write_vtp
 from tour import orbit
-from tour.bake.objects import bake_object
+from tour.bake.objects import ROOM_SPACING, bake_object
 from tour.images import read_image
 
 SIZE = (160, 120)
@@ -173,7 +173,7 @@ def test_added_to_a_tour_it_links_the_start_and_has_a_hotspot_per_room(walls, tm
     assert targets and set(targets) <= set(before.nodes)
     points = np.array([h.point for h in node.object.hotspots])
     gaps = [np.hypot(*(a - b)[:2]) for i, a in enumerate(points) for b in points[i + 1:]]
-    assert min(gaps) >= 2.5
+    assert min(gaps) >= ROOM_SPACING
     # both rooms of the walls model (x < 4 and x > 4) have one
     assert {p[0] < 4 for p in points} == {True, False}
     from tour.validate import validate
@@ -195,3 +195,19 @@ def test_bad_object_bakes_are_one_line_and_exit_2(walls, tmp_path, args, message
     assert r.returncode == 2, r.stderr
     assert r.stderr.count("\n") == 1 and message in r.stderr, r.stderr
     assert not (tmp_path / "o").exists()
+
+
+def test_a_storey_cut_above_its_floor_has_hotspots_for_that_storey_only(walls, tmp_path):
+    from viewer_tours import write_tour
+
+    path = write_tour(tmp_path / "t", n=16, two_floors=True)   # d upstairs (z 3)
+    bake_object(walls, tmp_path / "out", "upper", columns=2, rows=1, tilt=(50, 50),
+                size=(32, 24), cut=4.5, tour_file=path, workers=1, progress=False)
+    node = tour.load(path).nodes["upper"]
+    assert node.floor == "upper"
+    assert [h.target for h in node.object.hotspots] == ["d"]
+    bake_object(walls, tmp_path / "out", "ground", columns=2, rows=1, tilt=(50, 50),
+                size=(32, 24), cut=2.0, tour_file=path, workers=1, progress=False)
+    node = tour.load(path).nodes["ground"]
+    assert node.floor == "ground"
+    assert [h.target for h in node.object.hotspots] == ["a", "b", "c"]

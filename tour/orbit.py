@@ -50,14 +50,23 @@ def project(obj, column: int, row: int, size: tuple[int, int], point):
     return (a + 1) * w / 2 - 0.5, (1 - b) * h / 2 - 0.5
 
 
-def fit_distance(corners, center, fov: float, aspect: float, margin: float = 1.05) -> float:
-    """A camera distance at which a sphere around ``corners`` (a box's eight
-    corners) seen from any direction fits the frame of vertical aperture
-    ``fov`` and width/height ``aspect``."""
-    radius = float(np.linalg.norm(np.asarray(corners, float) - np.asarray(center, float),
-                                  axis=1).max())
-    half = math.radians(min(fov, 2 * math.degrees(math.atan(aspect * math.tan(math.radians(fov) / 2))))) / 2
-    return margin * radius / math.sin(half)
+def fit_distance(corners, center, fov: float, aspect: float, angles,
+                 margin: float = 0.92) -> float:
+    """The least camera distance at which every point of ``corners`` (a
+    box's eight) lies inside every frame of the (pan, tilt) ``angles``,
+    within ``margin`` of the frame's half-width and half-height; vertical
+    aperture ``fov``, width/height ``aspect``."""
+    ty = math.tan(math.radians(fov) / 2) * margin
+    tx = ty * aspect
+    q = np.asarray(corners, float) - np.asarray(center, float)
+    need = 0.0
+    for pan, tilt in angles:
+        f, r, u = g.view_basis(pan, -tilt)
+        # a corner at depth D + q·f is inside when |q·r| ≤ tx (D + q·f), |q·u| ≤ ty (D + q·f)
+        d = np.maximum(np.abs(q @ r) / tx, np.abs(q @ u) / ty) - q @ f
+        need = max(need, float(d.max()))
+    # and the camera stays outside the box
+    return max(need, float(np.linalg.norm(q, axis=1).max()) * 1.05)
 
 
 def wrapped(obj, column: int, row: int) -> tuple[int, int]:

@@ -9,8 +9,9 @@ go through the bake's machinery: the same renderers, workers or Dask cluster,
 atomic writes, bake log and manifest, so a killed bake resumes.
 
 Added to a tour that exists, the node links to its start and gets a hotspot
-per room: the tour's nodes below the cut, kept at least ``ROOM_SPACING``
-apart (the first of each cluster, in the file's order).
+per room, as near as the nodes tell: the nodes of the storey it shows (the
+highest floor below the cut), kept at least ``ROOM_SPACING`` apart (the
+first of each cluster, in the file's order).
 """
 
 from __future__ import annotations
@@ -33,7 +34,7 @@ from .manifest import Manifest, file_digest, remove_stale_temporaries, settings_
 from .work import NodeJob
 
 #: metres: room hotspots closer than this to one already placed are left out
-ROOM_SPACING = 2.5
+ROOM_SPACING = 3.5
 #: frames per job (a job is the unit a worker takes)
 FRAMES_PER_JOB = 6
 
@@ -80,14 +81,16 @@ def bake_object(scene, output, name: str, center=None, radius=None, columns: int
     existing = load(tour_path) if tour_path.is_file() else None
     if existing is not None and name in existing.nodes and existing.nodes[name].kind != "object":
         raise TourError(f"{tour_path}: node {name} is a cube node; give --object another id")
+    step = 0.0 if rows == 1 else (tilt[1] - tilt[0]) / (rows - 1)
     if center is None or radius is None:
         box_center, corners = _model_box(scene, kind, up, cut)
         center = box_center if center is None else center
         if radius is None:
-            radius = orbit.fit_distance(corners, center, fov, w / h)
+            angles = [(c * 360.0 / columns, tilt[0] + r * step)
+                      for r in range(rows) for c in range(columns)]
+            radius = orbit.fit_distance(corners, center, fov, w / h, angles)
     make_writable(out)
     make_writable(tour_path.parent, "the tour file")
-    step = 0.0 if rows == 1 else (tilt[1] - tilt[0]) / (rows - 1)
     frames = inside(out, out / "objects" / name)
     grid = ObjectGrid(frames=str(frames / "{row}_{column}.jpg"), columns=columns, rows=rows,
                       center=tuple(round(float(v), 4) for v in center),
@@ -134,12 +137,15 @@ def _join(tour: Tour, node: Node, cut) -> None:
     floors = sorted(tour.floors.values(), key=lambda f: f.z)
     below = [f for f in floors if cut is None or f.z < cut]
     node.floor = below[-1].id if below else (floors[0].id if floors else None)
-    cubes = [n for n in tour.nodes.values() if n.kind != "object" and n.id != node.id]
+    cubes = [n for n in tour.nodes.values() if n.kind != "object" and n.id != node.id
+             and (node.floor is None or n.floor == node.floor)]
     placed: list[np.ndarray] = []
     for n in cubes:
         eye = np.array(tour.eye(n.id), float)
-        if cut is not None and eye[2] >= cut:
+        if cut is not None and node.floor is None and eye[2] >= cut:
             continue
+        if cut is not None:  # an eye above the cut is drawn just under it
+            eye[2] = min(eye[2], cut - 0.2)
         if any(np.linalg.norm(eye[:2] - p[:2]) < ROOM_SPACING for p in placed):
             continue
         placed.append(eye)
