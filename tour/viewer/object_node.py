@@ -254,7 +254,11 @@ class ObjectView:
         q = self.placement(size, (fw, fh))
         crop = image[q["y0"]:q["y0"] + q["ch"], q["x0"]:q["x0"] + q["cw"]]
         if (q["w"], q["h"]) != (q["cw"], q["ch"]):
-            crop = cv2.resize(crop, (q["w"], q["h"]), interpolation=cv2.INTER_AREA)
+            # area averaging below half size (no aliasing); above it bilinear
+            # is alias-free enough and several times faster
+            area = q["sx"] <= 0.5 or q["sy"] <= 0.5
+            crop = cv2.resize(crop, (q["w"], q["h"]),
+                              interpolation=cv2.INTER_AREA if area else cv2.INTER_LINEAR)
         out = np.zeros((H, W, 3), np.uint8)
         out[q["top"]:q["top"] + q["h"], q["left"]:q["left"] + q["w"]] = crop
         spots = self.spots(size)
@@ -283,9 +287,9 @@ class ObjectView:
         picture = self.picture(size)
         data = vtk.vtkImageData()
         data.SetDimensions(picture.shape[1], picture.shape[0], 1)
-        # VTK's rows go bottom-up
-        flat = np.ascontiguousarray(picture[::-1]).reshape(-1, 3)
-        data.GetPointData().SetScalars(numpy_to_vtk(flat, deep=True))
+        # VTK's rows go bottom-up; the array is kept while VTK uses it (no copy)
+        self._pixels = cv2.flip(picture, 0).reshape(-1, 3)
+        data.GetPointData().SetScalars(numpy_to_vtk(self._pixels, deep=False))
         self.texture.SetInputData(data)
         self.texture.Modified()
         self._drawn = key
