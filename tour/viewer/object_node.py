@@ -259,7 +259,8 @@ class ObjectView:
             area = q["sx"] <= 0.5 or q["sy"] <= 0.5
             crop = cv2.resize(crop, (q["w"], q["h"]),
                               interpolation=cv2.INTER_AREA if area else cv2.INTER_LINEAR)
-        out = np.zeros((H, W, 3), np.uint8)
+        out = np.empty((H, W, 3), np.uint8)
+        out[:] = image[0, 0]   # around a frame of another shape: its own background
         out[q["top"]:q["top"] + q["h"], q["left"]:q["left"] + q["w"]] = crop
         spots = self.spots(size)
         for target, x, y in spots:          # labels first: no label hides a spot
