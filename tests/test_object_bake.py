@@ -188,6 +188,7 @@ def test_added_to_a_tour_it_links_the_start_and_has_a_hotspot_per_room(walls, tm
     (["--object", "../d"], "--object '../d'"),
     (["--object", "d", "--renderer", "povray"], "cannot read a .obj"),
     (["--grid", "1", "--size", "64x32"], "faces are square"),
+    (["--object", "d", "--size", "0"], "--size must be a positive frame size"),
 ])
 def test_bad_object_bakes_are_one_line_and_exit_2(walls, tmp_path, args, message):
     r = subprocess.run([sys.executable, "-m", "tour", "bake", walls, "-o", str(tmp_path / "o"),

@@ -235,7 +235,7 @@ def dispatch(a) -> int:
 
             if a.tour is not None or a.grid is not None:
                 raise TourError("--object bakes one object node: leave out --tour and --grid")
-            size = a.size or (1024, 768)
+            size = (1024, 768) if a.size is None else a.size
             bake_object(a.scene, a.output, a.object, center=a.center, radius=a.radius,
                         columns=a.columns, rows=a.rows, tilt=tuple(a.tilt),
                         size=size if isinstance(size, tuple) else (size, size),
@@ -249,7 +249,8 @@ def dispatch(a) -> int:
         if isinstance(a.size, tuple):
             raise TourError(f"--size {a.size[0]}x{a.size[1]}: faces are square; give one "
                             "number N (WxH is for --object frames)")
-        bake(a.scene, a.output, tour=a.tour, grid=a.grid, eye=a.eye, size=a.size or 1024,
+        bake(a.scene, a.output, tour=a.tour, grid=a.grid, eye=a.eye,
+             size=1024 if a.size is None else a.size,
              renderer=a.renderer, up=a.up, workers=a.workers, scheduler=a.scheduler,
              force=a.force, options=a.option, tour_file=a.tour_file,
              allow_scene_commands=a.allow_scene_commands)
