@@ -116,3 +116,27 @@ def test_validate_finds_an_unreadable_frame(object_tour):
 def line_of(path) -> int:
     lines = path.read_text().splitlines()
     return next(i for i, l in enumerate(lines, 1) if l.strip() == "- id: obj")
+
+
+@pytest.mark.parametrize("frames", ["obj/{column:999999999d}{row}.png",
+                                    "obj/{row}{column[0]}.png", "obj/{row}{column.real}.png",
+                                    "obj/{row}{column:s}.png"])
+def test_a_hostile_frame_pattern_is_one_line(object_tour, frames):
+    found = problems(edited(object_tour, lambda n: n["object"].update(frames=frames)))
+    assert len(found) == 1 and "node obj: object.frames" in found[0], found
+
+
+def test_far_away_numbers_draw_nothing_and_break_nothing(object_tour):
+    def far(n):
+        n["object"].update(distance=1e300, center=[1e300, -1e300, 0.0])
+        n["object"]["hotspots"][0]["point"] = [1e308, 1e308, -1e308]
+    t = tour.load(edited(object_tour, far))
+    from tour.viewer import Viewer
+
+    v = Viewer(t, size=(160, 120), offscreen=True, node="obj", transition="none")
+    try:
+        v.drag((10, 10), (50, 10))
+        v.screenshot()
+        assert v.state.frame == (1, 1)
+    finally:
+        v.close()

@@ -555,7 +555,7 @@ OBJECT = Record(
         "frames": Field(FilePath("Pattern of the frame files with {column} and {row}, such "
                                  "as house/{row}_{column}.jpg, relative to the tour file."),
                         required=True),
-        "columns": Field(Whole("Frames around (pan steps).", minimum=1, maximum=3600),
+        "columns": Field(Whole("Frames around (pan steps).", minimum=1, maximum=720),
                          required=True),
         "rows": Field(Whole("Frames up and down (tilt steps).", minimum=1, maximum=180),
                       required=True),

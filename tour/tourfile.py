@@ -462,9 +462,12 @@ def frame_pattern_problem(pattern: str, columns: int, rows: int) -> str | None:
     if other:
         return (f"has the field {{{sorted(other)[0]}}}: a frame pattern knows only {{column}} "
                 "and {row}")
+    if len(pattern) > 1024 or any(len(spec or "") > 8 for _, _, spec, _ in
+                                  string.Formatter().parse(pattern)):
+        return "is too long a pattern: write a file name such as {row}_{column:02d}.jpg"
     try:
         pattern.format(column=0, row=0)
-    except (ValueError, KeyError, IndexError, AttributeError):
+    except (ValueError, KeyError, IndexError, AttributeError, TypeError):
         return braces
     for name, count in (("column", columns), ("row", rows)):
         if count > 1 and name not in fields:
