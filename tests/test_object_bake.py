@@ -14,7 +14,8 @@ import pytest
 import vtk
 
 import tour
-from scene_models import _coloured, boxes_obj, psnr, walls_boxes, walls_model, write_vtp
+from scene_models import (_coloured, boxes_obj, psnr, walls_boxes, walls_model,
+                          write_vtp)
 from tour import orbit
 from tour.bake.objects import ROOM_SPACING, bake_object
 from tour.images import read_image

@@ -48,13 +48,14 @@ def test_drag_the_dollhouse_and_click_into_a_room(display, dollhouse, tmp_path):
         ghost.close()
 
     env = dict(os.environ, DISPLAY=display, PYTHONPATH=str(Path(tour.__file__).parent.parent))
-    proc = subprocess.Popen([sys.executable, "-m", "tour", "run", str(dollhouse), "--node",
-                             "dollhouse", "--transition", "none", "--size",
-                             f"{SIZE[0]}x{SIZE[1]}"], cwd=tmp_path, env=env,
+    proc = subprocess.Popen([sys.executable, "-m", "tour", "run", str(dollhouse),
+                             "--node", "dollhouse", "--transition", "none",
+                             "--size", f"{SIZE[0]}x{SIZE[1]}"], cwd=tmp_path, env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         try:
-            window = xdotool(env, "search", "--sync", "--name", "tour: walls - dollhouse$").split()[0]
+            window = xdotool(env, "search", "--sync", "--name",
+                             "tour: walls - dollhouse$").split()[0]
         except subprocess.TimeoutExpired:
             proc.kill()
             raise AssertionError(f"no window; tour run said: {proc.communicate()[1]}") from None

@@ -94,7 +94,8 @@ def test_validate_finds_a_missing_frame(object_tour):
 
 
 def test_validate_finds_frames_of_two_sizes(object_tour):
-    Image.fromarray(np.zeros((100, 100, 3), np.uint8)).save(object_tour.parent / "obj" / "0_01.png")
+    odd = np.zeros((100, 100, 3), np.uint8)
+    Image.fromarray(odd).save(object_tour.parent / "obj" / "0_01.png")
     found = validate(object_tour)
     assert len(found) == 1 and "frames differ in size: frame (0, 0) is 160×120, frame (1, 0) " \
         "is 100×100: give every frame one size" in found[0], found

@@ -5,7 +5,6 @@ points, a click goes into the tour, and nothing is fetched from outside."""
 
 import math
 
-import numpy as np
 import pytest
 
 from object_tours import SPOTS, decode, write_object_tour

@@ -205,6 +205,21 @@ FAULTS = [
           [("tour/web/viewer.js", "goto(id, { yaw: h.yaw !== undefined ? h.yaw : v.yaw",
             "goto(id, { yaw: v.yaw")],
           ["tests/test_web_chromium.py"]),
+    Fault("o-tilt", "object nodes: the orbit camera looks up where it should look down",
+          [("tour/orbit.py", "    forward, _, up = g.view_basis(pan, -tilt)\n",
+            "    forward, _, up = g.view_basis(pan, tilt)\n")],
+          ["tests/test_object_bake.py"]),
+    Fault("o-cut", "object nodes: --cut keeps what is above the height, not below",
+          [("tour/renderers/vtk.py", "plane.SetNormal(0.0, 0.0, -1.0)", "plane.SetNormal(0.0, 0.0, 1.0)")],
+          ["tests/test_object_bake.py"]),
+    Fault("o-drag", "object nodes: a drag rounds frames instead of truncating",
+          [("tour/viewer/object_node.py", "            whole = math.trunc(self._carry[i])",
+            "            whole = round(self._carry[i])")],
+          ["tests/test_object_viewer.py"]),
+    Fault("o-spots", "object nodes: hotspots drawn at the window's left edge of a letterboxed frame",
+          [("tour/viewer/object_node.py", "left=(W - w) // 2, top=(H - h) // 2",
+            "left=0, top=(H - h) // 2")],
+          ["tests/test_object_viewer.py"]),
 ]
 
 

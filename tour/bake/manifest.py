@@ -121,7 +121,8 @@ class Manifest:
                     or not isinstance(entry.get("files"), dict)):
                 raise self._damaged(f"the entry {_short(key)} is not of settings and files")
             for rel, digest in entry["files"].items():
-                m = (_FRAME_FILE if frame else _FILE).fullmatch(rel) if isinstance(rel, str) else None
+                pattern = _FRAME_FILE if frame else _FILE
+                m = pattern.fullmatch(rel) if isinstance(rel, str) else None
                 if m is None or m.groups() != (node, face):
                     raise self._damaged(f"the entry {_short(key)} names {_short(rel)}, not a "
                                         f"face of that node inside {self.folder}")
