@@ -123,9 +123,16 @@ def test_the_cut_leaves_out_what_is_above_it(baked_walls, tmp_path, column, row)
     assert seen["low"] >= 27 and seen["whole"] < seen["low"] - 6, seen
 
 
-def red_centre(image):
+def red_centre(image, near=None):
+    """Centre of the red pixels (within 15 px of ``near`` if given: the
+    POV-Ray scene has other reddish markers)."""
     r, g, b = (image[..., i].astype(int) for i in range(3))
-    ys, xs = np.nonzero((r > 60) & (r > 2 * g) & (r > 2 * b))
+    red = (r > 60) & (r > 2 * g) & (r > 2 * b) if near is None else \
+        (r > g + 50) & (r > b + 50) & (np.abs(g - b) < 30)   # not orange, not pink
+    ys, xs = np.nonzero(red)
+    if near is not None:
+        keep = np.hypot(xs - near[0], ys - near[1]) < 15
+        xs, ys = xs[keep], ys[keep]
     assert len(xs) >= 3, "the red marker is not in the frame"
     return xs.mean(), ys.mean()
 
@@ -182,6 +189,23 @@ def test_added_to_a_tour_it_links_the_start_and_has_a_hotspot_per_room(walls, tm
     assert [p for p in validate(path) if "doll" in p] == []
 
 
+def test_a_pov_ray_scene_bakes_frames_from_the_orbit(tmp_path):
+    """Every back-end takes a general camera: POV-Ray's frames show the marker
+    spheres where tour.orbit projects them (here the +x marker, red)."""
+    from scene_models import EYE, MARKER_DISTANCE, marker_pov
+
+    scene = marker_pov(tmp_path / "m.pov")
+    path = bake_object(scene, tmp_path / "o", "m", center=tuple(EYE), radius=12.0,
+                       columns=4, rows=1, tilt=(20, 20), size=(320, 240), workers=1,
+                       progress=False)
+    node = tour.load(path).nodes["m"]
+    red = EYE + MARKER_DISTANCE * np.array([1.0, 0.0, 0.0])
+    for column in range(4):   # seen from the south, west, north and east
+        x, y = orbit.project(node.object, column, 0, (320, 240), red)
+        seen = red_centre(read_image(node.object.path(column, 0)), near=(x, y))
+        assert math.hypot(seen[0] - x, seen[1] - y) <= 2.0, (column, seen, (x, y))
+
+
 @pytest.mark.parametrize("args,message", [
     (["--object", "d", "--grid", "1"], "leave out --tour and --grid"),
     (["--object", "d", "--cut", "-9"], "lies below the whole model"),
@@ -190,6 +214,7 @@ def test_added_to_a_tour_it_links_the_start_and_has_a_hotspot_per_room(walls, tm
     (["--object", "d", "--renderer", "povray"], "cannot read a .obj"),
     (["--grid", "1", "--size", "64x32"], "faces are square"),
     (["--object", "d", "--size", "0"], "--size must be a positive frame size"),
+    (["--object", "d", "--renderer", "radiance"], "cannot read a .obj"),
 ])
 def test_bad_object_bakes_are_one_line_and_exit_2(walls, tmp_path, args, message):
     r = subprocess.run([sys.executable, "-m", "tour", "bake", walls, "-o", str(tmp_path / "o"),

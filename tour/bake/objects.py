@@ -74,6 +74,9 @@ def bake_object(scene, output, name: str, center=None, radius=None, columns: int
     if radius is not None and radius <= 0:
         raise TourError(f"--radius must be a positive distance in metres, not {radius}")
     kind = renderer_name(scene, renderer)
+    if cut is not None and kind != "vtk":
+        raise TourError(f"{scene}: --cut needs the vtk renderer (it clips the model); the "
+                        f"{kind} renderer cannot cut: leave --cut out or bake a model file")
     out = Path(output)
     if out.exists() and not out.is_dir():
         raise TourError(f"{out}: is a file, not a folder; give -o a folder for the frames")
