@@ -225,3 +225,10 @@ def test_a_movie_at_an_object_node_is_a_turntable(object_tour):
 
     frames = list(movie_frames(object_tour, node="obj", seconds=1, fps=12, size=SIZE))
     assert [decode(f) for f in frames] == [(c, 1) for c in range(12)]
+
+
+def test_the_s_key_names_the_frame(viewer, tmp_path):
+    viewer.snapshots = tmp_path
+    viewer.press("Right")
+    viewer.press("s")
+    assert [p.name for p in tmp_path.iterdir()] == ["obj_frame01_1.png"]

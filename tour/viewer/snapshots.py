@@ -13,7 +13,11 @@ from ..images import write_image
 
 
 def snapshot_name(state) -> str:
-    """Like ``g1_yaw+030.0_pitch-05.0_fov090.0.png``."""
+    """Like ``g1_yaw+030.0_pitch-05.0_fov090.0.png``; at an object node
+    ``dollhouse_frame03_1.png`` (column, row)."""
+    frame = getattr(state, "frame", None)
+    if frame is not None:
+        return f"{state.node}_frame{frame[0]:02d}_{frame[1]}.png"
     return (f"{state.node}_yaw{state.yaw:+06.1f}_pitch{state.pitch:+05.1f}"
             f"_fov{state.fov:05.1f}.png")
 
