@@ -105,7 +105,8 @@ def test_the_parser_defaults_are_the_ones_help_names(capsys):
     assert (a.node, a.yaw, a.pitch, a.roll, a.fov) == (None,) * 5
     assert not a.fullscreen and not a.construction
     a = p.parse_args(["bake", "s.obj", "-o", "out"])
-    assert (a.eye, a.size, a.up, a.option, a.renderer) == (1.6, 1024, "z", [], None)
+    # --size: None, 1024 for faces and 1024x768 for --object frames, as the help names
+    assert (a.eye, a.size, a.up, a.option, a.renderer) == (1.6, None, "z", [], None)
     assert not a.force and not a.allow_scene_commands
     a = p.parse_args(["snapshot", "t", "-o", "o.png"])
     assert (a.size, a.projection, a.exposure, a.overlays, a.all) == (

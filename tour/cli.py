@@ -122,10 +122,10 @@ def parser() -> argparse.ArgumentParser:
                    help="the point the frames look at (default: the model's box centre)")
     o.add_argument("--radius", type=float, metavar="R",
                    help="metres from the centre to the camera (default: the box fits every frame)")
-    o.add_argument("--columns", type=int, default=36, help="frames around (default 36, every 10°)")
+    o.add_argument("--columns", type=int, default=36, help="frames around, every 360°/C (default 36)")
     o.add_argument("--rows", type=int, default=5, help="tilt steps (default 5)")
     o.add_argument("--tilt", type=float, nargs=2, default=(60.0, -20.0), metavar=("A", "B"),
-                   help="tilt of the first and last row, degrees down (default 60 -20)")
+                   help="tilt of the first and last row, degrees down: 60 -20 unless given")
     o.add_argument("--frame-fov", type=float, default=40.0, metavar="DEG",
                    help="vertical field of view of the frames (default 40)")
     o.add_argument("--cut", type=float, metavar="Z",
