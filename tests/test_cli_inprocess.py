@@ -140,9 +140,9 @@ def test_help_names_the_default_the_parser_uses(capsys):
         assert e.value.code == 0
         text = " ".join(capsys.readouterr().out.split())
         assert all(" ".join((a.help or "").split()) in text for a in sub._actions), name
-    # run: size, step; bake: eye, size, up; web, serve: quality (run's --cache-mb
-    # defaults to None: its named default is checked against DEFAULT_CACHE_MB above)
-    assert named == 7
+    # run: size, step; bake: eye, up, columns, rows, frame-fov; web, serve: quality
+    # (run's --cache-mb and bake's --size default to None: checked above)
+    assert named == 9
 
 
 @pytest.mark.parametrize("args", [
