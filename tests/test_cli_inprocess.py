@@ -96,7 +96,7 @@ def test_the_parser_defaults_are_the_ones_help_names(capsys):
     p = cli.parser()
     a = p.parse_args(["run", "t"])
     # --cache-mb: None, the viewer's DEFAULT_CACHE_MB (256), which the help names
-    assert (a.size, a.step, a.transition, a.cache_mb) == ((1280, 720), 5.0, "fade", None)
+    assert (a.size, a.step, a.transition, a.cache_mb) == ((1280, 720), 5.0, "fly", None)
     from tour.viewer.cache import DEFAULT_CACHE_MB
 
     cache = next(x for x in p._subparsers._group_actions[0].choices["run"]._actions
@@ -105,7 +105,8 @@ def test_the_parser_defaults_are_the_ones_help_names(capsys):
     assert (a.node, a.yaw, a.pitch, a.roll, a.fov) == (None,) * 5
     assert not a.fullscreen and not a.construction
     a = p.parse_args(["bake", "s.obj", "-o", "out"])
-    assert (a.eye, a.size, a.up, a.option, a.renderer) == (1.6, 1024, "z", [], None)
+    # --size: None, 1024 for faces and 1024x768 for --object frames, as the help names
+    assert (a.eye, a.size, a.up, a.option, a.renderer) == (1.6, None, "z", [], None)
     assert not a.force and not a.allow_scene_commands
     a = p.parse_args(["snapshot", "t", "-o", "o.png"])
     assert (a.size, a.projection, a.exposure, a.overlays, a.all) == (
@@ -139,9 +140,10 @@ def test_help_names_the_default_the_parser_uses(capsys):
         assert e.value.code == 0
         text = " ".join(capsys.readouterr().out.split())
         assert all(" ".join((a.help or "").split()) in text for a in sub._actions), name
-    # run: size, step; bake: eye, size, up; web, serve: quality (run's --cache-mb
-    # defaults to None: its named default is checked against DEFAULT_CACHE_MB above)
-    assert named == 7
+    # run: size, step; bake: eye, up, columns, rows, frame-fov; snapshot: at;
+    # web, serve: quality (run's --cache-mb and bake's --size default to None:
+    # checked above)
+    assert named == 10
 
 
 @pytest.mark.parametrize("args", [

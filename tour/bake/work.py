@@ -35,23 +35,34 @@ class NodeJob:
     environment: str | None = None
     #: a folder the bake's local workers share (caches), not part of the settings
     shared: str | None = None
+    #: an object node's frames instead of faces: name -> (eye, forward, up,
+    #: fov, (w, h)), rendered with the model cut above ``cut`` metres if set
+    views: dict | None = None
+    cut: float | None = None
 
 
 def render_node(job: NodeJob) -> dict:
-    """Render ``job.faces``: {"node", "faces": {face: array}, "depth": {face:
-    float32 array of ray distances} (empty without depth), "seconds"}."""
+    """Render ``job.faces``: {"node", "faces": {face or frame name: array},
+    "depth": {face: float32 array of ray distances} (empty without depth or
+    for an object node's frames), "seconds"}."""
     key = (job.renderer, job.scene, job.up, tuple(job.options), job.allow_commands,
-           job.preset, job.environment, job.shared)
+           job.preset, job.environment, job.shared, job.cut)
     if key not in _OPEN:
         close_renderers()
         _OPEN[key] = open_renderer(job.scene, job.renderer, job.up, job.options,
                                    job.allow_commands, job.preset, THREADS, job.environment,
                                    job.shared)
+        if job.cut is not None:
+            _OPEN[key].cut_above(job.cut)
     renderer = _OPEN[key]
     start = time.perf_counter()
-    faces = {face: renderer.face(job.eye, face, job.size) for face in job.faces}
-    depth = {face: renderer.face_depth(job.eye, face, job.depth_size)
-             for face in job.faces} if job.depth_size else {}
+    if job.views is not None:
+        faces = {name: renderer.view(*job.views[name]) for name in job.faces}
+        depth = {}
+    else:
+        faces = {face: renderer.face(job.eye, face, job.size) for face in job.faces}
+        depth = {face: renderer.face_depth(job.eye, face, job.depth_size)
+                 for face in job.faces} if job.depth_size else {}
     return {"node": job.node, "faces": faces, "depth": depth,
             "seconds": time.perf_counter() - start}
 

@@ -220,6 +220,7 @@ class VTKRenderer(Renderer):
         camera.SetViewAngle(fov)
         far = float(np.linalg.norm(self.corners - eye, axis=1).max()) * 1.01 + 0.1
         camera.SetClippingRange(NEAR, max(far, 2 * NEAR))
+
     @contextlib.contextmanager
     def untoned(self):
         """Renders inside draw without the tone-mapping pass, which draws into
@@ -233,6 +234,17 @@ class VTKRenderer(Renderer):
             yield
         finally:
             self.renderer.SetPass(self.passes[0])
+
+    def cut_above(self, z: float) -> None:
+        """Clip every actor at height ``z``: what lies above is not drawn."""
+        from vtkmodules.vtkCommonDataModel import vtkPlane
+
+        plane = vtkPlane()
+        plane.SetOrigin(0.0, 0.0, z)
+        plane.SetNormal(0.0, 0.0, -1.0)  # keeps the side the normal points to
+        for actor in self.actors:
+            actor.GetMapper().AddClippingPlane(plane)
+        self.corners[:, 2] = np.minimum(self.corners[:, 2], z)
 
     def close(self) -> None:
         # passes hold GL objects: free them while the context lives
