@@ -6,6 +6,7 @@ import contextlib
 import errno
 import json
 import os
+import re
 from pathlib import Path
 
 import numpy as np
@@ -124,7 +125,6 @@ def shown(value) -> str:
 
 
 def test_help_names_the_default_the_parser_uses(capsys):
-    import re
 
     commands = cli.parser()._subparsers._group_actions[0].choices
     named = 0
@@ -689,3 +689,93 @@ def test_web_passes_every_option_through(capsys, tmp_path):
     default = tmp_path / "default"
     web(rooms, default, progress=False)
     assert (default / "index.html").read_bytes() != api[Path("index.html")]
+
+
+def test_serve_serves_the_site_of_web_until_ctrl_c(capsys, tmp_path, monkeypatch):
+    """`tour serve --port P` with every option, in this process: its one line reaches a
+    pipe at once (flushed, the folder's control characters escaped), it serves over HTTP
+    the files web() writes with those options, and Ctrl-C (a real SIGINT) ends it with
+    status 0 and its temporary folder gone."""
+    import select
+    import signal
+    import socket
+    import tempfile
+    import threading
+    import time
+    import urllib.request
+
+    from tour.errors import printable
+    from tour.web import web
+
+    rooms = make_tour(tmp_path / "t", count=2, n=32)
+    options = ("--face-size", "16", "--quality", "40", "--title", "A <b>title</b>",
+               "--exposure", "1.5", "--transition", "none")
+    web(rooms, tmp_path / "api", progress=False, face_size=16, quality=40,
+        title="A <b>title</b>", exposure=1.5, transition="none")
+    expect = {p.relative_to(tmp_path / "api").as_posix(): p.read_bytes()
+              for p in sorted((tmp_path / "api").rglob("*")) if p.is_file()}
+    with socket.socket() as s:   # a free port, asked for by number (not 0, the default 8000)
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    temp = tmp_path / "temp\x1b[2J"   # where serve's temporary folder goes
+    temp.mkdir()
+    monkeypatch.setattr(tempfile, "tempdir", str(temp))
+    read, write = os.pipe()
+    piped = open(write, "w")   # block-buffered, as stdout is when piped
+    monkeypatch.setattr("sys.stdout", piped)
+    serving, said, got = threading.Event(), [], {}
+
+    def ctrl_c(signum, frame):
+        if serving.is_set():   # a late signal must never reach pytest's own handler
+            raise KeyboardInterrupt
+
+    def answers(url) -> bool:
+        try:
+            with urllib.request.urlopen(url, timeout=0.5):
+                return True
+        except OSError:
+            return False
+
+    def user():
+        """Waits for serve's line (or for its page: the line comes before it), fetches
+        each file, then presses Ctrl-C."""
+        try:
+            deadline = time.monotonic() + 120
+            while not said and time.monotonic() < deadline:
+                if select.select([read], [], [], 0.2)[0]:
+                    said.append(os.read(read, 4096).decode())
+                elif answers(f"http://127.0.0.1:{port}/"):   # serving: the line was said
+                    if select.select([read], [], [], 1)[0]:
+                        said.append(os.read(read, 4096).decode())
+                    break
+            for name in expect:
+                with urllib.request.urlopen(f"http://127.0.0.1:{port}/{name}",
+                                            timeout=30) as answer:
+                    got[name] = answer.read()
+        except OSError as e:   # a refused connection: got misses the file
+            got["error"] = repr(e)
+        finally:
+            os.kill(os.getpid(), signal.SIGINT)
+
+    before = signal.signal(signal.SIGINT, ctrl_c)
+    helper = threading.Thread(target=user)
+    serving.set()
+    try:
+        helper.start()
+        status = cli.main(["serve", str(rooms), "--port", str(port), *options])
+    finally:
+        serving.clear()
+        helper.join()
+        time.sleep(0.05)   # the signal handled (by ctrl_c) before pytest's handler is back
+        signal.signal(signal.SIGINT, before)
+        monkeypatch.undo()
+        piped.close()
+        os.close(read)
+    err = capsys.readouterr().err
+    assert status == 0 and "Traceback" not in err and "interrupted" not in err, (status, err)
+    assert len(said) == 1, said
+    line = re.fullmatch(rf"serving http://127\.0\.0\.1:{port}/ from {re.escape(printable(temp))}"
+                        r"/(tour-web-\w+)/site \(Ctrl-C stops\)\n", said[0])
+    assert line and "\x1b" not in said[0], said
+    assert got == expect
+    assert not (temp / line.group(1)).exists() and list(temp.iterdir()) == []
