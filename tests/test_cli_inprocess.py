@@ -630,13 +630,18 @@ def test_ctrl_c_is_one_line_and_exit_130(rooms, tmp_path):
          "--size", "32x24", "-o", str(tmp_path / "long") + "/"],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
-        time.sleep(5.0)   # past the imports; the movie itself runs about 30 s here
+        end = time.monotonic() + 120   # until its first frame, in the hidden folder that
+        while child.poll() is None and time.monotonic() < end:   # becomes long/ at the end:
+            if any(any(p.iterdir()) for p in tmp_path.glob(".long.*")):   # past the imports (a
+                break                                # fixed 5 s was not, at a load of 12)
+            time.sleep(0.1)
         assert child.poll() is None, child.communicate()
         child.send_signal(signal.SIGINT)
         out, err = child.communicate(timeout=60)
     finally:
         child.kill()
     assert (child.returncode, out, err) == (130, "", "tour movie: interrupted\n")
+    assert list(tmp_path.iterdir()) == []   # neither long/ nor its frames so far
 
 
 def test_a_reader_that_went_away_is_no_error(capsys, tmp_path, monkeypatch):

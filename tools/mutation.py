@@ -11,6 +11,7 @@ equivalent and score = killed / (mutants - equivalent).
     nice -n 19 python tools/mutation.py                       # all of them (long)
     python tools/mutation.py --list                           # modules and their tests
     python tools/mutation.py --recount seams                  # score the last run again
+    nice -n 19 python tools/mutation.py --timeouts seams      # its timed-out mutants again
 
 mutmut leaves decorated functions (@lru_cache, @property) unmutated; the functions they
 call are mutated, and tools/mutation_fresh_caches.py empties the caches before each test
@@ -107,8 +108,10 @@ MODULES: dict[str, Module] = {
                    "tour.cli.x__os_fix__mutmut_*", "tour.cli.x__size__mutmut_*",
                    "tour.cli.x__view_args__mutmut_*", "tour.cli.x__version__mutmut_*",
                    "tour.cli.x__out_of_memory__mutmut_*"),
-                  # a capped child process: invisible to mutmut, and its clean run fails on it
-                  skip="test_running_out_of_memory_is_one_line"),
+                  # child processes: invisible to mutmut, and its clean run failed on each
+                  # (the capped one; Ctrl-C reached the other while it imported, at a load of 12)
+                  skip="test_running_out_of_memory_is_one_line"
+                       " or test_ctrl_c_is_one_line_and_exit_130"),
     "cli-parser": Module("tour/cli.py", ("tests/test_cli_parser.py",),
                          ("tour.cli.x_parser__mutmut_*", "tour.cli.x__view_options__mutmut_*")),
 }
@@ -118,6 +121,9 @@ SHOWN = 60   # survivors whose diffs survivors.txt shows (mutmut show takes a se
 #: crash (-11: OpenCV handed None segfaults the test run); 35, mutmut failing to run
 #: the tests, is not a kill
 KILLED = {1, 3, 36, 24, -24, 152, 255, 37, -11}
+#: the kills that are timeouts (wall time 5x the clean run, or CPU time): under a heavy load
+#: they mean nothing, so they are counted apart and can be run again (--timeouts)
+TIMEOUTS = {36, 24, -24, 152, 255}
 
 
 def equivalents() -> dict[str, str]:
@@ -169,11 +175,40 @@ def results(work: Path, module: Module) -> dict[str, int]:
     return codes
 
 
-def run(name: str, module: Module, children: int, again: bool = True) -> dict:
-    """Run (or, with again=False, only report the last run of) one module's mutants."""
+def rerun_timeouts(work: Path, module: Module, children: int, env: dict) -> list[str]:
+    """Run the mutants that timed out in the last run of ``module`` again, keeping every
+    other mutant's result (mutmut itself may reset them on a run by name)."""
+    metas = list((work / "mutants").glob(module.path.replace(".py", ".py.meta")))
+    saved = {meta: json.loads(meta.read_text(encoding="utf-8")) for meta in metas}
+    timed = sorted(k for k, v in results(work, module).items() if v in TIMEOUTS)
+    if timed:
+        cmd = [sys.executable, "-m", "mutmut", "run", "--max-children", str(children), *timed]
+        with open(work / "mutmut-timeouts.log", "w") as log:
+            subprocess.run(cmd, cwd=work, env=env, stdout=log, stderr=subprocess.STDOUT)
+        for meta, old in saved.items():
+            new = json.loads(meta.read_text(encoding="utf-8"))["exit_code_by_key"]
+            for k in timed:
+                if k in old["exit_code_by_key"] and new.get(k) is not None:
+                    old["exit_code_by_key"][k] = new[k]
+            meta.write_text(json.dumps(old), encoding="utf-8")
+    return timed
+
+
+def run(name: str, module: Module, children: int, again: bool = True,
+        timeouts: bool = False) -> dict:
+    """Run (or, with again=False, only report the last run of; with timeouts=True, run
+    the timed-out mutants of the last run again) one module's mutants."""
     work = WORK / name
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(work / "mutants"), str(ROOT / "tools")])}
     seconds = float("nan")
+    show = again or timeouts   # a recount keeps the run's diffs
+    if timeouts:
+        if not (work / "mutants").is_dir():
+            raise SystemExit(f"{name}: not run yet (no {work / 'mutants'})")
+        start = time.monotonic()
+        rerun_timeouts(work, module, children, env)
+        seconds = time.monotonic() - start
+        again = False
     if again:
         prepare(name, module)
         cmd = [sys.executable, "-m", "mutmut", "run", "--max-children", str(children),
@@ -193,7 +228,7 @@ def run(name: str, module: Module, children: int, again: bool = True) -> dict:
     survivors = sorted(k for k, v in codes.items() if v not in KILLED)
     equivalent = [k for k in survivors if k in named]
     stale = sorted(k for k in named if k in codes and codes[k] in KILLED)
-    if again:  # a recount keeps the run's diffs
+    if show:
         with open(work / "survivors.txt", "w", encoding="utf-8") as out:
             for k in survivors[:SHOWN]:
                 shown = subprocess.run([sys.executable, "-m", "mutmut", "show", k], cwd=work,
@@ -204,6 +239,7 @@ def run(name: str, module: Module, children: int, again: bool = True) -> dict:
     killed = total - len(survivors)
     counted = total - len(equivalent)
     return {"module": name, "mutants": total, "killed": killed,
+            "timeouts": sum(v in TIMEOUTS for v in codes.values()),
             "survived": len(survivors) - len(equivalent), "equivalent": len(equivalent),
             "score": killed / counted if counted else 1.0, "seconds": seconds,
             "stale": stale, "survivors": [k for k in survivors if k not in named]}
@@ -217,6 +253,8 @@ def main(argv=None) -> int:
     parser.add_argument("--list", action="store_true", help="print the modules and their tests")
     parser.add_argument("--recount", action="store_true",
                         help="run nothing: score the last run again (after naming equivalents)")
+    parser.add_argument("--timeouts", action="store_true",
+                        help="run the mutants that timed out in the last run again, keep the rest")
     args = parser.parse_args(argv)
     if args.list:
         for name, m in MODULES.items():
@@ -226,13 +264,15 @@ def main(argv=None) -> int:
     if unknown:
         parser.error(f"unknown module(s) {' '.join(unknown)}; choose from {' '.join(MODULES)}")
     rows = []
-    print(f"{'module':12} {'mutants':>7} {'killed':>7} {'survived':>8} {'equiv':>6} "
-          f"{'score':>7} {'seconds':>8}", flush=True)
+    print(f"{'module':12} {'mutants':>7} {'killed':>7} {'timeouts':>8} {'survived':>8} "
+          f"{'equiv':>6} {'score':>7} {'seconds':>8} {'load':>5}", flush=True)
     for name in args.modules or list(MODULES):
-        r = run(name, MODULES[name], args.children, again=not args.recount)
+        r = run(name, MODULES[name], args.children, again=not args.recount,
+                timeouts=args.timeouts)
         rows.append(r)
-        print(f"{name:12} {r['mutants']:7} {r['killed']:7} {r['survived']:8} "
-              f"{r['equivalent']:6} {100 * r['score']:6.1f}% {r['seconds']:8.0f}", flush=True)
+        print(f"{name:12} {r['mutants']:7} {r['killed']:7} {r['timeouts']:8} {r['survived']:8} "
+              f"{r['equivalent']:6} {100 * r['score']:6.1f}% {r['seconds']:8.0f} "
+              f"{os.getloadavg()[0]:5.1f}", flush=True)
         for k in r["survivors"][:20]:
             print(f"    survived: {k}")
         if len(r["survivors"]) > 20:
