@@ -16,6 +16,7 @@ from PIL import Image
 import tour
 from scene_models import walls_model
 from test_bake_run import rendered
+from test_run_e2e import display, xdotool  # noqa: F401 (display: Xvfb's, a fixture)
 from tours import direction_room, make_tour, node_of
 from tour import cli, conventions
 from tour import geometry as g
@@ -173,6 +174,19 @@ def test_validate_prints_each_problem_and_exits_2(capsys, tmp_path):
     lines = err.splitlines()
     assert lines == validate(bad) and len(lines) >= 2, lines
     assert all(line.startswith(str(bad)) for line in lines), lines
+
+
+def test_validate_prints_its_notes_and_still_exits_0(capsys, tmp_path):
+    """A uniform face among structured ones (a black floor) cannot be checked at its
+    seams: a note on stderr, not a problem."""
+    (tmp_path / "a").mkdir()
+    direction_room(16).save(tmp_path / "a" / "{face}.png")
+    write_image(tmp_path / "a" / "nz.png", np.zeros((16, 16, 3), np.uint8))
+    path = tmp_path / "t.yaml"
+    path.write_text(ONE_NODE)
+    notes: list = []
+    assert validate(path, notes) == [] and len(notes) == 1, notes
+    assert run(capsys, "validate", path) == (0, "", notes[0] + "\n")
 
 
 def test_info_prints_the_tour_with_control_characters_escaped(capsys, rooms, tmp_path):
@@ -784,3 +798,77 @@ def test_serve_serves_the_site_of_web_until_ctrl_c(capsys, tmp_path, monkeypatch
     assert line and "\x1b" not in said[0], said
     assert got == expect
     assert not (temp / line.group(1)).exists() and list(temp.iterdir()) == []
+
+
+def test_run_opens_the_window_asked_for_and_q_closes_it(capsys, rooms, tmp_path, monkeypatch,
+                                                        display):
+    """`tour run` in this process under Xvfb, as a person types it: the window has the
+    --size asked for and draws the --node and view asked for with construction lines
+    (its `s` snapshot is the offscreen scene's), and q ends it with status 0.
+    (--fullscreen is not run here: it leaves an X connection open, whose loss when Xvfb
+    stops ends the process with status 1.)"""
+    import gc
+    import signal
+    import subprocess
+    import threading
+    import time
+
+    from tour.viewer import Viewer
+
+    ghost = Viewer(tour.load(rooms), size=(96, 64), offscreen=True, node="n1",
+                   view={"yaw": 30, "pitch": -10, "fov": 70}, construction=True,
+                   transition="none")
+    expect = ghost.screenshot()
+    ghost.close()
+    monkeypatch.setenv("DISPLAY", display)
+    monkeypatch.chdir(tmp_path)
+    env = dict(os.environ, DISPLAY=display)
+    seen: dict = {}
+    running = threading.Event()
+
+    def ctrl_c(signum, frame):
+        if running.is_set():   # never pytest's own handler
+            raise KeyboardInterrupt
+
+    def person():
+        """Finds the window, reads its size, saves a snapshot (s), quits (q); Ctrl-C
+        if no window came."""
+        try:
+            end, window = time.monotonic() + 180, None
+            while window is None and time.monotonic() < end:
+                with contextlib.suppress(subprocess.TimeoutExpired):
+                    window = xdotool(env, "search", "--sync", "--name",
+                                     "^tour: test tour - ").split()[0]
+            seen["title"] = xdotool(env, "getwindowname", window).strip()
+            geometry = xdotool(env, "getwindowgeometry", window)
+            seen["size"] = tuple(map(int, geometry.split("Geometry:")[1].split()[0].split("x")))
+            xdotool(env, "key", "--window", window, "s")
+            end = time.monotonic() + 60
+            while not list(tmp_path.glob("*.png")) and time.monotonic() < end:
+                time.sleep(0.1)
+            time.sleep(0.5)   # written whole
+            xdotool(env, "key", "--window", window, "q")
+        except Exception as e:   # noqa: BLE001 - the test reads it below
+            seen["error"] = repr(e)
+            os.kill(os.getpid(), signal.SIGINT)
+
+    before = signal.signal(signal.SIGINT, ctrl_c)
+    helper = threading.Thread(target=person)
+    running.set()
+    try:
+        helper.start()
+        status = cli.main(["run", str(rooms), "--node", "n1", "--yaw", "30", "--pitch", "-10",
+                           "--fov", "70", "--size", "96x64", "--construction",
+                           "--transition", "none"])
+    finally:
+        running.clear()
+        helper.join()
+        time.sleep(0.05)   # a late signal handled by ctrl_c before pytest's handler is back
+        signal.signal(signal.SIGINT, before)
+        gc.collect()   # the window's last objects closed while Xvfb runs (else, closed
+        # later, they find it gone: "XIO: fatal IO error", and the process exits 1)
+    assert status == 0 and "error" not in seen, (seen, capsys.readouterr())
+    assert seen["title"] == "tour: test tour - n1" and seen["size"] == (96, 64), seen
+    (saved,) = tmp_path.glob("*.png")
+    mse = ((image(saved).astype(float) - expect) ** 2).mean()
+    assert mse <= 255 ** 2 / 10 ** 4, mse                    # PSNR ≥ 40 dB
