@@ -804,9 +804,8 @@ def test_run_opens_the_window_asked_for_and_q_closes_it(capsys, rooms, tmp_path,
                                                         display):
     """`tour run` in this process under Xvfb, as a person types it: the window has the
     --size asked for and draws the --node and view asked for with construction lines
-    (its `s` snapshot is the offscreen scene's), and q ends it with status 0.
-    (--fullscreen is not run here: it leaves an X connection open, whose loss when Xvfb
-    stops ends the process with status 1.)"""
+    (its `s` snapshot is the offscreen scene's), and q ends it with status 0; with
+    --fullscreen it fills the screen."""
     import gc
     import signal
     import subprocess
@@ -830,7 +829,7 @@ def test_run_opens_the_window_asked_for_and_q_closes_it(capsys, rooms, tmp_path,
         if running.is_set():   # never pytest's own handler
             raise KeyboardInterrupt
 
-    def person():
+    def person(snapshot: bool):
         """Finds the window, reads its size, saves a snapshot (s), quits (q); Ctrl-C
         if no window came."""
         try:
@@ -842,33 +841,40 @@ def test_run_opens_the_window_asked_for_and_q_closes_it(capsys, rooms, tmp_path,
             seen["title"] = xdotool(env, "getwindowname", window).strip()
             geometry = xdotool(env, "getwindowgeometry", window)
             seen["size"] = tuple(map(int, geometry.split("Geometry:")[1].split()[0].split("x")))
-            xdotool(env, "key", "--window", window, "s")
-            end = time.monotonic() + 60
-            while not list(tmp_path.glob("*.png")) and time.monotonic() < end:
-                time.sleep(0.1)
-            time.sleep(0.5)   # written whole
+            if snapshot:
+                xdotool(env, "key", "--window", window, "s")
+                end = time.monotonic() + 60
+                while not list(tmp_path.glob("*.png")) and time.monotonic() < end:
+                    time.sleep(0.1)
+                time.sleep(0.5)   # written whole
             xdotool(env, "key", "--window", window, "q")
         except Exception as e:   # noqa: BLE001 - the test reads it below
             seen["error"] = repr(e)
             os.kill(os.getpid(), signal.SIGINT)
 
-    before = signal.signal(signal.SIGINT, ctrl_c)
-    helper = threading.Thread(target=person)
-    running.set()
-    try:
-        helper.start()
-        status = cli.main(["run", str(rooms), "--node", "n1", "--yaw", "30", "--pitch", "-10",
-                           "--fov", "70", "--size", "96x64", "--construction",
-                           "--transition", "none"])
-    finally:
-        running.clear()
-        helper.join()
-        time.sleep(0.05)   # a late signal handled by ctrl_c before pytest's handler is back
-        signal.signal(signal.SIGINT, before)
-        gc.collect()   # the window's last objects closed while Xvfb runs (else, closed
-        # later, they find it gone: "XIO: fatal IO error", and the process exits 1)
-    assert status == 0 and "error" not in seen, (seen, capsys.readouterr())
-    assert seen["title"] == "tour: test tour - n1" and seen["size"] == (96, 64), seen
+    def run_window(*extra, snapshot=False):
+        seen.clear()
+        before = signal.signal(signal.SIGINT, ctrl_c)
+        helper = threading.Thread(target=person, args=(snapshot,))
+        running.set()
+        try:
+            helper.start()
+            status = cli.main(["run", str(rooms), "--node", "n1", "--yaw", "30", "--pitch",
+                               "-10", "--fov", "70", *extra, "--transition", "none"])
+        finally:
+            running.clear()
+            helper.join()
+            time.sleep(0.05)   # a late signal handled by ctrl_c before pytest's is back
+            signal.signal(signal.SIGINT, before)
+            gc.collect()   # the window's last objects closed while Xvfb runs (else, closed
+            # later, they find it gone: "XIO: fatal IO error", and the process exits 1)
+        assert status == 0 and "error" not in seen, (extra, seen, capsys.readouterr())
+        assert seen["title"] == "tour: test tour - n1", seen
+
+    run_window("--fullscreen")
+    assert seen["size"] == (1600, 1000), seen   # Xvfb's screen
+    run_window("--size", "96x64", "--construction", snapshot=True)
+    assert seen["size"] == (96, 64), seen
     (saved,) = tmp_path.glob("*.png")
     mse = ((image(saved).astype(float) - expect) ** 2).mean()
     assert mse <= 255 ** 2 / 10 ** 4, mse                    # PSNR ≥ 40 dB
