@@ -12,6 +12,7 @@ equivalent and score = killed / (mutants - equivalent).
     python tools/mutation.py --list                           # modules and their tests
     python tools/mutation.py --recount seams                  # score the last run again
     nice -n 19 python tools/mutation.py --timeouts seams      # its timed-out mutants again
+    nice -n 19 python tools/mutation.py --survivors cli       # and its survivors (new tests)
 
 mutmut leaves decorated functions (@lru_cache, @property) unmutated; the functions they
 call are mutated, and tools/mutation_fresh_caches.py empties the caches before each test
@@ -175,15 +176,18 @@ def results(work: Path, module: Module) -> dict[str, int]:
     return codes
 
 
-def rerun_timeouts(work: Path, module: Module, children: int, env: dict) -> list[str]:
-    """Run the mutants that timed out in the last run of ``module`` again, keeping every
-    other mutant's result (mutmut itself may reset them on a run by name)."""
+def rerun(work: Path, module: Module, children: int, env: dict, survivors: bool) -> list[str]:
+    """Run the mutants that timed out (and, with ``survivors``, those that survived) in
+    the last run of ``module`` again, keeping every other mutant's result: mutmut resets
+    them on a run by name or after a test file changed (a kill stays a kill as long as
+    no test was weakened)."""
     metas = list((work / "mutants").glob(module.path.replace(".py", ".py.meta")))
     saved = {meta: json.loads(meta.read_text(encoding="utf-8")) for meta in metas}
-    timed = sorted(k for k, v in results(work, module).items() if v in TIMEOUTS)
+    timed = sorted(k for k, v in results(work, module).items()
+                   if v in TIMEOUTS or (survivors and v not in KILLED))
     if timed:
         cmd = [sys.executable, "-m", "mutmut", "run", "--max-children", str(children), *timed]
-        with open(work / "mutmut-timeouts.log", "w") as log:
+        with open(work / "mutmut-again.log", "w") as log:
             subprocess.run(cmd, cwd=work, env=env, stdout=log, stderr=subprocess.STDOUT)
         for meta, old in saved.items():
             new = json.loads(meta.read_text(encoding="utf-8"))["exit_code_by_key"]
@@ -195,18 +199,19 @@ def rerun_timeouts(work: Path, module: Module, children: int, env: dict) -> list
 
 
 def run(name: str, module: Module, children: int, again: bool = True,
-        timeouts: bool = False) -> dict:
+        timeouts: bool = False, survivors: bool = False) -> dict:
     """Run (or, with again=False, only report the last run of; with timeouts=True, run
-    the timed-out mutants of the last run again) one module's mutants."""
+    the timed-out mutants of the last run again, and with survivors=True the survivors
+    too) one module's mutants."""
     work = WORK / name
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(work / "mutants"), str(ROOT / "tools")])}
     seconds = float("nan")
-    show = again or timeouts   # a recount keeps the run's diffs
-    if timeouts:
+    show = again or timeouts or survivors   # a recount keeps the run's diffs
+    if timeouts or survivors:
         if not (work / "mutants").is_dir():
             raise SystemExit(f"{name}: not run yet (no {work / 'mutants'})")
         start = time.monotonic()
-        rerun_timeouts(work, module, children, env)
+        rerun(work, module, children, env, survivors)
         seconds = time.monotonic() - start
         again = False
     if again:
@@ -255,6 +260,8 @@ def main(argv=None) -> int:
                         help="run nothing: score the last run again (after naming equivalents)")
     parser.add_argument("--timeouts", action="store_true",
                         help="run the mutants that timed out in the last run again, keep the rest")
+    parser.add_argument("--survivors", action="store_true",
+                        help="as --timeouts, and the survivors too (after adding tests)")
     args = parser.parse_args(argv)
     if args.list:
         for name, m in MODULES.items():
@@ -268,7 +275,7 @@ def main(argv=None) -> int:
           f"{'equiv':>6} {'score':>7} {'seconds':>8} {'load':>5}", flush=True)
     for name in args.modules or list(MODULES):
         r = run(name, MODULES[name], args.children, again=not args.recount,
-                timeouts=args.timeouts)
+                timeouts=args.timeouts, survivors=args.survivors)
         rows.append(r)
         print(f"{name:12} {r['mutants']:7} {r['killed']:7} {r['timeouts']:8} {r['survived']:8} "
               f"{r['equivalent']:6} {100 * r['score']:6.1f}% {r['seconds']:8.0f} "
