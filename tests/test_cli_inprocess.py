@@ -826,7 +826,7 @@ def test_run_opens_the_window_asked_for_and_q_closes_it(capsys, rooms, tmp_path,
     monkeypatch.chdir(tmp_path)
     env = dict(os.environ, DISPLAY=display)
     seen: dict = {}
-    running = threading.Event()
+    running, returned = threading.Event(), threading.Event()
 
     def ctrl_c(signum, frame):
         if running.is_set():   # never pytest's own handler
@@ -850,13 +850,19 @@ def test_run_opens_the_window_asked_for_and_q_closes_it(capsys, rooms, tmp_path,
                 while not list(tmp_path.glob("*.png")) and time.monotonic() < end:
                     time.sleep(0.1)
                 time.sleep(0.5)   # written whole
-            xdotool(env, "key", "--window", window, "q")
+            # not checked: the window may close between q's press and its release, which
+            # xdotool then reports as an error; main() returning 0 shows that q worked
+            subprocess.run(["xdotool", "key", "--window", window, "q"], env=env, timeout=30,
+                           capture_output=True)
+            if not returned.wait(60):
+                raise AssertionError("q did not close the window")
         except Exception as e:   # noqa: BLE001 - the test reads it below
             seen["error"] = repr(e)
             os.kill(os.getpid(), signal.SIGINT)
 
     def run_window(*extra, snapshot=False):
         seen.clear()
+        returned.clear()
         before = signal.signal(signal.SIGINT, ctrl_c)
         helper = threading.Thread(target=person, args=(snapshot,))
         running.set()
@@ -865,6 +871,7 @@ def test_run_opens_the_window_asked_for_and_q_closes_it(capsys, rooms, tmp_path,
             status = cli.main(["run", str(rooms), "--node", "n1", "--yaw", "30", "--pitch",
                                "-10", "--fov", "70", *extra, "--transition", "none"])
         finally:
+            returned.set()
             running.clear()
             helper.join()
             time.sleep(0.05)   # a late signal handled by ctrl_c before pytest's is back
