@@ -762,8 +762,8 @@ def test_serve_serves_the_site_of_web_until_ctrl_c(capsys, tmp_path, monkeypatch
         """Waits for serve's line (or for its page: the line comes before it), fetches
         each file, then presses Ctrl-C."""
         try:
-            deadline = time.monotonic() + 120
-            while not said and time.monotonic() < deadline:
+            deadline = time.monotonic() + 120   # or until main() returned (a failure)
+            while not said and time.monotonic() < deadline and serving.is_set():
                 if select.select([read], [], [], 0.2)[0]:
                     said.append(os.read(read, 4096).decode())
                 elif answers(f"http://127.0.0.1:{port}/"):   # serving: the line was said
@@ -837,10 +837,12 @@ def test_run_opens_the_window_asked_for_and_q_closes_it(capsys, rooms, tmp_path,
         if no window came."""
         try:
             end, window = time.monotonic() + 180, None
-            while window is None and time.monotonic() < end:
+            while window is None and time.monotonic() < end and not returned.is_set():
                 with contextlib.suppress(subprocess.TimeoutExpired):
-                    window = xdotool(env, "search", "--sync", "--name",
-                                     "^tour: test tour - ").split()[0]
+                    window = subprocess.run(
+                        ["xdotool", "search", "--sync", "--name", "^tour: test tour - "],
+                        env=env, check=True, capture_output=True, text=True,
+                        timeout=5).stdout.split()[0]
             seen["title"] = xdotool(env, "getwindowname", window).strip()
             geometry = xdotool(env, "getwindowgeometry", window)
             seen["size"] = tuple(map(int, geometry.split("Geometry:")[1].split()[0].split("x")))
