@@ -890,3 +890,32 @@ def test_run_opens_the_window_asked_for_and_q_closes_it(capsys, rooms, tmp_path,
     (saved,) = tmp_path.glob("*.png")
     mse = ((image(saved).astype(float) - expect) ** 2).mean()
     assert mse <= 255 ** 2 / 10 ** 4, mse                    # PSNR ≥ 40 dB
+
+
+def test_ctrl_c_in_this_process_is_one_line_and_exit_130(capsys, monkeypatch):
+    """A real SIGINT while `tour schema` writes (sent from its stdout's write): main()
+    says so in one line and exits 130 (the child-process test above is xfail)."""
+    import io
+    import signal
+
+    armed = [True]
+
+    def ctrl_c(signum, frame):
+        if armed[0]:   # once, and never pytest's own handler
+            armed[0] = False
+            raise KeyboardInterrupt
+
+    class Terminal(io.StringIO):
+        def write(self, text):
+            if armed[0]:
+                os.kill(os.getpid(), signal.SIGINT)
+            return super().write(text)
+
+    before = signal.signal(signal.SIGINT, ctrl_c)
+    try:
+        monkeypatch.setattr("sys.stdout", Terminal())
+        status = cli.main(["schema"])
+    finally:
+        armed[0] = False
+        signal.signal(signal.SIGINT, before)
+    assert (status, capsys.readouterr().err) == (130, "tour schema: interrupted\n")
