@@ -239,3 +239,25 @@ def test_a_storey_cut_above_its_floor_has_hotspots_for_that_storey_only(walls, t
     node = tour.load(path).nodes["ground"]
     assert node.floor == "ground"
     assert [h.target for h in node.object.hotspots] == ["a", "b", "c"]
+
+
+def test_with_room_titles_each_room_gets_one_hotspot_at_its_middle_node(walls, tmp_path):
+    from tour.bake import bake
+    from tour.tourfile import save
+
+    path = bake(walls, tmp_path, grid=1.5, size=16, workers=1, progress=False)
+    t = tour.load(path)
+    for n in t.nodes.values():  # the walls model's two rooms, as an IFC's spaces name them
+        n.title = "West" if n.x < 4 else "East"
+    save(t, path)
+    bake_object(walls, tmp_path, "doll", columns=4, rows=1, tilt=(50, 50), size=(64, 48),
+                cut=2.0, workers=1, progress=False)
+    t = tour.load(path)
+    spots = t.nodes["doll"].object.hotspots
+    assert sorted(t.nodes[h.target].title for h in spots) == ["East", "West"]
+    for h in spots:
+        room = [n for n in t.nodes.values() if n.title == t.nodes[h.target].title]
+        middle = np.mean([(n.x, n.y) for n in room], axis=0)
+        nearest = min(np.hypot(n.x - middle[0], n.y - middle[1]) for n in room)
+        here = t.nodes[h.target]
+        assert np.hypot(here.x - middle[0], here.y - middle[1]) == nearest

@@ -9,9 +9,11 @@ go through the bake's machinery: the same renderers, workers or Dask cluster,
 atomic writes, bake log and manifest, so a killed bake resumes.
 
 Added to a tour that exists, the node links to its start and gets a hotspot
-per room, as near as the nodes tell: the nodes of the storey it shows (the
-highest floor below the cut), kept at least ``ROOM_SPACING`` apart (the
-first of each cluster, in the file's order).
+per room of the storey it shows (the highest floor below the cut): where the
+nodes carry room titles (``tour bake`` takes them from an IFC's spaces), the
+node of each title nearest the middle of that room's nodes; untitled nodes
+are kept at least ``ROOM_SPACING`` apart (the first of each cluster, in the
+file's order).
 """
 
 from __future__ import annotations
@@ -142,14 +144,23 @@ def _join(tour: Tour, node: Node, cut) -> None:
     node.floor = below[-1].id if below else (floors[0].id if floors else None)
     cubes = [n for n in tour.nodes.values() if n.kind != "object" and n.id != node.id
              and (node.floor is None or n.floor == node.floor)]
+    rooms: dict[str, list[Node]] = {}
+    for n in cubes:
+        if n.title:
+            rooms.setdefault(n.title, []).append(n)
+    # each room's node nearest its nodes' middle; the untitled ones as before
+    chosen = {min(group, key=lambda n, m=np.mean([(k.x, k.y) for k in group], axis=0):
+                  float(np.hypot(n.x - m[0], n.y - m[1]))).id for group in rooms.values()}
     placed: list[np.ndarray] = []
     for n in cubes:
+        if n.title and n.id not in chosen:
+            continue
         eye = np.array(tour.eye(n.id), float)
         if cut is not None and node.floor is None and eye[2] >= cut:
             continue
         if cut is not None:  # an eye above the cut is drawn just under it
             eye[2] = min(eye[2], cut - 0.2)
-        if any(np.linalg.norm(eye[:2] - p[:2]) < ROOM_SPACING for p in placed):
+        if not n.title and any(np.linalg.norm(eye[:2] - p[:2]) < ROOM_SPACING for p in placed):
             continue
         placed.append(eye)
         node.object.hotspots.append(ObjectHotspot(n.id, tuple(round(float(v), 3) for v in eye)))
