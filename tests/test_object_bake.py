@@ -17,7 +17,7 @@ import tour
 from scene_models import (_coloured, boxes_obj, psnr, walls_boxes, walls_model,
                           write_vtp)
 from tour import orbit
-from tour.bake.objects import ROOM_SPACING, bake_object
+from tour.bake.objects import ROOM_SPACING, bake_object, room_of
 from tour.images import read_image
 
 SIZE = (160, 120)
@@ -247,16 +247,18 @@ def test_with_room_titles_each_room_gets_one_hotspot_at_its_middle_node(walls, t
 
     path = bake(walls, tmp_path, grid=1.5, size=16, workers=1, progress=False)
     t = tour.load(path)
-    for n in t.nodes.values():  # the walls model's two rooms, as an IFC's spaces name them
-        n.title = "West" if n.x < 4 else "East"
+    for i, n in enumerate(t.nodes.values()):  # two rooms, numbered as the bake titles them
+        n.title = f"{'West' if n.x < 4 else 'East'} {i + 1}"
     save(t, path)
     bake_object(walls, tmp_path, "doll", columns=4, rows=1, tilt=(50, 50), size=(64, 48),
                 cut=2.0, workers=1, progress=False)
     t = tour.load(path)
     spots = t.nodes["doll"].object.hotspots
-    assert sorted(t.nodes[h.target].title for h in spots) == ["East", "West"]
+    assert sorted(room_of(t.nodes[h.target].title) for h in spots) == ["East", "West"]
+    assert sorted(h.title for h in spots) == ["East", "West"]  # labelled by the room
     for h in spots:
-        room = [n for n in t.nodes.values() if n.title == t.nodes[h.target].title]
+        room = [n for n in t.nodes.values()
+                if room_of(n.title) == room_of(t.nodes[h.target].title)]
         middle = np.mean([(n.x, n.y) for n in room], axis=0)
         nearest = min(np.hypot(n.x - middle[0], n.y - middle[1]) for n in room)
         here = t.nodes[h.target]

@@ -10,8 +10,9 @@ atomic writes, bake log and manifest, so a killed bake resumes.
 
 Added to a tour that exists, the node links to its start and gets a hotspot
 per room of the storey it shows (the highest floor below the cut): where the
-nodes carry room titles (``tour bake`` takes them from an IFC's spaces), the
-node of each title nearest the middle of that room's nodes; untitled nodes
+nodes carry room titles (``tour bake`` takes them from an IFC's spaces and
+numbers them: "Küche 1", "Küche 2"), the node of each room nearest the middle
+of that room's nodes; untitled nodes
 are kept at least ``ROOM_SPACING`` apart (the first of each cluster, in the
 file's order).
 """
@@ -19,6 +20,7 @@ file's order).
 from __future__ import annotations
 
 import math
+import re
 import sys
 from pathlib import Path
 
@@ -136,6 +138,12 @@ def _model_box(scene: Path, kind: str, up: str, cut):
     return corners.mean(axis=0), corners
 
 
+def room_of(title: str) -> str:
+    """The room a node's title names: the bake numbers a room's nodes
+    ("Küche 1", "Küche 2"), so the number is left out."""
+    return re.sub(r"\s+\d+$", "", title)
+
+
 def _join(tour: Tour, node: Node, cut) -> None:
     """Link the object node from the tour's start and give it a hotspot per
     room (see the module docstring); its floor is the highest one below the cut."""
@@ -147,7 +155,7 @@ def _join(tour: Tour, node: Node, cut) -> None:
     rooms: dict[str, list[Node]] = {}
     for n in cubes:
         if n.title:
-            rooms.setdefault(n.title, []).append(n)
+            rooms.setdefault(room_of(n.title), []).append(n)
     # each room's node nearest its nodes' middle; the untitled ones as before
     chosen = {min(group, key=lambda n, m=np.mean([(k.x, k.y) for k in group], axis=0):
                   float(np.hypot(n.x - m[0], n.y - m[1]))).id for group in rooms.values()}
@@ -163,7 +171,8 @@ def _join(tour: Tour, node: Node, cut) -> None:
         if not n.title and any(np.linalg.norm(eye[:2] - p[:2]) < ROOM_SPACING for p in placed):
             continue
         placed.append(eye)
-        node.object.hotspots.append(ObjectHotspot(n.id, tuple(round(float(v), 3) for v in eye)))
+        node.object.hotspots.append(ObjectHotspot(n.id, tuple(round(float(v), 3) for v in eye),
+                                                  room_of(n.title) if n.title else ""))
     start = tour.start if tour.start != node.id else None
     if start is not None:
         node.links = [Link(start)]
