@@ -127,15 +127,19 @@ def test_the_readmes_bake_command_on_the_ifc_house(tmp_path):
     out = tmp_path / "house"
     tour_file = tmp_path / "house.yaml"
     # README: tour bake …/AC14-FZK-Haus.ifc -o assets/house --tour-file tours/house.yaml
-    #         --grid 2 --up y --size 1024 (here 8-pixel faces)
+    #         --grid 2 --up y --size 1024 --open 'IfcDoor*' --depth-size 128 (here
+    #         8-pixel faces, the tests' draft preset, and no depth)
     r = subprocess.run([sys.executable, "-m", "tour", "bake", str(IFC), "-o", str(out),
                         "--tour-file", str(tour_file), "--grid", "2", "--up", "y",
-                        "--size", "8"], capture_output=True, text=True, timeout=900,
+                        "--size", "8", "--open", "IfcDoor*", "--no-depth"],
+                       capture_output=True, text=True, timeout=900,
                        env={**os.environ, "PYTHONPATH": str(ROOT)})
     assert r.returncode == 0, r.stderr
     t = tour.load(tour_file)
     assert len(t.floors) == 2 and len(t.nodes) >= 20
     shipped = tour.load(ROOT / "tours" / "house.yaml")
-    assert len(t.nodes) == len(shipped.nodes)
+    cubes = {n for n, v in shipped.nodes.items() if v.kind != "object"}  # not the dollhouse
+    assert set(t.nodes) == cubes
+    assert [n.title for n in t.nodes.values()] == [shipped.nodes[n].title for n in t.nodes]
     cube = t.node(t.start).load_cube()
     assert cube.size == 8 and all(cube.faces[f].std() > 0 for f in g.FACES)

@@ -225,12 +225,16 @@ def test_positions_of_the_demo_house_come_back_from_its_export(tmp_path, fmt):
     room.mkdir()
     direction_room(16).save(room / "{face}.png")
     for n in t.nodes.values():
-        n.faces = room / "{face}.png"
+        if n.kind != "object":
+            n.faces = room / "{face}.png"
     for f in t.floors.values():
         f.plan = None
     house = save(t, tmp_path / "house.yaml")
     back, report = import_tour(export_tour(house, fmt, tmp_path / "site"), tmp_path / "back.yaml")
     got = load(back)
+    # the dollhouse (an object node) is left out: no web format holds one
+    assert set(got.nodes) == {n for n, v in t.nodes.items() if v.kind != "object"}
+    t.nodes = {n: v for n, v in t.nodes.items() if v.kind != "object"}
     assert aligned({n: (v.x, v.y) for n, v in t.nodes.items()},
                    {n: (v.x, v.y) for n, v in got.nodes.items()}) < 0.2
     residuals = [float(line.split("within ")[1].split("°")[0]) for line in report]

@@ -28,7 +28,7 @@ def test_validate_is_clean_on_the_demo_house():
     assert (r.returncode, r.stderr) == (0, "")
 
 
-@pytest.mark.parametrize("node, a, b", [("floor0-03", "ny", "pz"),   # a lintel 45° above
+@pytest.mark.parametrize("node, a, b", [("floor0-02", "nx", "py"),   # a room's corner 45° off
                                         ("floor1-13", "px", "ny"),   # a corner behind a railing
                                         ("floor0-16", "px", "pz")])  # wall meets ceiling
 def test_a_scene_edge_along_a_cube_edge_is_clean_but_a_turn_or_exchange_is_not(node, a, b):
@@ -63,9 +63,9 @@ def test_a_steady_step_is_forgiven_on_at_most_two_edges_a_face_and_three_in_all(
 def test_faces_under_32_px_forgive_no_scene_edge():
     import cv2
 
-    # floor0-16's wall meeting the ceiling, at 24 px: a steady step on its own
+    # floor0-06's room corner, at 24 px: a steady step on its own
     faces = {f: cv2.resize(a, (24, 24), interpolation=cv2.INTER_AREA)
-             for f, a in demo_faces("floor0-16").items()}
+             for f, a in demo_faces("floor0-06").items()}
     assert seams.SCENE_EDGE_SIZE == 32
     s = seams.score(faces)
     assert s.scene_edges(s.disagreeing()) == s.disagreeing() != []

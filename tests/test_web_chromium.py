@@ -64,9 +64,11 @@ def tour():
 def test_opens_clean_and_stays_in_its_folder(page, tour):
     page.open()
     assert page.hash()["node"] == tour.start
-    # the neighbours' faces are fetched ahead (prefetch), from the folder
+    # the neighbours' faces are fetched ahead (prefetch), from the folder; an
+    # object node (the dollhouse) has frames, not a faces script
+    cubes = [n for n in tour.neighbours(tour.start) if tour.nodes[n].kind != "object"]
     page.page.wait_for_function(f"document.querySelectorAll('head script').length >= "
-                                f"{1 + len(tour.neighbours(tour.start))}")
+                                f"{1 + len(cubes)}")
     page.frame()
     assert page.errors == []
     assert page.outside() == []

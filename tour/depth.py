@@ -15,13 +15,15 @@ from __future__ import annotations
 import errno
 import os
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import numpy as np
-
-from . import geometry as g
 from . import headers
 from .atomic import replacing
 from .errors import TourError
+from .facenames import FACES
+
+if TYPE_CHECKING:  # numpy is imported where pixels are touched: tour info reads none
+    import numpy as np
 
 SUFFIX = ".depth.exr"
 CHANNEL = "Z"
@@ -35,12 +37,14 @@ def face_paths(source) -> list[Path]:
         return [Path(p) for p in source]
     text = str(source)
     if "{face}" in text:
-        return [Path(text.replace("{face}", f)) for f in g.FACES]
-    return [Path(source) / f"{f}{SUFFIX}" for f in g.FACES]
+        return [Path(text.replace("{face}", f)) for f in FACES]
+    return [Path(source) / f"{f}{SUFFIX}" for f in FACES]
 
 
 def read_face(path) -> np.ndarray:
     """One depth face as an (N, N) float32 array of metres (``inf``: nothing hit)."""
+    import numpy as np
+
     from .images import _c_output_silenced, _openexr
 
     path = Path(path)
@@ -77,6 +81,8 @@ def problems(cube) -> list[str]:
     checked that they are six square faces of one size): each must be
     positive, and finite or ``inf``. Any size will do: depth is looked up
     by direction, not by colour pixel."""
+    import numpy as np
+
     found = []
     for f, a in cube.faces.items():
         bad = ~(a > 0)  # NaN, zero, negative and -inf alike
@@ -103,6 +109,8 @@ def store_face(path, depth: np.ndarray, compact: bool = False) -> Path:
     ``compact`` packs with PXR24: float32 rounded to 24 bits (a relative error
     below 2^-16, 1.5e-5), a quarter of the lossless ZIP's size on a rendering
     (ZIP barely packs the low bits of float distances)."""
+    import numpy as np
+
     from .images import _openexr
 
     path = Path(path)
@@ -128,12 +136,12 @@ def load(source):
     """The depth cube a ``depth`` source names, as a CubeMap of float32 faces."""
     from .cubemap import CubeMap
 
-    return CubeMap({f: read_face(p) for f, p in zip(g.FACES, face_paths(source))})
+    return CubeMap({f: read_face(p) for f, p in zip(FACES, face_paths(source))})
 
 
 def save(cube, source) -> list[Path]:
     """Write a depth CubeMap to the six files ``source`` names; returns them."""
     paths = face_paths(source)
-    for f, p in zip(g.FACES, paths):
+    for f, p in zip(FACES, paths):
         write_face(p, cube.faces[f])
     return paths

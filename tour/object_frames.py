@@ -10,7 +10,7 @@ from .errors import TourError
 def frame_problems(grid, decode: bool = True) -> tuple[tuple[int, int] | None, list[str]]:
     """(the frames' (width, height) or None, problems as "what: fix" texts).
     ``decode`` reads every frame's pixels, not only its header."""
-    from . import headers, images
+    from . import headers
 
     problems: list[str] = []
     missing = []
@@ -23,8 +23,10 @@ def frame_problems(grid, decode: bool = True) -> tuple[tuple[int, int] | None, l
                 continue
             try:
                 size = headers.image_size(path)
-                if decode:
-                    images.read_image(path)
+                if decode:  # images (numpy, OpenCV) only then: tour info reads headers
+                    from .images import read_image
+
+                    read_image(path)
             except TourError as e:
                 problems.append(f"frame ({column}, {row}): {e}")
                 continue

@@ -64,13 +64,35 @@ def import_tour(source, output, fmt: str | None = None) -> tuple[Path, list[str]
     return write_tour(src, Path(output))
 
 
+def cubes_only(tour, fmt: str):
+    """The tour without its object nodes (and the links to them), which none
+    of the formats holds; each one left out is said on stderr."""
+    import copy
+    import sys
+
+    objects = [n for n, node in tour.nodes.items() if node.kind == "object"]
+    if not objects:
+        return tour
+    for n in objects:
+        print(f"tour export: object node {n} left out: {fmt} has no object movies "
+              "(tour web shows them)", file=sys.stderr)
+    t = copy.deepcopy(tour)
+    for n in objects:
+        del t.nodes[n]
+    for node in t.nodes.values():
+        node.links = [link for link in node.links if link.target not in objects]
+    if t.start in objects:
+        t.start = next(iter(t.nodes))
+    return t
+
+
 def export_tour(tour, fmt: str, output) -> Path:
     """`tour export`: write ``tour`` as format ``fmt`` into the folder ``output``."""
     from ..tourfile import load
     from .folder import Folder
 
     mod = module(fmt, True)
-    t = load(tour) if not hasattr(tour, "nodes") else tour
+    t = cubes_only(load(tour) if not hasattr(tour, "nodes") else tour, fmt)
     with Folder(Path(output), f"tour export --to {fmt}") as out:
         mod.write(t, out)
     return Path(output)
