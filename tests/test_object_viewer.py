@@ -232,3 +232,12 @@ def test_the_s_key_names_the_frame(viewer, tmp_path):
     viewer.press("Right")
     viewer.press("s")
     assert [p.name for p in tmp_path.iterdir()] == ["obj_frame01_1.png"]
+
+
+def test_spot_labels_are_drawn_in_any_language():
+    # the FZK-Haus's rooms are German: "Küche" has the advance of "Kuche" and its dots
+    from tour.viewer.object_node import label_ink
+
+    a, b = label_ink("Küche"), label_ink("Kuche")
+    assert a.shape == b.shape and a.max() == 255
+    assert (a != b).any() and (a[: a.shape[0] // 3] > b[: b.shape[0] // 3]).any()

@@ -20,6 +20,7 @@ from __future__ import annotations
 import math
 import time
 from collections import OrderedDict
+from functools import lru_cache
 
 import cv2
 import numpy as np
@@ -40,6 +41,8 @@ ZOOM_STEP = 1.25
 KEEP_FRAMES = 72
 #: hotspot disc radius and the pick radius around it, window pixels
 SPOT_RADIUS = 9
+#: points of the spots' labels
+LABEL_SIZE = 15
 PICK_RADIUS = 16
 SPOT_COLOUR = (255, 0, 255)
 SPOT_HOVER = (255, 220, 0)
@@ -274,11 +277,22 @@ class ObjectView:
         return out
 
     def _draw_label(self, out, target, x, y) -> None:
-        title = self.titles.get(target, target)
-        org = (int(x) + SPOT_RADIUS + 6, int(y) + 5)
-        cv2.putText(out, title, org, cv2.FONT_HERSHEY_SIMPLEX, 0.5, (0, 0, 0), 3, cv2.LINE_AA)
-        cv2.putText(out, title, org, cv2.FONT_HERSHEY_SIMPLEX, 0.5, (255, 255, 255), 1,
-                    cv2.LINE_AA)
+        """A spot's title right of it, white on a dark outline, in VTK's own
+        font (any language: "Küche", not OpenCV's ASCII-only "K??che")."""
+        ink = label_ink(self.titles.get(target, target))
+        h, w = ink.shape
+        x0, y0 = int(x) + SPOT_RADIUS + 4, int(y) - h // 2
+        H, W = out.shape[:2]
+        a0, b0 = max(0, -y0), max(0, -x0)
+        a1, b1 = min(h, H - y0), min(w, W - x0)
+        if a1 <= a0 or b1 <= b0:
+            return
+        ink = ink[a0:a1, b0:b1]
+        outline = cv2.dilate(ink, np.ones((3, 3), np.uint8))
+        region = out[y0 + a0:y0 + a1, x0 + b0:x0 + b1].astype(np.float32)
+        region *= 1 - outline[..., None] / 255.0                  # the dark outline
+        region += (255.0 - region) * (ink[..., None] / 255.0)     # the white text over it
+        out[y0 + a0:y0 + a1, x0 + b0:x0 + b1] = region.astype(np.uint8)
 
     def draw(self, size) -> None:
         """Upload the picture if what it shows changed (frame, zoom, hover, size)."""
@@ -306,3 +320,24 @@ def check_frames(node) -> None:
         read_image(path)
     except TourError as e:
         raise TourError(f"node {node.id}: {e}") from None
+
+
+@lru_cache(maxsize=256)
+def label_ink(text: str) -> np.ndarray:
+    """The coverage (H×W uint8, 255 = ink) of ``text`` in VTK's Arial at
+    LABEL_SIZE points, with a pixel of margin for the outline."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkRenderingFreeType import vtkFreeTypeTools
+
+    prop = vtk.vtkTextProperty()
+    prop.SetFontFamilyToArial()
+    prop.SetFontSize(LABEL_SIZE)
+    prop.SetColor(1.0, 1.0, 1.0)
+    image, dims = vtk.vtkImageData(), [0, 0]
+    if not text or not vtkFreeTypeTools.GetInstance().RenderString(prop, text, 72, image, dims):
+        return np.zeros((1, 1), np.uint8)
+    e = image.GetExtent()
+    rgba = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(e[3] - e[2] + 1,
+                                                                   e[1] - e[0] + 1, -1)
+    ink = np.ascontiguousarray(rgba[::-1, :, 3])[:max(dims[1], 1), :max(dims[0], 1)]
+    return np.pad(ink, 1)
