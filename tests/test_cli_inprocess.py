@@ -633,12 +633,11 @@ def test_opencv_running_out_of_memory_is_one_line_too(capsys, rooms, tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
-@pytest.mark.xfail(strict=False, reason="a bug: Ctrl-C while VTK runs a Python observer "
-                   "ends tour movie with VTK's 'Caught a Ctrl-C within python, exiting "
-                   "program.', exit 1, and its hidden .OUT.* folder of frames left behind")
 def test_ctrl_c_is_one_line_and_exit_130(rooms, tmp_path):
     """A real SIGINT to a running `tour movie`, in a child process: sent in-process it
-    could reach pytest itself (seen in a clean-clone CI run, which it ended)."""
+    could reach pytest itself (seen in a clean-clone CI run, which it ended). Raised
+    inside a Python observer VTK calls, it made VTK end the process (exit 1, its
+    frames left): the movie holds it back to between frames (DeferredInterrupt)."""
     import signal
     import subprocess
     import sys
@@ -896,7 +895,7 @@ def test_run_opens_the_window_asked_for_and_q_closes_it(capsys, rooms, tmp_path,
 
 def test_ctrl_c_in_this_process_is_one_line_and_exit_130(capsys, monkeypatch):
     """A real SIGINT while `tour schema` writes (sent from its stdout's write): main()
-    says so in one line and exits 130 (the child-process test above is xfail)."""
+    says so in one line and exits 130 (as the child-process test above)."""
     import io
     import signal
 

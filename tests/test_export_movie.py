@@ -138,3 +138,23 @@ def test_bad_movie_output_is_one_line_and_writes_nothing(tour_path, tmp_path):
                         "-o", str(tmp_path / "pan.avi")], capture_output=True, text=True)
     assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1
     assert "Traceback" not in r.stderr and list(tmp_path.iterdir()) == []
+
+
+def test_ctrl_c_during_rendering_waits_for_the_check_between_frames():
+    """VTK ends the process on a KeyboardInterrupt inside a Python observer it
+    calls; inside DeferredInterrupt a real SIGINT is only noted, then raised by
+    check() (or at the block's end), and the handler before it comes back."""
+    import os
+    import signal
+
+    from tour.render_window import DeferredInterrupt
+
+    before = signal.getsignal(signal.SIGINT)
+    with pytest.raises(KeyboardInterrupt):
+        with DeferredInterrupt() as ctrl_c:
+            os.kill(os.getpid(), signal.SIGINT)   # handled here, not by pytest
+            assert ctrl_c.pending                  # noted, nothing raised yet
+            ctrl_c.check()
+    assert signal.getsignal(signal.SIGINT) is before
+    with DeferredInterrupt() as ctrl_c:
+        ctrl_c.check()                             # nothing pending: no interrupt

@@ -49,3 +49,41 @@ def window_pixels(window) -> np.ndarray:
     w, h, _ = image.GetDimensions()
     pixels = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, 3)
     return np.ascontiguousarray(pixels[::-1])
+
+
+class DeferredInterrupt:
+    """Ctrl-C while VTK renders, held back to a point where Python code runs.
+
+    A KeyboardInterrupt raised inside a Python observer that VTK calls makes
+    VTK's wrapping end the process at once ("Caught a Ctrl-C within python,
+    exiting program.", exit 1), leaving half-written output behind. Within
+    ``with DeferredInterrupt() as ctrl_c:`` a SIGINT is only noted, and
+    ``ctrl_c.check()`` (between frames) raises it where our clean-up runs.
+    Outside the main thread it changes nothing."""
+
+    def __init__(self):
+        self.pending = False
+        self._previous = None
+
+    def __enter__(self) -> "DeferredInterrupt":
+        import signal
+        import threading
+
+        if threading.current_thread() is threading.main_thread():
+            self._previous = signal.signal(signal.SIGINT, self._note)
+        return self
+
+    def _note(self, signum, frame) -> None:
+        self.pending = True
+
+    def check(self) -> None:
+        if self.pending:
+            self.pending = False
+            raise KeyboardInterrupt
+
+    def __exit__(self, *exc) -> None:
+        import signal
+
+        if self._previous is not None:
+            signal.signal(signal.SIGINT, self._previous)
+        self.check()

@@ -16,6 +16,7 @@ from typing import Iterator
 import numpy as np
 
 from ..errors import TourError
+from ..render_window import DeferredInterrupt
 from .snapshot import _look, _tour, initial_view, offscreen_viewer
 from .video import open_writer
 
@@ -121,8 +122,9 @@ def movie(tour, output, node=None, path=None, turns=1.0, seconds=12.0, fps=30.0,
 
     t = _tour(tour)
     steps = plan_frames(t, node, path, turns, seconds, fps, view)
-    with open_writer(output, size, fps) as writer:
+    with open_writer(output, size, fps) as writer, DeferredInterrupt() as ctrl_c:
         for frame in tqdm(_render(t, steps, size), total=len(steps), desc="movie",
                           unit="frame", leave=False, disable=None):
+            ctrl_c.check()   # Ctrl-C ends the movie here, never inside VTK
             writer.write(frame)
     return writer.path
