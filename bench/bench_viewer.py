@@ -160,10 +160,11 @@ def jumps(v, rounds: int) -> tuple[float, ...]:
     which a shared machine's load does not inflate as it does the wall time."""
     t = v.tour
     warm, warm2, cold, full, warm_cpu, cold_cpu, turn_cpu = [], [], [], [], [], [], []
-    far = sorted(t.nodes)
+    cubes = {n for n, node in t.nodes.items() if node.kind != "object"}  # not the dollhouse
+    far = sorted(cubes)
     for i in range(rounds):
         v.settle()
-        near = t.neighbours(v.state.node)
+        near = [n for n in t.neighbours(v.state.node) if n in cubes]
         v.cache.load_now(near[0])
         quiet_decoders(v)                # as for the cold jump: no decoder running
         while v.idle():
@@ -250,7 +251,7 @@ def main(argv=None) -> int:
 
     frames, rounds = (40, 3) if args.quick else (120, 7)
     v = house_viewer()
-    print(f"demo house (33 nodes, six 1024² JPEG faces each), window {WINDOW[0]}×{WINDOW[1]} "
+    print(f"demo house (46 nodes, six 1024² JPEG faces each, and a dollhouse), window {WINDOW[0]}×{WINDOW[1]} "
           f"offscreen (EGL); machine: {machine(v.scene.window)}")
     v.render()
     v.settle()
@@ -301,7 +302,7 @@ def main(argv=None) -> int:
     for walk in (False, True):
         new, new_what = memory_at_rest(DEFAULT_CACHE_MB, walk)
         old, old_what = memory_at_rest(1024, walk)
-        when = "after a walk through all 33 nodes" if walk else "after opening and settling"
+        when = "after a walk through all 46 nodes" if walk else "after opening and settling"
         print(f"  {when}: --cache-mb {DEFAULT_CACHE_MB} (default) {new:.0f} MB [{new_what}]; "
               f"--cache-mb 1024 (the old default) {old:.0f} MB [{old_what}]; new/old {new / old:.2f}  ({load()})")
     from bench_flight import run as flight  # the fly transition, in the same run
