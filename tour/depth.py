@@ -45,16 +45,11 @@ def read_face(path) -> np.ndarray:
     """One depth face as an (N, N) float32 array of metres (``inf``: nothing hit)."""
     import numpy as np
 
-    from .images import _c_output_silenced, _openexr
+    from .images import exr_channels
 
     path = Path(path)
-    face_size(path)
-    exr = _openexr()
-    try:
-        with _c_output_silenced(), exr.File(str(path)) as f:
-            channels = {k: c.pixels for k, c in f.channels().items()}
-    except (RuntimeError, ValueError, TypeError) as e:
-        raise headers.corrupt(path, e) from None
+    face_size(path)   # a missing file named as a depth file
+    channels = exr_channels(path)
     for name in (CHANNEL, "Y", "R"):
         if name in channels:
             a = channels[name]

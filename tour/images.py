@@ -189,14 +189,20 @@ def _openexr():
     return OpenEXR
 
 
-def _read_exr(path: Path) -> np.ndarray:
+def exr_channels(path) -> dict:
+    """An EXR's channels by name (arrays), its size checked from the header
+    first; a damaged file is one TourError."""
     headers.exr_size(path)
     exr = _openexr()
     try:
         with _c_output_silenced(), exr.File(str(path)) as f:
-            channels = {k: c.pixels for k, c in f.channels().items()}
+            return {k: c.pixels for k, c in f.channels().items()}
     except (RuntimeError, ValueError, TypeError) as e:
         raise headers.corrupt(path, e) from None
+
+
+def _read_exr(path: Path) -> np.ndarray:
+    channels = exr_channels(path)
     for name in ("RGB", "RGBA"):
         if name in channels:
             a = channels[name][..., :3]

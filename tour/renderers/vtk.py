@@ -153,15 +153,7 @@ class VTKRenderer(Renderer):
         t = math.tan(math.radians(fov) / 2) * (h + 2 * guard) / h
         wide = math.degrees(2 * math.atan(t))
         W, H = k * (w + 2 * guard), k * (h + 2 * guard)
-        camera = self.renderer.GetActiveCamera()
-        eye = np.asarray(eye, float)
-        camera.SetPosition(*eye)
-        camera.SetFocalPoint(*(eye + np.asarray(forward, float)))
-        camera.SetViewUp(*np.asarray(up, float))
-        camera.SetViewAngle(wide)
-        # far: just past the model's farthest bounding-box corner from this eye
-        far = float(np.linalg.norm(self.corners - eye, axis=1).max()) * 1.01 + 0.1
-        camera.SetClippingRange(NEAR, max(far, 2 * NEAR))
+        self._aim(eye, forward, up, wide)
         self.window.SetSize(W, H)
         # the offsets take effect only in polygon-offset mode, a process-wide
         # setting: switch it on for this render and restore it
@@ -211,7 +203,8 @@ class VTKRenderer(Renderer):
 
     def _aim(self, eye, forward, up, fov: float) -> None:
         """Point the camera (vertical aperture ``fov``) and fit the clipping
-        range to the model around ``eye``, as ``view`` does."""
+        range to the model around ``eye``: the far plane just past the model's
+        farthest bounding-box corner from this eye."""
         camera = self.renderer.GetActiveCamera()
         eye = np.asarray(eye, float)
         camera.SetPosition(*eye)
