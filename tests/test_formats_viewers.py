@@ -143,7 +143,9 @@ fetch("tour.json").then(r => r.json()).then(function (tour) {{
     container: document.getElementById('p'), adapter: PhotoSphereViewer.CubemapAdapter,
     panorama: node.panorama, sphereCorrection: node.sphereCorrection, navbar: false,
     minFov: {fov}, maxFov: {fov}, defaultZoomLvl: 0}});
-  viewer.addEventListener('ready', function () {{ window.ready = true; }}, {{once: true}});
+  viewer.addEventListener('ready', function () {{   // and drawn once after it
+    requestAnimationFrame(() => requestAnimationFrame(() => {{ window.ready = true; }}));
+  }}, {{once: true}});
 }});
 window.look = function (yaw, pitch) {{ viewer.rotate({{yaw: yaw, pitch: pitch}});
   var p = viewer.getPosition(); return [p.yaw, p.pitch]; }};
@@ -160,7 +162,15 @@ def test_psv_shows_every_direction_where_it_should_with_a_yaw_offset(tmp_path):
 
     def look(page, yaw, pitch):
         y, p = page.evaluate(f"look({math.radians(yaw)}, {math.radians(pitch)})")
-        frame(page)
+        # PSV uploads the cube's faces after 'ready', one by one: the picture is
+        # read once two frames in a row are the same (at most ~5 s)
+        before = None
+        for _ in range(100):
+            frame(page)
+            now = picture(page)
+            if before is not None and np.array_equal(now, before):
+                break
+            before = now
         return math.degrees(y), math.degrees(p)
 
     check_views(site, PSV_PAGE.format(size=SIZE, fov=FOV), look, ready="window.ready === true",
