@@ -37,7 +37,7 @@ from vtkmodules.vtkRenderingOpenGL2 import (vtkCameraPass, vtkRenderPassCollecti
 from ..render_window import render_window, window_pixels
 from .base import Renderer, parse_options
 from .vtk_environment import (BOUNCE, GROUND, HORIZON, SKY_COLOUR, SUN, SUN_COLOUR, ZENITH,
-                              environment_faces, skybox, sun_and_sky)
+                              environment_faces, skybox, sun_and_sky, directional_light)
 from .vtk_scene import load_actors, vtk_messages
 
 DEFAULTS = {
@@ -267,16 +267,7 @@ def ray_distance(window_z: np.ndarray, projection: np.ndarray) -> np.ndarray:
 
 
 def _default_lights() -> list[vtkLight]:
-    lights = []
-    for toward, intensity, colour in DEFAULT_LIGHTS:
-        light = vtkLight()
-        light.SetPositional(False)
-        light.SetFocalPoint(0, 0, 0)
-        light.SetPosition(*toward)
-        light.SetIntensity(intensity)
-        light.SetColor(*colour)
-        lights.append(light)
-    return lights
+    return [directional_light(toward, intensity, colour) for toward, intensity, colour in DEFAULT_LIGHTS]
 
 
 def _material(actor, ambient: float) -> None:

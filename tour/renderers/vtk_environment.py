@@ -95,19 +95,19 @@ def sun_and_sky(sun: float, sky_lights: int, sky_share: float, centre,
     weak one from below for light bounced off the floors), which cast none: without bounced light a closed room would be black. The fills
     are omni point lights ``reach`` beyond ``centre`` (nearly parallel over
     the model), because VTK's shadow maps skip exactly such lights."""
-    lights = [_light(SUN, sun, SUN_COLOUR)]
+    lights = [directional_light(SUN, sun, SUN_COLOUR)]
     for k in range(sky_lights):
         a = math.radians(45 + 360 * k / sky_lights)
         e = math.radians(50)
         toward = np.array((math.cos(a) * math.cos(e), math.sin(a) * math.cos(e), math.sin(e)))
-        fill = _light(np.asarray(centre) + reach * toward, sky_share / sky_lights, SKY_COLOUR)
+        fill = directional_light(np.asarray(centre) + reach * toward, sky_share / sky_lights, SKY_COLOUR)
         fill.SetPositional(True)
         fill.SetConeAngle(180.0)  # omni: no shadow map (vtkShadowMapBakerPass)
         fill.SetFocalPoint(*centre)
         fill.SetAttenuationValues(1.0, 0.0, 0.0)
         lights.append(fill)
     # light bounced off the floors, so that ceilings are not black
-    bounce = _light(np.asarray(centre) - reach * np.array((0.1, 0.2, 1.0)), BOUNCE, (1.0, 0.97, 0.92))
+    bounce = directional_light(np.asarray(centre) - reach * np.array((0.1, 0.2, 1.0)), BOUNCE, (1.0, 0.97, 0.92))
     bounce.SetPositional(True)
     bounce.SetConeAngle(180.0)
     bounce.SetFocalPoint(*centre)
@@ -116,7 +116,8 @@ def sun_and_sky(sun: float, sky_lights: int, sky_share: float, centre,
     return lights
 
 
-def _light(toward, intensity: float, colour) -> vtkLight:
+def directional_light(toward, intensity: float, colour) -> vtkLight:
+    """A light from direction ``toward`` (a point at infinity), fixed in the world."""
     light = vtkLight()
     light.SetPositional(False)
     light.SetFocalPoint(0, 0, 0)

@@ -142,6 +142,12 @@ class Scene:
         self.node, self.yaw_offset = node_id, node.yaw_offset
         self.edges.SetOrientation(0.0, 0.0, -node.yaw_offset)
         self.hotspots.show(self.tour, node_id)
+        self._arrive(node_id)
+
+    def _arrive(self, node_id: str) -> None:
+        """What every node shown updates: the plan, the title, the window's
+        name, the view."""
+        node = self.tour.nodes[node_id]
         self.plan.current = node_id
         self.plan.show(node.floor if self.tour.floors else None, self.size)
         floor = self.tour.floors.get(node.floor) if node.floor else None
@@ -165,12 +171,7 @@ class Scene:
         self.edges.SetVisibility(False)
         self.hotspots.hide_all()
         self.node, self.yaw_offset = node_id, 0.0
-        self.plan.current = node_id
-        self.plan.show(node.floor if self.tour.floors else None, self.size)
-        floor = self.tour.floors.get(node.floor) if node.floor else None
-        self.hud.set_title(node.label(), (floor.name or floor.id) if floor else None)
-        self.window.SetWindowName(f"tour: {self.tour.name} - {node_id}")
-        self.set_look(self.look)
+        self._arrive(node_id)
 
     def refine(self, pyramid: Pyramid) -> None:
         """Swap in a better pyramid of the node shown (no fade), a few faces
