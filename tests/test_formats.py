@@ -339,7 +339,7 @@ def test_krpano_lat_lng_give_positions(tours, tmp_path):
     assert [round(n.x - got.nodes["n0"].x, 3) for n in got.nodes.values()] == [0, 2, 4]
 
 
-@pytest.mark.parametrize("fmt", ["pannellum", "marzipano"])
+@pytest.mark.parametrize("fmt", ["pannellum", "marzipano", "psv"])
 def test_the_export_page_loads_only_files_it_holds_with_the_viewers_licence(tmp_path, fmt):
     # A hostile tour name must stay text: no </script> or markup gets through.
     import re
@@ -352,9 +352,10 @@ def test_the_export_page_loads_only_files_it_holds_with_the_viewers_licence(tmp_
     assert "<title>&lt;/script&gt;&lt;b&gt;x&lt;/b&gt;&amp;</title>" in page
     loaded = re.findall(r'(?:src|href)="([^"]+)"', page)
     assert f"vendor/{fmt}/{fmt}.js" in loaded and all((site / u).is_file() for u in loaded), loaded
-    licence = {"pannellum": "COPYING", "marzipano": "LICENSE"}[fmt]
+    licence = {"pannellum": "COPYING", "marzipano": "LICENSE", "psv": "LICENSES.txt"}[fmt]
     assert "Permission is hereby granted" in (site / "vendor" / fmt / licence).read_text() \
         or "Apache License" in (site / "vendor" / fmt / licence).read_text()
     faces = (site / "tour-faces.js").read_text()
-    images = [p for p in site.rglob("*") if p.suffix in (".png", ".jpg") and "vendor" not in p.parts]
+    images = [p for p in site.rglob("*") if p.suffix in (".png", ".jpg") and "vendor" not in p.parts
+              and p.name != "plan.png"]  # PSV's plan is not shown by its page
     assert len(images) == 12 and all(str(p.relative_to(site)) in faces for p in images)

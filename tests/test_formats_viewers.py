@@ -1,8 +1,10 @@
 """`tour export` opened in the real viewer it targets, headless Chromium:
 direction-coloured faces, and at each view the pixels show the directions
-they should (issue 13). Pannellum and Marzipano: the index.html the export
-writes, with the viewer it vendors (tour/formats/vendor/), opened from
-file://; three.js 0.185.1 is vendored in tests/vendor/three (MIT)."""
+they should, the pixel under each link points at its target, and a click on
+it moves there (issue 13). Pannellum, Marzipano and PSV (with its
+virtual-tour plugin): the index.html the export writes, with the viewer it
+vendors (tour/formats/vendor/), opened from file://; three.js 0.185.1 is
+vendored in tests/vendor/three (MIT)."""
 
 from __future__ import annotations
 
@@ -25,8 +27,8 @@ from web_pages import chromium
 VENDOR = Path(__file__).resolve().parent / "vendor"
 
 #: Drawn over the panorama by the export's page: hidden when pixels are read.
-CHROME = ".pnlm-controls-container, .pnlm-load-box, .pnlm-hotspot-base, .link " \
-         "{display: none !important}"
+CHROME = ".pnlm-controls-container, .pnlm-load-box, .pnlm-hotspot-base, .link, " \
+         ".psv-navbar, .psv-loader-container {display: none !important}"
 
 
 @contextmanager
@@ -132,49 +134,36 @@ def test_pannellum_export_opened_from_file_shows_every_direction_where_it_should
     check_views(site, None, pannellum_look, ready="window.viewerLoaded === true")
 
 
-PSV_PAGE = """<!DOCTYPE html><html><head><link rel="stylesheet" href="psv.css">
-<style>.psv-navbar, .psv-loader-container {{display: none !important}}</style></head>
-<body style="margin:0"><div id="p" style="width:{size}px;height:{size}px"></div>
-<script src="psv.js"></script><script>
-window.ready = false;
-fetch("tour.json").then(r => r.json()).then(function (tour) {{
-  var node = tour.nodes[0];
-  window.viewer = new PhotoSphereViewer.Viewer({{
-    container: document.getElementById('p'), adapter: PhotoSphereViewer.CubemapAdapter,
-    panorama: node.panorama, sphereCorrection: node.sphereCorrection, navbar: false,
-    minFov: {fov}, maxFov: {fov}, defaultZoomLvl: 0}});
-  viewer.addEventListener('ready', function () {{   // and drawn once after it
-    requestAnimationFrame(() => requestAnimationFrame(() => {{ window.ready = true; }}));
-  }}, {{once: true}});
-}});
-window.look = function (yaw, pitch) {{ viewer.rotate({{yaw: yaw, pitch: pitch}});
-  var p = viewer.getPosition(); return [p.yaw, p.pitch]; }};
-</script></body></html>"""
+def psv_look(page, yaw, pitch):
+    """PSV: radians, pitch up, in the corrected sphere's frame (ours, the
+    yaw offset taken off by sphereCorrection); the view's vertical field is
+    set by the zoom level, linear from maxFov 90 (level 0) to minFov 30 (100)."""
+    y, p = page.evaluate(f"""viewer.zoom({(90 - FOV) / 60 * 100});
+        viewer.rotate({{yaw: {math.radians(yaw)}, pitch: {math.radians(pitch)}}});
+        var p = viewer.getPosition(); [p.yaw, p.pitch]""")
+    settled(page)
+    return math.degrees(y), math.degrees(p)
+
+
+def settled(page):
+    """PSV uploads the cube's faces after it is ready, one by one: wait until
+    two frames in a row show the same (at most ~5 s)."""
+    before = None
+    for _ in range(100):
+        frame(page)
+        now = picture(page)
+        if before is not None and np.array_equal(now, before):
+            return
+        before = now
 
 
 @pytest.mark.slow
-def test_psv_shows_every_direction_where_it_should_with_a_yaw_offset(tmp_path):
-    # Faces whose yaw 0 looks 30° east of north: the viewer, given
-    # sphereCorrection, must show world directions where they are.
+def test_psv_export_opened_from_file_shows_every_direction_where_it_should_with_a_yaw_offset(tmp_path):
+    # Faces whose yaw 0 looks 30° east of north: PSV, given sphereCorrection,
+    # must show world directions where they are. The export's own page, its
+    # PSV and virtual-tour plugin vendored in tour/formats/vendor/psv.
     site = export_tour(one_room(tmp_path, yaw_offset=30.0), "psv", tmp_path / "site")
-    for name in ("psv.js", "psv.css"):
-        shutil.copy(Path(__file__).resolve().parents[1] / "tour" / "web" / "vendor" / name, site)
-
-    def look(page, yaw, pitch):
-        y, p = page.evaluate(f"look({math.radians(yaw)}, {math.radians(pitch)})")
-        # PSV uploads the cube's faces after 'ready', one by one: the picture is
-        # read once two frames in a row are the same (at most ~5 s)
-        before = None
-        for _ in range(100):
-            frame(page)
-            now = picture(page)
-            if before is not None and np.array_equal(now, before):
-                break
-            before = now
-        return math.degrees(y), math.degrees(p)
-
-    check_views(site, PSV_PAGE.format(size=SIZE, fov=FOV), look, ready="window.ready === true",
-                yaw_offset=30.0)
+    check_views(site, None, psv_look, ready="window.currentNode !== undefined", yaw_offset=30.0)
 
 
 GLTF_PAGE = """<!DOCTYPE html><html><body style="margin:0">
@@ -235,28 +224,47 @@ def target_direction(tour_file, node: str, target: str) -> np.ndarray:
     return d / np.linalg.norm(d)
 
 
+#: Each viewer's page: when it has shown its first node, the node it shows,
+#: the link elements, and how to look (our yaw and pitch, in the frame
+#: the viewer takes them in).
+LINK_PAGES = {
+    "marzipano": ("window.current !== undefined",
+                  "Object.keys(scenes).filter(k => scenes[k] === window.current)[0]",
+                  ".link", marzipano_look),
+    "pannellum": ("window.viewerLoaded === true", "viewer.getScene()", ".pnlm-hotspot-base",
+                  pannellum_look),
+    "psv": ("window.currentNode !== undefined", "tour.getCurrentNode().id", ".link", psv_look),
+}
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize("viewer", ["marzipano", "pannellum"])
+@pytest.mark.parametrize("viewer", ["marzipano", "pannellum", "psv"])
 def test_the_pixel_under_each_link_hotspot_points_at_its_target(tmp_path, viewer):
-    # Three rooms in a row along +x: from the middle one, one link east, one west.
+    # Three rooms in a row along +x: from the middle one, one link east, one
+    # west; the middle one's faces turned 30° east (its yaw offset), which
+    # Marzipano and Pannellum take their views and hotspots in, PSV not.
+    from tour.tourfile import load, save
+
+    from directions import turned_back
+
     tour = rooms(tmp_path, 3, start="n1")
+    t = load(tour)
+    t.nodes["n1"].yaw_offset = 30.0
+    save(t, tour)
     site = export_tour(tour, viewer, tmp_path / "site")
     # Over HTTP this time, without the faces as data: URIs (the page works
     # from file:// with them and from a server without).
     (site / "tour-faces.js").unlink()
-    selector = ".link" if viewer == "marzipano" else ".pnlm-hotspot-base"
+    ready, shown, selector, look = LINK_PAGES[viewer]
+    turn = 0.0 if viewer == "psv" else 30.0
     with http_folder(site) as base, chromium() as browser:
         page = browser.new_page(viewport={"width": SIZE, "height": SIZE})
         page.goto(base + "index.html")
-        page.wait_for_function("window.current !== undefined" if viewer == "marzipano"
-                               else "window.viewerLoaded === true", timeout=30000)
-        page.add_style_tag(content=".pnlm-controls-container, .pnlm-load-box "
-                           "{display: none !important}")
+        page.wait_for_function(ready, timeout=30000)
+        page.add_style_tag(content=".pnlm-controls-container, .pnlm-load-box, .psv-navbar, "
+                           ".psv-loader-container {display: none !important}")
         for yaw in (90, -90):  # look down toward each link in turn
-            if viewer == "marzipano":
-                marzipano_look(page, yaw, -25)
-            else:
-                pannellum_look(page, yaw, -25)
+            look(page, yaw - turn, -25)
             centres = hotspot_centres(page, selector)
             page.add_style_tag(content=f"{selector} {{visibility: hidden !important}}")
             frame(page)
@@ -267,5 +275,10 @@ def test_the_pixel_under_each_link_hotspot_points_at_its_target(tmp_path, viewer
             assert len(seen) == 1, centres
             x, y = (int(round(v)) for v in seen[0])
             got = decode(image[y - 2:y + 3, x - 2:x + 3].mean((0, 1)))[0]
-            err = angles_deg(got, target_direction(tour, "n1", target))
+            want = turned_back(30.0) @ target_direction(tour, "n1", target)
+            err = angles_deg(got, want)
             assert err < 2.0, (viewer, target, err)
+        # a click on the west link (the one in view) goes to n0
+        assert page.evaluate(shown) == "n1"
+        page.mouse.click(x, y)
+        page.wait_for_function(f"{shown} === 'n0'", timeout=30000)

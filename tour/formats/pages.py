@@ -1,5 +1,5 @@
-"""The index.html that makes a Pannellum or Marzipano export a tour one can
-open: the real viewer (vendored in tour/formats/vendor/ with its licence,
+"""The index.html that makes a Pannellum, Marzipano or PSV export a tour one
+can open: the real viewer (vendored in tour/formats/vendor/ with its licence,
 copied into the export's vendor/), the configuration inline, and every face
 or tile also as a ``data:`` URI in ``tour-faces.js``, a classic script, so
 that the page works opened from ``file://`` (the viewers load images with
@@ -14,7 +14,8 @@ from importlib import resources
 
 #: What each viewer's page needs from the package, by name in vendor/.
 VENDOR = {"pannellum": ("pannellum.js", "pannellum.css", "COPYING", "README"),
-          "marzipano": ("marzipano.js", "LICENSE", "README")}
+          "marzipano": ("marzipano.js", "LICENSE", "README"),
+          "psv": ("psv.js", "psv.css", "LICENSES.txt")}
 MIME = {".png": "image/png", ".jpg": "image/jpeg", ".jpeg": "image/jpeg"}
 
 
@@ -109,3 +110,44 @@ function show(id) {{ window.current = scenes[id]; scenes[id].scene.switchTo({{tr
 show(scenes[START] ? START : APP_DATA.scenes[0].id);
 </script>"""
     write_page(out, "marzipano", title, body, images)
+
+
+def psv_page(out, doc: dict, title: str, images: list[str]) -> None:
+    """index.html for a PSV export: ``doc`` is tour.json's content, shown by
+    PSV's virtual-tour plugin (2d render mode: each link a disc where its
+    ``position`` says, clicked to go to the node)."""
+    body = f"""<link rel="stylesheet" href="vendor/psv/psv.css">
+<style>.link {{width: 28px; height: 28px; border-radius: 50%; padding: 0;
+  background: rgba(240, 200, 40, 0.8); border: 2px solid #000; box-sizing: border-box;
+  cursor: pointer}}</style>
+</head><body><div id="pano"></div>
+<script src="vendor/psv/psv.js"></script>
+<script src="tour-faces.js"></script>
+<script>
+// The tour as tour.json holds it, faces taken from tour-faces.js if there.
+var FACES = window.TOUR_FACES || {{}};
+var TOUR = {script_json(doc)};
+function face(u) {{ return FACES[u] || u; }}
+var nodes = TOUR.nodes.map(function (n) {{
+  var p = n.panorama;
+  if (typeof p === 'string') {{ p = face(p); }}
+  else {{ p = {{}}; Object.keys(n.panorama).forEach(function (k) {{ p[k] = face(n.panorama[k]); }}); }}
+  return {{id: n.id, name: n.name, panorama: p, sphereCorrection: n.sphereCorrection,
+          links: n.links, data: n.data}};
+}});
+var start = nodes.filter(function (n) {{ return n.id === TOUR.startNodeId; }})[0] || nodes[0];
+var view = (start.data && start.data.view) || {{yaw: 0, pitch: 0, fov: 90}};
+var RAD = Math.PI / 180;
+window.viewer = new PhotoSphereViewer.Viewer({{
+  container: document.getElementById('pano'), adapter: PhotoSphereViewer.CubemapAdapter,
+  defaultYaw: view.yaw * RAD, defaultPitch: view.pitch * RAD,
+  defaultZoomLvl: Math.max(0, Math.min(100, (90 - view.fov) / 60 * 100)),
+  plugins: [[PhotoSphereViewer.VirtualTourPlugin, {{
+    nodes: nodes, startNodeId: start.id, renderMode: '2d',
+    arrowStyle: {{element: function (link) {{
+      var e = document.createElement('button'); e.className = 'link';
+      e.dataset.target = link.nodeId; return e; }}, size: {{width: 28, height: 28}}}}}}]]}});
+window.tour = viewer.getPlugin(PhotoSphereViewer.VirtualTourPlugin);
+tour.addEventListener('node-changed', function (e) {{ window.currentNode = e.node.id; }});
+</script>"""
+    write_page(out, "psv", title, body, images)

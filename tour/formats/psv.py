@@ -3,7 +3,8 @@
 ``name``, ``panorama`` with faces left front right back top bottom or one
 equirectangular image, ``links`` with ``nodeId`` and ``position {yaw,
 pitch}`` in radians of the corrected sphere, ``sphereCorrection.pan`` our yaw
-offset in radians). Positions: ``map {x, y}``, pixels of the plan image whose
+offset in radians). The export's index.html shows it in PSV with its
+virtual-tour plugin (tour/formats/pages.py), from file:// too. Positions: ``map {x, y}``, pixels of the plan image whose
 world rectangle is ``map.extent`` (our key: PSV's map has no metres), or
 ``gps`` [longitude, latitude] when that is what a tour has.
 """
@@ -112,6 +113,7 @@ def write(t, out) -> None:
     from ..web.site import plan_image, plan_pixel
     from .folder import encode
     from .hotspots import face_suffix, link_hotspots, node_faces
+    from .pages import psv_page
 
     floor = t.nodes[t.start].floor if t.floors else ""
     plan, extent = plan_image(t, floor or "")
@@ -145,3 +147,4 @@ def write(t, out) -> None:
            "floors": {fid: {"name": f.name, "z": f.z} for fid, f in t.floors.items()},
            "nodes": nodes}
     out.put("tour.json", finite_json(doc).encode("utf-8"))
+    psv_page(out, doc, t.name, [f for n in nodes for f in n["panorama"].values()])
