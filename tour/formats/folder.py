@@ -87,7 +87,10 @@ def _radiance_picture(array: np.ndarray) -> bytes:
     return data.tobytes()
 
 
-def encode(array: np.ndarray, suffix: str, quality: int = 95) -> bytes:
+def encode(array: np.ndarray, suffix: str, quality: int = 95, png_level: int = 6) -> bytes:
+    """An 8-bit image as the bytes of a JPEG (``quality``), PPM, PNG (zlib
+    level ``png_level``: 1 is three times as quick, 25 % larger) or, for
+    float images, a Radiance picture."""
     from PIL import Image
 
     if suffix == ".hdr":
@@ -99,5 +102,5 @@ def encode(array: np.ndarray, suffix: str, quality: int = 95) -> bytes:
     elif suffix == ".ppm":
         image.save(buf, "PPM")
     else:
-        image.save(buf, "PNG")
+        image.save(buf, "PNG", compress_level=png_level)
     return buf.getvalue()

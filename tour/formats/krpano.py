@@ -4,7 +4,9 @@ hotspots ``<hotspot ath atv linkedscene>`` (degrees, ``atv`` positive
 downward) and the scene's ``heading`` (the world heading of its hlookat 0,
 our yaw offset) and ``lat``/``lng`` when present. Our own positions are kept
 as scene attributes ``tour_x tour_y tour_z tour_floor`` (krpano keeps
-attributes it does not know), so import after export needs no solving.
+attributes it does not know), so import after export needs no solving; a
+node id that is no krpano name (only a-z, 0-9 and _ are; the demo's
+``floor0-01`` is not) is named ``scene_NNN`` and kept as ``tour_id``.
 """
 
 from __future__ import annotations
@@ -73,12 +75,14 @@ def read(path: Path) -> Source:
     root = _parse(path)
     scenes, gps = [], {}
     names = [el.get("name") for el in root.iter("scene")]
+    #: krpano name -> our id (tour_id when our export had to rename it)
+    ids = {el.get("name"): el.get("tour_id") or el.get("name") for el in root.iter("scene")}
     for el in root.iter("scene"):
         sid = el.get("name")
         if not sid:
             raise TourError(f"{path}: a <scene> has no name; every scene needs one")
         where = f"{path}: scene {sid}"
-        s = Scene(id=sid, title=el.get("title", ""), convention=CONVENTION)
+        s = Scene(id=ids[sid], title=el.get("title", ""), convention=CONVENTION)
         if el.get("onstart", "").strip():
             raise TourError(f"{where}: onstart runs actions ({el.get('onstart')!r}), which "
                             "are not read; remove them or export the tour without them")
@@ -103,7 +107,7 @@ def read(path: Path) -> Source:
             s.position = xy + ((z,) if z is not None else ())
             s.floor = el.get("tour_floor")
         elif el.get("lat") is not None and el.get("lng") is not None:
-            gps[sid] = (_num(el, "lat", where), _num(el, "lng", where))
+            gps[s.id] = (_num(el, "lat", where), _num(el, "lng", where))
         view = el.find("view")
         if view is not None:
             s.view = View(yaw=_num(view, "hlookat", where, 0.0),
@@ -128,7 +132,7 @@ def read(path: Path) -> Source:
             if target not in names:
                 raise TourError(f"{where}: hotspot {h.get('name', '')} links to {target}, "
                                 "which is not a scene")
-            s.hotspots.append(Hotspot(target, _num(h, "ath", where, 0.0),
+            s.hotspots.append(Hotspot(ids[target], _num(h, "ath", where, 0.0),
                                       -_num(h, "atv", where, 0.0)))
         scenes.append(s)
     if gps and len(gps) == len(scenes):
@@ -139,6 +143,7 @@ def read(path: Path) -> Source:
             s.position = ((lng - lng0) * METRES_PER_DEGREE * math.cos(math.radians(lat0)),
                           (lat - lat0) * METRES_PER_DEGREE)
     start = root.get("tour_start") or (names[0] if names else None)
+    start = ids.get(start, start)
     eye = _num(root, "tour_eye_height", str(path), 1.6)
     return Source(path, root.get("title") or path.parent.name, scenes, start=start,
                   eye_height=eye, floors=_floors(root, path))
@@ -174,7 +179,8 @@ def write(t, out) -> None:
         v = n.view or View()
         z = f' tour_z="{n.z}"' if n.z is not None else ""
         floor = f" tour_floor={quoteattr(n.floor)}" if n.floor else ""
-        lines.append(f'  <scene name={quoteattr(names[nid])} title={quoteattr(n.label())} '
+        kept = f" tour_id={quoteattr(nid)}" if names[nid] != nid else ""
+        lines.append(f'  <scene name={quoteattr(names[nid])}{kept} title={quoteattr(n.label())} '
                      f'heading="{n.yaw_offset}" tour_x="{n.x}" tour_y="{n.y}" '
                      f'{z}{floor}>')
         lines.append(f'    <view hlookat="{round((v.yaw - n.yaw_offset + 180) % 360 - 180, 6)}" '

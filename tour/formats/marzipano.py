@@ -2,8 +2,9 @@
 (``var APP_DATA = {...}``) and ``tiles/{scene}/{z}/{f}/{y}/{x}.jpg``, faces f r
 b l u d. Angles are radians; a hotspot's (and a view's) pitch is positive
 *downward*, whatever the documentation says (Rectilinear.js rotates the
-projection by +pitch about x). No positions and no north: import solves both
-(positions.py), the first node's heading taken as north."""
+projection by +pitch about x). No start but the first scene (the Tool's page
+opens it), so the export writes the start first. No positions and no north:
+import solves both (positions.py), the first node's heading taken as north."""
 
 from __future__ import annotations
 
@@ -114,7 +115,9 @@ def write(t, out) -> None:
     ids = {nid: nid if re.fullmatch(r"[A-Za-z0-9_.-]+", nid) and nid not in (".", "..")
            else slug(nid, i) for i, nid in enumerate(t.nodes)}
     scenes, tiles = [], []
-    for nid, n in t.nodes.items():
+    first = [t.start] if t.start in t.nodes else []
+    for nid in first + [k for k in t.nodes if k not in first]:
+        n = t.nodes[nid]
         faces = node_faces(n, CONVENTION)
         size = next(iter(faces.values())).shape[0]
         tile = min(TILE, size)

@@ -176,7 +176,8 @@ def write_tour(src: Source, out: Path) -> tuple[Path, list[str]]:
 
             kept = []
             for key in _keys(s):
-                (folder / f"{key}.png").write_bytes(encode(s.arrays[key], ".png"))
+                # zlib level 1: a third of the time of level 6 on photographs
+                (folder / f"{key}.png").write_bytes(encode(s.arrays[key], ".png", png_level=1))
                 kept.append(final / folder.name / f"{key}.png")
             return kept, s.convention, None
 

@@ -1,0 +1,117 @@
+"""The demo house (tours/house.yaml, read only: 46 nodes, 1024-pixel JPEG
+faces) through each of the four web formats and back (issue 13): export
+then import gives back the same graph, positions, link bearings (within
+0.5°) and faces (≥ 40 dB: every face is a JPEG re-encoded), and import then
+export (the format's tour read in and written out again) gives back the
+same. One export of each format, shared by its assertions; slow."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from tour.formats import cubes_only, export_tour, import_tour
+from tour.tourfile import load
+
+HOUSE = "tours/house.yaml"
+WEB = ("pannellum", "marzipano", "krpano", "psv")
+#: Formats that keep our positions and yaw offsets; the others have them solved.
+KEEPS_POSITIONS = ("krpano", "psv")
+
+
+@pytest.fixture(scope="module")
+def house():
+    """The demo as the web formats can hold it: without its dollhouse (an
+    object node, which each export leaves out and says so)."""
+    return cubes_only(load(HOUSE), "a web format")
+
+
+@pytest.fixture(scope="module")
+def trips(tmp_path_factory):
+    """Per format, made when first asked for: the demo exported and imported
+    (``back``), that exported and imported again (``again``), the import's
+    report of solved positions. Each export is removed once imported (the
+    import copies what it keeps)."""
+    import shutil
+
+    root = tmp_path_factory.mktemp("house-trips")
+    made = {}
+
+    def trip(fmt: str):
+        if fmt not in made:
+            site = export_tour(HOUSE, fmt, root / fmt)
+            back, report = import_tour(site, root / f"{fmt}.yaml")
+            shutil.rmtree(site)
+            site = export_tour(back, fmt, root / f"{fmt}-again")
+            again, _ = import_tour(site, root / f"{fmt}-again.yaml")
+            shutil.rmtree(site)
+            made[fmt] = load(back), load(again), report
+        return made[fmt]
+
+    return trip
+
+
+def psnr(a: np.ndarray, b: np.ndarray) -> float:
+    """PSNR of two 8-bit faces in dB (inf when equal)."""
+    assert a.shape == b.shape and a.dtype == b.dtype == np.uint8, (a.shape, b.shape, a.dtype)
+    d = a.astype(np.int16) - b
+    mse = float(np.mean(d.astype(np.int32) ** 2))
+    return math.inf if mse == 0 else 10 * math.log10(255.0 ** 2 / mse)
+
+
+def aligned(a: dict, b: dict) -> float:
+    """Largest distance between two sets of 2D positions after the best
+    rotation and translation of ``b`` onto ``a``."""
+    ids = sorted(a)
+    pa = np.array([a[i] for i in ids], float)
+    pb = np.array([b[i] for i in ids], float)
+    ca, cb = pa - pa.mean(0), pb - pb.mean(0)
+    u, _, vt = np.linalg.svd(cb.T @ ca)
+    r = u @ np.diag([1, np.sign(np.linalg.det(u @ vt))]) @ vt
+    return float(np.linalg.norm(cb @ r - ca, axis=1).max())
+
+
+def bearing(t, i: str, j: str) -> float:
+    """The bearing of link i -> j in node i's own face frame (degrees)."""
+    a, b = t.nodes[i], t.nodes[j]
+    return math.degrees(math.atan2(b.x - a.x, b.y - a.y)) - a.yaw_offset
+
+
+def same_graph(a, b, fmt: str, tolerance: float) -> float:
+    """Same nodes, start, links and positions (kept exactly or, solved,
+    within ``tolerance`` after the best rigid alignment); the largest link
+    bearing difference, degrees."""
+    # (Marzipano has no start but its first scene: the export writes it first)
+    assert sorted(b.nodes) == sorted(a.nodes) and b.start == a.start, fmt
+    # the same links from each node (their order aside)
+    assert {n: set(v) for n, v in b.adjacency().items()} == \
+           {n: set(v) for n, v in a.adjacency().items()}, fmt
+    pa = {n: (v.x, v.y) for n, v in a.nodes.items()}
+    pb = {n: (v.x, v.y) for n, v in b.nodes.items()}
+    if fmt in KEEPS_POSITIONS:
+        assert pb == pa, fmt
+        assert {n: v.yaw_offset for n, v in b.nodes.items()} == \
+               {n: v.yaw_offset for n, v in a.nodes.items()}, fmt
+    else:
+        assert aligned(pa, pb) < tolerance, fmt
+    return max(abs((bearing(b, i, j) - bearing(a, i, j) + 180) % 360 - 180)
+               for i in a.nodes for j in a.neighbours(i))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("fmt", WEB)
+def test_the_demo_house_through_each_web_format_and_back(house, trips, fmt):
+    back, again, report = trips(fmt)
+    assert (len(report) == len(back.nodes)) == (fmt not in KEEPS_POSITIONS)
+    # export then import: the demo; import then export: the format's tour again
+    assert same_graph(house, back, fmt, tolerance=0.2) < 0.5
+    assert same_graph(back, again, fmt, tolerance=1e-3) < 0.5
+    worst = {"export-import": math.inf, "import-export": math.inf}
+    for nid in house.nodes:
+        ours, b, c = (t.nodes[nid].load_cube().faces for t in (house, back, again))
+        for f in ours:
+            worst["export-import"] = min(worst["export-import"], psnr(ours[f], b[f]))
+            worst["import-export"] = min(worst["import-export"], psnr(b[f], c[f]))
+    assert min(worst.values()) >= 40, (fmt, worst)
