@@ -29,28 +29,31 @@ def house():
 
 
 @pytest.fixture(scope="module")
-def trips(tmp_path_factory):
-    """Per format, made when first asked for: the demo exported and imported
-    (``back``), that exported and imported again (``again``), the import's
-    report of solved positions. Each export is removed once imported (the
-    import copies what it keeps)."""
+def trips(tmp_path_factory, request):
+    """Per format: the demo exported and imported (``back``), that exported
+    and imported again (``again``), the import's report of solved positions.
+    The four formats' trips run two at a time (the exports wait on fsync and
+    Pillow lets go of the GIL), only those of the tests selected; each
+    export removed once imported (the import copies what it keeps)."""
     import shutil
+    from concurrent.futures import ThreadPoolExecutor
 
     root = tmp_path_factory.mktemp("house-trips")
-    made = {}
 
     def trip(fmt: str):
-        if fmt not in made:
-            site = export_tour(HOUSE, fmt, root / fmt)
-            back, report = import_tour(site, root / f"{fmt}.yaml")
-            shutil.rmtree(site)
-            site = export_tour(back, fmt, root / f"{fmt}-again")
-            again, _ = import_tour(site, root / f"{fmt}-again.yaml")
-            shutil.rmtree(site)
-            made[fmt] = load(back), load(again), report
-        return made[fmt]
+        site = export_tour(HOUSE, fmt, root / fmt)
+        back, report = import_tour(site, root / f"{fmt}.yaml")
+        shutil.rmtree(site)
+        site = export_tour(back, fmt, root / f"{fmt}-again")
+        again, _ = import_tour(site, root / f"{fmt}-again.yaml")
+        shutil.rmtree(site)
+        return load(back), load(again), report
 
-    return trip
+    with ThreadPoolExecutor(2) as pool:
+        wanted = {item.callspec.params["fmt"] for item in request.session.items
+                  if item.module is request.module and hasattr(item, "callspec")}
+        made = {fmt: pool.submit(trip, fmt) for fmt in WEB if fmt in wanted}
+        yield lambda fmt: made[fmt].result()
 
 
 def psnr(a: np.ndarray, b: np.ndarray) -> float:
@@ -105,6 +108,9 @@ def same_graph(a, b, fmt: str, tolerance: float) -> float:
 def test_the_demo_house_through_each_web_format_and_back(house, trips, fmt):
     back, again, report = trips(fmt)
     assert (len(report) == len(back.nodes)) == (fmt not in KEEPS_POSITIONS)
+    # where positions were solved, each node's hotspots agree with them
+    residuals = [float(line.split("within ")[1].split("°")[0]) for line in report]
+    assert max(residuals, default=0.0) < 0.5, report
     # export then import: the demo; import then export: the format's tour again
     assert same_graph(house, back, fmt, tolerance=0.2) < 0.5
     assert same_graph(back, again, fmt, tolerance=1e-3) < 0.5
