@@ -359,3 +359,38 @@ def test_the_export_page_loads_only_files_it_holds_with_the_viewers_licence(tmp_
     images = [p for p in site.rglob("*") if p.suffix in (".png", ".jpg") and "vendor" not in p.parts
               and p.name != "plan.png"]  # PSV's plan is not shown by its page
     assert len(images) == 12 and all(str(p.relative_to(site)) in faces for p in images)
+
+
+def test_krpano_keeps_a_node_id_that_is_no_krpano_name(tours, tmp_path):
+    # krpano scene names are a-z, 0-9 and _ (its documentation); the demo's
+    # ids (floor0-01) are not: the scene is renamed and the id kept as tour_id.
+    import re
+    import xml.etree.ElementTree as ET
+
+    from tour.tourfile import save
+
+    t = load(tours["rooms"])
+    new = {"n0": "hall-1", "n1": "n1", "n2": "room.2"}
+    t.nodes = {new[k]: v for k, v in t.nodes.items()}
+    for k, v in t.nodes.items():
+        v.id = k
+        for link in v.links:
+            link.target = new[link.target]
+    t.start = "room.2"
+    renamed = save(t, tours["rooms"].parent / "renamed.yaml")
+    site = export_tour(renamed, "krpano", tmp_path / "site")
+    scenes = list(ET.parse(site / "tour.xml").getroot().iter("scene"))
+    assert all(re.fullmatch(r"[A-Za-z0-9_]+", s.get("name")) for s in scenes)
+    assert [s.get("tour_id") for s in scenes] == ["hall-1", None, "room.2"]
+    back = load(import_tour(site, tmp_path / "back.yaml")[0])
+    assert list(back.nodes) == ["hall-1", "n1", "room.2"] and back.start == "room.2"
+    assert back.adjacency() == t.adjacency()
+
+
+def test_marzipano_opens_at_the_start_its_first_scene(tours, tmp_path):
+    # Marzipano's data.js has no start but its first scene (the Tool's page
+    # opens scenes[0]): the export writes the start first.
+    from format_views import rooms
+
+    site = export_tour(rooms(tmp_path, 3, n=16, start="n1"), "marzipano", tmp_path / "site")
+    assert load(import_tour(site, tmp_path / "back.yaml")[0]).start == "n1"
