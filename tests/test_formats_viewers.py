@@ -4,7 +4,13 @@ they should, the pixel under each link points at its target, and a click on
 it moves there (issue 13). Pannellum, Marzipano and PSV (with its
 virtual-tour plugin): the index.html the export writes, with the viewer it
 vendors (tour/formats/vendor/), opened from file://; three.js 0.185.1 is
-vendored in tests/vendor/three (MIT)."""
+vendored in tests/vendor/three (MIT).
+
+krpano is NOT checked in a viewer: krpano is commercial and no copy of it can
+be had (none on PyPI, Debian or npm; npm's krpano, react-krpano and vue-krpano
+hold no krpano.js). Its tour.xml is checked against krpano's documentation
+(tests/test_formats.py::test_krpano_xml_follows_its_documented_form) and by
+the round trips only."""
 
 from __future__ import annotations
 
