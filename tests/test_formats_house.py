@@ -1,9 +1,10 @@
-"""The demo house (tours/house.yaml, read only: 46 nodes, 1024-pixel JPEG
-faces) through each of the four web formats and back (issue 13): export
-then import gives back the same graph, positions, link bearings (within
-0.5°) and faces (≥ 40 dB: every face is a JPEG re-encoded), and import then
-export (the format's tour read in and written out again) gives back the
-same. One export of each format, shared by its assertions; slow."""
+"""The demo house (tours/house.yaml, read only: 46 cube nodes of 1024-pixel
+JPEG faces, and the dollhouse, which no web format holds) through each of
+the four web formats and back (issue 13): export then import gives back the
+same graph, positions, link bearings (within 0.5°, as the hotspots the
+export wrote are) and faces (≥ 40 dB: every face is a JPEG re-encoded), and
+import then export (the format's tour read in and written out again) gives
+back the same. One export of each format, shared by its assertions; slow."""
 
 from __future__ import annotations
 
@@ -12,7 +13,7 @@ import math
 import numpy as np
 import pytest
 
-from tour.formats import cubes_only, export_tour, import_tour
+from tour.formats import cubes_only, export_tour, import_tour, module
 from tour.tourfile import load
 
 HOUSE = "tours/house.yaml"
@@ -42,12 +43,16 @@ def trips(tmp_path_factory, request):
 
     def trip(fmt: str):
         site = export_tour(HOUSE, fmt, root / fmt)
+        # the link hotspots as the export wrote them (krpano and PSV keep
+        # positions too, which import then takes instead)
+        hotspots = [(s.id, h.target, h.yaw) for s in module(fmt, False).read(site).scenes
+                    for h in s.hotspots]
         back, report = import_tour(site, root / f"{fmt}.yaml")
         shutil.rmtree(site)
         site = export_tour(back, fmt, root / f"{fmt}-again")
         again, _ = import_tour(site, root / f"{fmt}-again.yaml")
         shutil.rmtree(site)
-        return load(back), load(again), report
+        return load(back), load(again), report, hotspots
 
     with ThreadPoolExecutor(2) as pool:
         wanted = {item.callspec.params["fmt"] for item in request.session.items
@@ -106,7 +111,11 @@ def same_graph(a, b, fmt: str, tolerance: float) -> float:
 @pytest.mark.slow
 @pytest.mark.parametrize("fmt", WEB)
 def test_the_demo_house_through_each_web_format_and_back(house, trips, fmt):
-    back, again, report = trips(fmt)
+    back, again, report, hotspots = trips(fmt)
+    # every link's hotspot in the export points along the link
+    assert len(hotspots) == sum(len(house.neighbours(n)) for n in house.nodes)
+    assert max(abs((yaw - bearing(house, n, target) + 180) % 360 - 180)
+               for n, target, yaw in hotspots) < 0.5, fmt
     assert (len(report) == len(back.nodes)) == (fmt not in KEEPS_POSITIONS)
     # where positions were solved, each node's hotspots agree with them
     residuals = [float(line.split("within ")[1].split("°")[0]) for line in report]
