@@ -13,6 +13,7 @@ import math
 import numpy as np
 import pytest
 
+from test_formats import aligned, frame_bearing
 from tour.formats import cubes_only, export_tour, import_tour, module
 from tour.tourfile import load
 
@@ -69,24 +70,6 @@ def psnr(a: np.ndarray, b: np.ndarray) -> float:
     return math.inf if mse == 0 else 10 * math.log10(255.0 ** 2 / mse)
 
 
-def aligned(a: dict, b: dict) -> float:
-    """Largest distance between two sets of 2D positions after the best
-    rotation and translation of ``b`` onto ``a``."""
-    ids = sorted(a)
-    pa = np.array([a[i] for i in ids], float)
-    pb = np.array([b[i] for i in ids], float)
-    ca, cb = pa - pa.mean(0), pb - pb.mean(0)
-    u, _, vt = np.linalg.svd(cb.T @ ca)
-    r = u @ np.diag([1, np.sign(np.linalg.det(u @ vt))]) @ vt
-    return float(np.linalg.norm(cb @ r - ca, axis=1).max())
-
-
-def bearing(t, i: str, j: str) -> float:
-    """The bearing of link i -> j in node i's own face frame (degrees)."""
-    a, b = t.nodes[i], t.nodes[j]
-    return math.degrees(math.atan2(b.x - a.x, b.y - a.y)) - a.yaw_offset
-
-
 def same_graph(a, b, fmt: str, tolerance: float) -> float:
     """Same nodes, start, links and positions (kept exactly or, solved,
     within ``tolerance`` after the best rigid alignment); the largest link
@@ -104,7 +87,7 @@ def same_graph(a, b, fmt: str, tolerance: float) -> float:
                {n: v.yaw_offset for n, v in a.nodes.items()}, fmt
     else:
         assert aligned(pa, pb) < tolerance, fmt
-    return max(abs((bearing(b, i, j) - bearing(a, i, j) + 180) % 360 - 180)
+    return max(abs((frame_bearing(b, i, j) - frame_bearing(a, i, j) + 180) % 360 - 180)
                for i in a.nodes for j in a.neighbours(i))
 
 
@@ -114,7 +97,7 @@ def test_the_demo_house_through_each_web_format_and_back(house, trips, fmt):
     back, again, report, hotspots = trips(fmt)
     # every link's hotspot in the export points along the link
     assert len(hotspots) == sum(len(house.neighbours(n)) for n in house.nodes)
-    assert max(abs((yaw - bearing(house, n, target) + 180) % 360 - 180)
+    assert max(abs((yaw - frame_bearing(house, n, target) + 180) % 360 - 180)
                for n, target, yaw in hotspots) < 0.5, fmt
     assert (len(report) == len(back.nodes)) == (fmt not in KEEPS_POSITIONS)
     # where positions were solved, each node's hotspots agree with them
