@@ -4,9 +4,10 @@
 equirectangular image, ``links`` with ``nodeId`` and ``position {yaw,
 pitch}`` in radians of the corrected sphere, ``sphereCorrection.pan`` our yaw
 offset in radians). The export's index.html shows it in PSV with its
-virtual-tour plugin (tour/formats/pages.py), from file:// too. Positions: ``map {x, y}``, pixels of the plan image whose
-world rectangle is ``map.extent`` (our key: PSV's map has no metres), or
-``gps`` [longitude, latitude] when that is what a tour has.
+virtual-tour plugin (tour/formats/pages.py), from file:// too. Positions:
+``map {x, y}``, pixels of the plan image whose world rectangle is
+``map.extent`` (our key: PSV's map has no metres), or ``gps`` [longitude,
+latitude] when that is what a tour has.
 """
 
 from __future__ import annotations
