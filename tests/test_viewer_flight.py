@@ -2,22 +2,16 @@
 (depth_rooms.py): mid-flight frames against the exact view from the midpoint
 eye, the flight's ends, its timing rules, and distances through Viewer.measure.
 
-The mid-flight test takes its tour and pairs from the environment, so the
-lead runs it on the demo house once it is baked with depth:
-
-    TOUR_FLIGHT_TOUR=tours/house.yaml TOUR_FLIGHT_PAIRS=floor0-09:floor0-10,... \\
-        python -m pytest -s tests/test_viewer_flight.py -k mid_flight
-
-There the reference is a bake of a node at the midpoint eye (TOUR_FLIGHT_MID,
-a tour file whose node ``A~B`` holds the midpoint of A and B: see
-tools/midpoint_tour.py), viewed through CubeMap.view; it skips only when
-the pairs' nodes have no depth.
+Mid-flight frames are checked on the demo house too (slow): there the
+reference is a bake of a node at the midpoint eye of each pair, viewed
+through CubeMap.view; tests/assets/midflight/README.md says how they were
+made (tools/midpoint_tour.py).
 """
 
 import math
-import os
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -28,6 +22,9 @@ from tour.viewer import Viewer
 
 SIZE = (640, 360)
 VIEWS = [(60, -10), (20, 0), (100, -20), (60, 20), (200, -15)]
+ROOT = Path(__file__).resolve().parents[1]
+#: Nodes ``A_B`` at the midpoint eye of the demo's linked nodes A and B.
+MIDPOINTS = Path(__file__).parent / "assets" / "midflight" / "tour.yaml"
 
 
 @pytest.fixture(scope="module")
@@ -38,20 +35,6 @@ def room(tmp_path_factory):
 def psnr(a, b) -> float:
     mse = ((a.astype(float) - b.astype(float)) ** 2).mean()
     return float("inf") if mse == 0 else 10 * np.log10(255 ** 2 / mse)
-
-
-def _pairs():
-    text = os.environ.get("TOUR_FLIGHT_PAIRS")
-    return [tuple(p.split(":")) for p in text.split(",")] if text else [("a", "b"), ("a", "c"), ("b", "a")]
-
-
-def _reference(t, a, b, yaw, pitch):
-    """The exact view from the midpoint eye: traced for the room, or the
-    midpoint node ``a~b`` of TOUR_FLIGHT_MID through CubeMap.view."""
-    if os.environ.get("TOUR_FLIGHT_TOUR"):
-        mid = tour.load(os.environ["TOUR_FLIGHT_MID"])
-        return mid.nodes[f"{a}~{b}"].load_cube().view(yaw, pitch, 0.0, 90.0, SIZE)
-    return view((np.array(EYES[a]) + EYES[b]) / 2, yaw, pitch, 90.0, SIZE)
 
 
 def unseen(a, b, yaw, pitch) -> float:
@@ -75,14 +58,15 @@ def unseen(a, b, yaw, pitch) -> float:
     return float((~seen).mean())
 
 
-def test_mid_flight_frames_beat_the_cross_fade_and_leave_few_holes(room):
+def assert_mid_flight_frames_beat_the_cross_fade(t, pairs, reference, unseen_share):
+    """For each pair and view: the flight's frame at T = 0.5 against
+    ``reference(a, b, yaw, pitch)`` (PSNR, and that of the cross-fade of the
+    two end views), and the share of its pixels that neither node's mesh
+    covers; printed, then held to a gain of 3 dB and holes of at most 1 %
+    beyond ``unseen_share(a, b, yaw, pitch)``."""
     from tour.export.snapshot import _look, offscreen_viewer
     from tour.viewer.flight import frame_toward
 
-    t = tour.load(os.environ.get("TOUR_FLIGHT_TOUR") or room)
-    pairs = _pairs()
-    if any(t.nodes[n].depth is None for pair in pairs for n in pair):
-        pytest.skip(f"{t.path}: the nodes {pairs} have no depth yet (bake with depth)")
     rows = []
     with offscreen_viewer(t, SIZE, pairs[0][0], transition="fly") as v:
         for a, b in pairs:
@@ -93,21 +77,46 @@ def test_mid_flight_frames_beat_the_cross_fade_and_leave_few_holes(room):
                 mid = frame_toward(v, b, 0.5, stay=True)
                 holes = float(v.flight.holes().mean())
                 v.flight.finish()
-                ref = _reference(t, a, b, yaw, pitch)
-                # Holes allowed: 1 % beyond what neither eye can see (none known
-                # for a baked tour; the room's pillar hides a side of the table).
-                allowed = 0.0 if os.environ.get("TOUR_FLIGHT_TOUR") else unseen(a, b, yaw, pitch)
-                rows.append((a, b, yaw, pitch, psnr(mid, ref), psnr((ends[0] + ends[1]) / 2, ref),
-                             holes, allowed))
-    print("\npair     yaw pitch  flight dB  cross-fade dB  gain   holes  unseen")
-    for a, b, yaw, pitch, fly, fade, holes, allowed in rows:
-        print(f"{a}-{b:6} {yaw:4} {pitch:5}  {fly:8.2f}  {fade:12.2f}  {fly - fade:5.2f}  "
+                ref = reference(a, b, yaw, pitch)
+                rows.append((f"{a}>{b}", yaw, pitch, psnr(mid, ref),
+                             psnr((ends[0] + ends[1]) / 2, ref), holes, unseen_share(a, b, yaw, pitch)))
+    width = max(len(r[0]) for r in rows)
+    print(f"\n{'pair':{width}}  yaw pitch  flight dB  cross-fade dB   gain   holes  unseen")
+    for pair, yaw, pitch, fly, fade, holes, allowed in rows:
+        print(f"{pair:{width}} {yaw:4} {pitch:5}  {fly:9.2f}  {fade:13.2f}  {fly - fade:5.2f}  "
               f"{holes:6.2%}  {allowed:6.2%}")
-    gains = [r[4] - r[5] for r in rows]
-    print(f"gain: min {min(gains):.2f} dB, mean {np.mean(gains):.2f} dB; "
-          f"holes beyond the unseen: max {max(r[6] - r[7] for r in rows):.2%}")
+    gains = [r[3] - r[4] for r in rows]
+    print(f"gain: min {min(gains):.2f} dB, mean {np.mean(gains):.2f} dB, "
+          f"{sum(x < 3.0 for x in gains)} of {len(gains)} views under 3 dB; "
+          f"holes beyond the unseen: max {max(r[5] - r[6] for r in rows):.2%}")
     assert min(gains) >= 3.0
     assert all(holes <= allowed + 0.01 for *_, holes, allowed in rows)
+
+
+def test_mid_flight_frames_beat_the_cross_fade_and_leave_few_holes(room):
+    # Holes allowed: 1 % beyond what neither eye can see (the room's pillar
+    # hides a side of the table).
+    assert_mid_flight_frames_beat_the_cross_fade(
+        tour.load(room), [("a", "b"), ("a", "c"), ("b", "a")],
+        lambda a, b, yaw, pitch: view((np.array(EYES[a]) + EYES[b]) / 2, yaw, pitch, 90.0, SIZE),
+        unseen)
+
+
+@pytest.mark.slow
+def test_mid_flight_frames_in_the_demo_house_beat_the_cross_fade():
+    house, mid = tour.load(ROOT / "tours" / "house.yaml"), tour.load(MIDPOINTS)
+    pairs = [tuple(n.split("_")) for n in mid.nodes]
+    for a, b in pairs:
+        assert b in house.neighbours(a), f"{a} and {b} are not linked"
+        assert np.allclose(mid.eye(f"{a}_{b}"), np.add(house.eye(a), house.eye(b)) / 2)
+    assert len(pairs) >= 6 and all(sum(a.startswith(f) for a, _ in pairs) >= 2
+                                   for f in ("floor0-", "floor1-"))
+    # A baked reference shows nothing neither eye could see: no holes allowed
+    # beyond the 1 %.
+    assert_mid_flight_frames_beat_the_cross_fade(
+        house, pairs,
+        lambda a, b, yaw, pitch: mid.nodes[f"{a}_{b}"].load_cube().view(yaw, pitch, 0.0, 90.0, SIZE),
+        lambda *_: 0.0)
 
 
 def test_a_flight_starts_on_the_view_at_a_and_ends_on_the_view_at_b(room):

@@ -1,13 +1,10 @@
-"""Write a tour file with one node at the midpoint eye of each pair of nodes,
-for baking the references of tests/test_viewer_flight.py's mid-flight test:
+"""Write a tour file with one node at the midpoint eye of each pair of nodes:
+the references of tests/test_viewer_flight.py's mid-flight test on the demo,
+baked as tests/assets/midflight/README.md says:
 
-    python tools/midpoint_tour.py tours/house.yaml floor0-09:floor0-10,floor1-02:floor1-03 -o /tmp/mid.yaml
-    python -m tour bake /usr/share/assimp/models/IFC/AC14-FZK-Haus.ifc --tour /tmp/mid.yaml \
-        -o /tmp/mid --tour-file /tmp/mid/tour.yaml --up y --size 1024     # as CREDIT.md
-    TOUR_FLIGHT_TOUR=tours/house.yaml TOUR_FLIGHT_PAIRS=floor0-09:floor0-10,... \\
-        TOUR_FLIGHT_MID=/tmp/mid/tour.yaml python -m pytest -s tests/test_viewer_flight.py -k mid_flight
+    python tools/midpoint_tour.py tours/house.yaml floor0-02:floor0-03,floor1-02:floor1-03 -o /tmp/mid.yaml
 
-Node ``A~B`` sits at (A's eye + B's eye) / 2, its z given explicitly.
+Node ``A_B`` sits at (A's eye + B's eye) / 2, its z given explicitly.
 """
 
 from __future__ import annotations
@@ -16,6 +13,7 @@ import argparse
 import sys
 
 import tour
+from tour.errors import TourError
 from tour.model import Node, Tour
 from tour.tourfile import save
 
@@ -24,8 +22,9 @@ def midpoint_tour(path, pairs, output):
     t = tour.load(path)
     nodes = {}
     for a, b in pairs:
+        t.node(a), t.node(b)                      # a TourError naming the nodes there are
         (ax, ay, az), (bx, by, bz) = t.eye(a), t.eye(b)
-        node_id = f"{a}~{b}"
+        node_id = f"{a}_{b}"
         nodes[node_id] = Node(node_id, (ax + bx) / 2, (ay + by) / 2, z=(az + bz) / 2,
                               floor=t.nodes[a].floor)
     out = Tour(f"{t.name}: midpoints", nodes, next(iter(nodes)), t.eye_height, dict(t.floors))
@@ -39,7 +38,14 @@ def main(argv=None) -> int:
     p.add_argument("-o", "--output", required=True)
     a = p.parse_args(argv)
     pairs = [tuple(x.split(":")) for x in a.pairs.split(",")]
-    print(midpoint_tour(a.tour, pairs, a.output))
+    if not all(len(pair) == 2 and all(pair) for pair in pairs):
+        print(f"midpoint_tour: pairs are A:B,C:D,…, not {a.pairs!r}", file=sys.stderr)
+        return 2
+    try:
+        print(midpoint_tour(a.tour, pairs, a.output))
+    except TourError as e:
+        print(f"midpoint_tour: {e}", file=sys.stderr)
+        return 2
     return 0
 
 
