@@ -58,6 +58,55 @@ def unseen(a, b, yaw, pitch) -> float:
     return float((~seen).mean())
 
 
+def unseen_baked(house, mid, a, b, yaw, pitch, tolerance=0.03) -> float:
+    """The share of the midpoint view that neither eye sees, from depth: the
+    surface point behind each pixel of the midpoint bake's depth, looked up
+    in A's and B's depth (within ``tolerance``, relative); sky where both
+    see a surface. Depth faces are coarse (128² here), so this errs toward
+    "seen" only where a surface and what hides it lie within the tolerance."""
+    from tour import geometry as g
+
+    eyes = [np.asarray(house.eye(n)) for n in (a, b)]
+    depths = [house.nodes[n].load_depth() for n in (a, b)]
+    m = np.asarray(mid.eye(f"{a}_{b}"))
+    d = g.view_directions(*SIZE, yaw, pitch, 0.0, 90.0)
+    d = d / np.linalg.norm(d, axis=-1, keepdims=True)
+    t = mid.nodes[f"{a}_{b}"].load_depth().sample(d, "nearest")
+    sky = ~np.isfinite(t)
+    p = m + d * np.where(sky, 0.0, t)[..., None]
+    seen = np.zeros(t.shape, bool)
+    for eye, depth in zip(eyes, depths):
+        to = p - eye
+        dist = np.linalg.norm(to, axis=-1)
+        back = depth.sample(to / np.maximum(dist, 1e-9)[..., None], "nearest")
+        seen |= np.where(sky, ~np.isfinite(depth.sample(d, "nearest")),
+                         np.abs(back - dist) < tolerance * dist)
+    return float((~seen).mean())
+
+
+def uncovered(v) -> float:
+    """The share of the frame now that neither node's mesh covers: drawn once
+    more with the cube behind them hidden and pure magenta behind that.
+    (Through the window, not Scene.render or Flight.holes: Scene.step ends
+    the fade that is not running and shows the cube again first.)"""
+    from tour.render_window import window_pixels
+
+    scene = v.scene
+    renderer, sky, chrome = scene.sky_renderer, scene.sky, scene.hud_renderer.GetDraw()
+    background = renderer.GetBackground()
+    renderer.SetBackground(1.0, 0.0, 1.0)
+    sky.set_visible(False)
+    scene.set_chrome(False)
+    try:
+        scene.window.Render()
+        image = window_pixels(scene.window)
+    finally:
+        sky.set_visible(True)
+        renderer.SetBackground(*background)
+        scene.set_chrome(chrome)
+    return float(np.all(image == (255, 0, 255), axis=-1).mean())
+
+
 def assert_mid_flight_frames_beat_the_cross_fade(t, pairs, reference, unseen_share):
     """For each pair and view: the flight's frame at T = 0.5 against
     ``reference(a, b, yaw, pitch)`` (PSNR, and that of the cross-fade of the
@@ -75,11 +124,12 @@ def assert_mid_flight_frames_beat_the_cross_fade(t, pairs, reference, unseen_sha
                         for n in (a, b)]
                 _look(v, a, dict(yaw=yaw, pitch=pitch, fov=90.0))
                 mid = frame_toward(v, b, 0.5, stay=True)
-                holes = float(v.flight.holes().mean())
+                hole_share = uncovered(v)
                 v.flight.finish()
                 ref = reference(a, b, yaw, pitch)
                 rows.append((f"{a}>{b}", yaw, pitch, psnr(mid, ref),
-                             psnr((ends[0] + ends[1]) / 2, ref), holes, unseen_share(a, b, yaw, pitch)))
+                             psnr((ends[0] + ends[1]) / 2, ref), hole_share,
+                             unseen_share(a, b, yaw, pitch)))
     width = max(len(r[0]) for r in rows)
     print(f"\n{'pair':{width}}  yaw pitch  flight dB  cross-fade dB   gain   holes  unseen")
     for pair, yaw, pitch, fly, fade, holes, allowed in rows:
@@ -111,12 +161,12 @@ def test_mid_flight_frames_in_the_demo_house_beat_the_cross_fade():
         assert np.allclose(mid.eye(f"{a}_{b}"), np.add(house.eye(a), house.eye(b)) / 2)
     assert len(pairs) >= 6 and all(sum(a.startswith(f) for a, _ in pairs) >= 2
                                    for f in ("floor0-", "floor1-"))
-    # A baked reference shows nothing neither eye could see: no holes allowed
-    # beyond the 1 %.
+    # Holes allowed: 1 % beyond what neither eye sees, from the depth of
+    # the midpoint bake and of both nodes.
     assert_mid_flight_frames_beat_the_cross_fade(
         house, pairs,
         lambda a, b, yaw, pitch: mid.nodes[f"{a}_{b}"].load_cube().view(yaw, pitch, 0.0, 90.0, SIZE),
-        lambda *_: 0.0)
+        lambda a, b, yaw, pitch: unseen_baked(house, mid, a, b, yaw, pitch))
 
 
 def test_a_flight_starts_on_the_view_at_a_and_ends_on_the_view_at_b(room):
