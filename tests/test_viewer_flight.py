@@ -139,8 +139,10 @@ def assert_mid_flight_frames_beat_the_cross_fade(t, pairs, reference, unseen_sha
     print(f"gain: min {min(gains):.2f} dB, mean {np.mean(gains):.2f} dB, "
           f"{sum(x < 3.0 for x in gains)} of {len(gains)} views under 3 dB; "
           f"holes beyond the unseen: max {max(r[5] - r[6] for r in rows):.2%}")
-    assert min(gains) >= 3.0
-    assert all(holes <= allowed + 0.01 for *_, holes, allowed in rows)
+    short = [f"{pair} {yaw}/{pitch}" for pair, yaw, pitch, fly, fade, _, _ in rows if fly - fade < 3.0]
+    holed = [f"{pair} {yaw}/{pitch}" for pair, yaw, pitch, *_, holes, allowed in rows
+             if holes > allowed + 0.01]
+    assert not short and not holed, f"gain under 3 dB: {short}; holes over 1 % beyond the unseen: {holed}"
 
 
 def test_mid_flight_frames_beat_the_cross_fade_and_leave_few_holes(room):
