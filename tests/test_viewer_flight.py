@@ -62,8 +62,7 @@ def unseen_baked(house, mid, a, b, yaw, pitch, tolerance=0.03) -> float:
     """The share of the midpoint view that neither eye sees, from depth: the
     surface point behind each pixel of the midpoint bake's depth, looked up
     in A's and B's depth (within ``tolerance``, relative); sky where both
-    see a surface. Depth faces are coarse (128² here), so this errs toward
-    "seen" only where a surface and what hides it lie within the tolerance."""
+    see a surface. An estimate: the depth faces are coarse (128² here)."""
     from tour import geometry as g
 
     eyes = [np.asarray(house.eye(n)) for n in (a, b)]
