@@ -4,12 +4,13 @@ taking over from A as the eye approaches it.
 
 A jump first turns toward a target more than TURN_OVER degrees off the view
 (at most TURN_SECONDS), whatever the transition; then it flies (both nodes
-have depth), fades (one has none) or cuts. Frames are drawn by two
-renderers in the cube's layer, after it, each with a depth buffer of its
-own: the node farther from the eye, then the nearer one over it, so each
-frame shows the mesh that sees best from there and the other fills what it
-does not cover; behind both, the cube shows B's faces. B is over A from half
-way. (Not a cross-fade of the meshes: VTK draws translucent actors without
+have depth), fades (one has none) or cuts. A flight frame is drawn in one
+depth buffer, front to back: the mesh of the node nearer the eye, in the
+front part of the depth range, then the other's behind it, so each frame
+shows the mesh that sees best from there and the other fills what it does
+not cover; then the cube, B's faces, where neither drew. B is over A from
+half way. Front to back, llvmpipe rejects the hidden fragments before it
+textures them. (Not a cross-fade of the meshes: VTK draws translucent actors without
 writing depth, so a mesh blended over another shows through itself, and a
 depth-only pre-pass needs a colour mask that VTK's passes set back.) The
 last frame is B's static cube: the meshes are hidden once the eye arrives.
@@ -27,6 +28,7 @@ import vtk
 from .. import geometry as g
 from .camera import FAR, NEAR, Look
 from .depth_mesh import node_grids
+from .skybox import FACE_SHADER
 
 #: Turn toward a target first when it lies more than this off the view, degrees.
 TURN_OVER = 60.0
@@ -64,21 +66,40 @@ def turn_needed(look: Look, offset) -> Look | None:
     return look.changed(yaw=yaw, pitch=pitch)
 
 
-def _mesh_renderer(window, camera):
+#: Where each mesh's depths go in the one depth buffer of a flight frame (a
+#: window-depth range): the nearer node's in front of the other's, both in
+#: front of the cube (at 500 m or more, window depth > 0.9999).
+OVER_DEPTHS, UNDER_DEPTHS = (0.0, 0.45), (0.45, 0.9)
+
+
+def _depth_range(low: float, high: float) -> str:
+    """Vertex shader lines squeezing window depth D into low + (high − low)·D
+    (glDepthRange, which VTK does not wrap), for clip z in [−w, w]."""
+    s = high - low
+    return ("//VTK::PositionVC::Impl\n"
+            f"  gl_Position.z = {s:.6f} * gl_Position.z + {s + 2 * low - 1:.6f} * gl_Position.w;\n")
+
+
+def _mesh_renderer(window, camera, sky_renderer):
+    """The flight's renderer, drawn before the cube's: it clears the depth
+    buffer, the cube's renderer then keeps it, so the cube is only shaded
+    where neither mesh drew (llvmpipe tests depth before texturing)."""
     r = vtk.vtkRenderer()
     r.SetLayer(0)
-    r.SetPreserveColorBuffer(True)
-    r.SetPreserveDepthBuffer(False)
+    r.SetBackground(*sky_renderer.GetBackground())
     r.SetActiveCamera(camera)
     r.AutomaticLightCreationOff()
     r.InteractiveOff()
     r.SetUseOIT(False)
     r.SetDraw(False)
     window.AddRenderer(r)
+    # Renderers of one layer draw in the order they were added.
+    window.RemoveRenderer(sky_renderer)
+    window.AddRenderer(sky_renderer)
     return r
 
 
-def _actors(renderer, count: int = 6) -> list:
+def _actors(renderer, depths, count: int = 6) -> list:
     out = []
     for _ in range(count):
         a = vtk.vtkActor()
@@ -87,6 +108,9 @@ def _actors(renderer, count: int = 6) -> list:
         p.LightingOff()
         p.SetAmbient(1.0)
         p.SetDiffuse(0.0)
+        shader = a.GetShaderProperty()
+        shader.SetFragmentShaderCode(FACE_SHADER)
+        shader.AddVertexShaderReplacement("//VTK::PositionVC::Impl", True, _depth_range(*depths), False)
         a.SetVisibility(False)
         renderer.AddActor(a)
         out.append(a)
@@ -116,9 +140,11 @@ class Flight:
         self.scene, self.tour, self.mode = scene, tour, mode
         self.camera = vtk.vtkCamera()
         win = scene.window
-        self.renderers = [_mesh_renderer(win, self.camera), _mesh_renderer(win, self.camera)]
-        self.under = _actors(self.renderers[0])
-        self.over = _actors(self.renderers[1])
+        self.renderer = _mesh_renderer(win, self.camera, scene.sky_renderer)
+        # Drawn in this order: the nearer node's mesh first, so the other's
+        # fragments behind it are rejected before they are textured.
+        self.over = _actors(self.renderer, OVER_DEPTHS)
+        self.under = _actors(self.renderer, UNDER_DEPTHS)
         self.meshes: OrderedDict = OrderedDict()
         self._t0: float | None = None
         self.turn: tuple[Look, Look, float] | None = None
@@ -202,8 +228,7 @@ class Flight:
             self.skies = (old, scene.sky, meshes)
             self.seconds = flight_seconds(float(np.linalg.norm(offset)))
             scene.overlay.SetDraw(False)
-            for r in self.renderers:
-                r.SetDraw(True)
+            self._layered(True)
         if self.flying or self.turn is not None:
             self._t0 = time.perf_counter()
             self._turn_s = turn_s
@@ -256,12 +281,18 @@ class Flight:
         self._t0, self.paused = None, None
         if self.flying:
             self.flying = False
-            for r in self.renderers:
-                r.SetDraw(False)
+            self._layered(False)
             for a in self.under + self.over:
                 a.SetVisibility(False)
             self.scene.overlay.SetDraw(True)
             self.skies = None
+
+    def _layered(self, on: bool) -> None:
+        """Draw the meshes, then the cube where they left the depth buffer clear (on);
+        or the cube alone, clearing the window itself (off)."""
+        self.renderer.SetDraw(on)
+        self.scene.sky_renderer.SetPreserveColorBuffer(on)
+        self.scene.sky_renderer.SetPreserveDepthBuffer(on)
 
     # --- a frame of the flight -------------------------------------------------
 
@@ -308,12 +339,14 @@ class Flight:
         renderer, sky = scene.sky_renderer, scene.sky
         background = renderer.GetBackground()
         renderer.SetBackground(1.0, 0.0, 1.0)
+        self.renderer.SetBackground(1.0, 0.0, 1.0)
         sky.set_visible(False)
         try:
             image = scene.capture(chrome=False)
         finally:
             sky.set_visible(True)
             renderer.SetBackground(*background)
+            self.renderer.SetBackground(*background)
         return np.all(image == (255, 0, 255), axis=-1)
 
     def close(self) -> None:
