@@ -91,6 +91,11 @@ class FaceGrid:
         self.b = np.concatenate([b.ravel(), b.ravel()[far]])
         self.triangles = np.concatenate([tris[keep],
                                          len(points) + np.arange(3 * len(split)).reshape(-1, 3)])
+        # The truncated pyramid holding every point: the face's square at the
+        # nearest and the farthest distance along its axis (for culling).
+        z = self.points @ f
+        square = np.array([f + i * r + j * u for i in (-1, 1) for j in (-1, 1)])
+        self.corners = np.concatenate([square * z.min(), square * z.max()])
 
     def polydata(self, n: int) -> vtk.vtkPolyData:
         """The mesh with texture coordinates on a padded tile of face size ``n``."""

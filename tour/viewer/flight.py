@@ -99,6 +99,16 @@ def _mesh_renderer(window, camera, sky_renderer):
     return r
 
 
+def _outside(points, eye, basis, tx: float, ty: float) -> bool:
+    """Whether the convex hull of ``points`` (world) lies wholly outside the
+    view from ``eye`` (basis rows forward, right, up; tangents of the half
+    angles tx, ty), a little margin kept."""
+    z, x, y = basis @ (np.asarray(points) - eye).T
+    tx, ty = 1.01 * tx, 1.01 * ty
+    return bool((z <= 0).all() or (x > tx * z).all() or (x < -tx * z).all()
+                or (y > ty * z).all() or (y < -ty * z).all())
+
+
 def _actors(renderer, depths, count: int = 6) -> list:
     out = []
     for _ in range(count):
@@ -301,11 +311,14 @@ class Flight:
         old, new, (mesh_a, mesh_b) = self.skies
         a, b = (old, mesh_a, (0.0, 0.0, 0.0)), (new, mesh_b, self.offset)
         under, over = (b, a) if at < 0.5 else (a, b)
-        self._dress(self.under, *under)
-        self._dress(self.over, *over)
         look = self.scene.look
-        f, _, u = g.view_basis(look.yaw, look.pitch, look.roll)
+        f, right, u = g.view_basis(look.yaw, look.pitch, look.roll)
         eye = self.offset * float(at)
+        w, h = self.scene.size
+        ty = math.tan(math.radians(look.fov) / 2)
+        view = (eye, np.array([f, right, u]), ty * w / max(h, 1), ty)
+        self._dress(self.under, *under, view)
+        self._dress(self.over, *over, view)
         cam = self.camera
         cam.SetPosition(*eye)
         cam.SetFocalPoint(*(eye + f))
@@ -314,12 +327,17 @@ class Flight:
         cam.SetClippingRange(NEAR, FAR)
 
     @staticmethod
-    def _dress(actors, sky, mesh: NodeMesh, position) -> None:
-        """Face actors drawing ``mesh`` with the textures ``sky`` draws now."""
+    def _dress(actors, sky, mesh: NodeMesh, position, view) -> None:
+        """Face actors drawing ``mesh`` with the textures ``sky`` draws now;
+        faces wholly outside the view are not drawn."""
+        turn = math.radians(-sky.yaw_offset)
+        c, s = math.cos(turn), math.sin(turn)
+        rotation = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
         for face, actor in enumerate(actors):
             drawn = sky.drawn[face]
             texture = sky.actors[face].GetTexture()
-            if drawn is None or texture is None:
+            if (drawn is None or texture is None
+                    or _outside(mesh.grids[face].corners @ rotation.T + position, *view)):
                 actor.SetVisibility(False)
                 continue
             n = drawn[0].levels[drawn[1]][0]
