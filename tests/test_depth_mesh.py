@@ -1,6 +1,7 @@
 """The depth-displaced mesh of a node: on a plain box room the vertices,
 the ring on the faces' edges included, lie on the walls, and no triangle is
-split; across a jump in depth the triangles become flaps at the far side."""
+split; its walls are a few large triangles tiling each face once; across a
+jump in depth the triangles become flaps at the far side."""
 
 import numpy as np
 
@@ -24,13 +25,45 @@ def empty_room_depth(n: int) -> CubeMap:
 
 
 def test_every_vertex_of_a_box_room_lies_on_its_walls_and_nothing_is_split():
-    for grid in node_grids(empty_room_depth(48)):
+    for grid in node_grids(empty_room_depth(48), merge=False):
         p = grid.points + EYE
         off = np.minimum(np.abs(p), np.abs(p - ROOM)).min(-1)
         # Exact on the walls; where a crease of the room passes between a
         # face's last two samples the ring is off by a fraction of a cell.
         assert np.mean(off < 1e-4) > 0.98 and off.max() < 0.03, off.max()
         assert len(grid.triangles) == 2 * (48 + 1) ** 2 and len(grid.points) == (48 + 2) ** 2
+
+
+def _turns(ab) -> np.ndarray:
+    """Twice the signed areas of triangles given by their (a, b) corners."""
+    u, v = ab[:, 1] - ab[:, 0], ab[:, 2] - ab[:, 0]
+    return u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]
+
+
+def _on_walls(grid) -> float:
+    """The share of the face square (in a, b) covered by triangles whose
+    centroid lies on a wall of the room."""
+    ab = np.stack([grid.a, grid.b], -1)[grid.triangles]
+    area = np.abs(_turns(ab)) / 2
+    centroid = grid.points[grid.triangles].mean(1) + EYE
+    off = np.minimum(np.abs(centroid), np.abs(centroid - ROOM)).min(-1)
+    return float(area[off < 1e-4].sum() / 4.0)
+
+
+def test_a_box_room_s_walls_are_few_large_triangles_tiling_each_face_once():
+    depth = empty_room_depth(48)
+    for merged, full in zip(node_grids(depth), node_grids(depth, merge=False)):
+        assert len(merged.triangles) < len(full.triangles) / 4
+        assert len(merged.points) < len(full.points) / 2
+        # The triangles tile the face square once: all turn the same way and
+        # their areas in (a, b) add up to the square's.
+        ab = np.stack([merged.a, merged.b], -1)[merged.triangles]
+        turn = _turns(ab)
+        assert (turn < 0).all() or (turn > 0).all()
+        assert np.isclose(np.abs(turn).sum() / 2, 4.0)
+        # Large triangles only where the room is one wall: no more of the face
+        # off the walls than the full grid has (its cells across the creases).
+        assert _on_walls(merged) >= _on_walls(full) - 1e-9
 
 
 def test_a_jump_in_depth_becomes_flaps_at_the_far_side_and_inf_goes_far():

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 import vtk
+from numpy.lib.stride_tricks import sliding_window_view
 from vtk.util import numpy_support
 
 from .. import geometry as g
@@ -33,6 +34,17 @@ FAR = 900.0
 
 #: Largest relative difference of distances within one triangle.
 JUMP = 0.2
+
+#: Square blocks of cells (sides in cells, largest first) drawn as two
+#: triangles where the surface is one plane across them, within PLANAR
+#: (relative, of 1/z). A plane is affine in 1/z across a face, so a wall is a
+#: few large blocks; the texture is looked up per pixel through the ray
+#: (flight.py's MESH_SHADER), so large triangles sample it exactly.
+BLOCKS, PLANAR = (32, 16, 8, 4, 2), 1e-3
+
+#: Added to the texture coordinates of the flaps: the shader takes their
+#: colour from the coordinates given, not through the ray.
+FLAP_MARK = 10.0
 
 
 def _extend(w: np.ndarray, a: np.ndarray, axis: int, cut: float) -> np.ndarray:
@@ -53,11 +65,34 @@ def _extend(w: np.ndarray, a: np.ndarray, axis: int, cut: float) -> np.ndarray:
     return np.moveaxis(np.concatenate(out), 0, axis)
 
 
+def _planar_blocks(w: np.ndarray, a: np.ndarray, b: np.ndarray, whole: np.ndarray):
+    """Blocks of cells (BLOCKS sides, aligned to multiples of the side) where
+    1/z ``w`` is affine in (a, b) within PLANAR at every vertex and every cell
+    is whole (no triangle split): (claimed cells, [(row, column, side)])."""
+    claimed = np.zeros_like(whole)
+    blocks = []
+    for s in BLOCKS:
+        if s > whole.shape[0]:
+            continue
+        free = sliding_window_view(whole & ~claimed, (s, s))[::s, ::s].all((-1, -2))
+        wv, av, bv = (sliding_window_view(x, (s + 1, s + 1))[::s, ::s] for x in (w, a, b))
+        w0, a0, b0 = wv[..., :1, :1], av[..., :1, :1], bv[..., :1, :1]
+        fit = (w0 + (wv[..., :1, s:] - w0) / (av[..., :1, s:] - a0) * (av - a0)
+               + (wv[..., s:, :1] - w0) / (bv[..., s:, :1] - b0) * (bv - b0))
+        good = free & (np.abs(fit - wv) <= PLANAR * wv).all((-1, -2))
+        for i, j in np.argwhere(good):
+            claimed[i * s:(i + 1) * s, j * s:(j + 1) * s] = True
+            blocks.append((i * s, j * s, s))
+    return claimed, blocks
+
+
 class FaceGrid:
     """One face's mesh: points (relative to the eye, the faces' own frame),
-    the triangles kept, and the grid's face-plane coordinates for texturing."""
+    the triangles kept, and the grid's face-plane coordinates for texturing.
+    Points from ``flaps_from`` on are the flaps' (coloured as given by a, b);
+    with ``merge``, planar blocks of cells are two triangles each."""
 
-    def __init__(self, face: str, depth: np.ndarray, cells: int = MESH_MAX):
+    def __init__(self, face: str, depth: np.ndarray, cells: int = MESH_MAX, merge: bool = True):
         n = depth.shape[0]
         k = min(n, cells)
         idx = (np.arange(k) * n) // k + n // (2 * k)
@@ -81,16 +116,32 @@ class FaceGrid:
         dt = dist[tris]
         keep = dt.max(1) <= (1 + JUMP) * dt.min(1)
         split = tris[~keep]
+        drawn = tris[keep]
+        if merge:
+            c = m - 1
+            claimed, blocks = _planar_blocks(w, a, b, (keep[:c * c] & keep[c * c:]).reshape(c, c))
+            cell = np.concatenate([np.arange(c * c)] * 2)[keep]
+            corner = np.array([i * m + j for i, j, _ in blocks], np.int64).reshape(-1)
+            side = np.array([s for *_, s in blocks], np.int64).reshape(-1)
+            drawn = np.concatenate([drawn[~claimed.ravel()[cell]],
+                                    np.stack([corner, corner + side * m, corner + side], 1),
+                                    np.stack([corner + side, corner + side * m,
+                                              corner + side * m + side], 1)])
         # The flaps: corners of their own, at the farthest corner's distance.
         flap = points[split] * (dt[~keep].max(1)[:, None] / dt[~keep])[..., None]
-        self.points = np.concatenate([points, flap.reshape(-1, 3)])
+        # Only the grid's vertices a triangle uses, in their order.
+        used = np.zeros(len(points), bool)
+        used[drawn.ravel()] = True
+        index = np.cumsum(used) - 1
+        self.flaps_from = int(used.sum())
+        self.points = np.concatenate([points[used], flap.reshape(-1, 3)])
         # Coloured as their farthest corner: the background, not the
         # foreground's colours smeared at the background's distance.
         far = np.repeat(split[np.arange(len(split)), dt[~keep].argmax(1)], 3)
-        self.a = np.concatenate([a.ravel(), a.ravel()[far]])
-        self.b = np.concatenate([b.ravel(), b.ravel()[far]])
-        self.triangles = np.concatenate([tris[keep],
-                                         len(points) + np.arange(3 * len(split)).reshape(-1, 3)])
+        self.a = np.concatenate([a.ravel()[used], a.ravel()[far]])
+        self.b = np.concatenate([b.ravel()[used], b.ravel()[far]])
+        self.triangles = np.concatenate([index[drawn].reshape(-1, 3),
+                                         self.flaps_from + np.arange(3 * len(split)).reshape(-1, 3)])
         # The truncated pyramid holding every point: the face's square at the
         # nearest and the farthest distance along its axis (for culling).
         z = self.points @ f
@@ -98,11 +149,14 @@ class FaceGrid:
         self.corners = np.concatenate([square * z.min(), square * z.max()])
 
     def polydata(self, n: int) -> vtk.vtkPolyData:
-        """The mesh with texture coordinates on a padded tile of face size ``n``."""
+        """The mesh with texture coordinates on a padded tile of face size
+        ``n`` (the flaps' marked by FLAP_MARK added)."""
         m = n + 2 * PAD
         col = PAD + (self.a + 1) * n / 2
         row = PAD + (1 - self.b) * n / 2
-        tcoords = np.stack([col / m, 1 - row / m], -1).astype(np.float32)
+        tcoords = np.stack([col / m, 1 - row / m], -1)
+        tcoords[self.flaps_from:] += FLAP_MARK
+        tcoords = tcoords.astype(np.float32)
         poly = vtk.vtkPolyData()
         pts = vtk.vtkPoints()
         pts.SetData(numpy_support.numpy_to_vtk(self.points.astype(np.float32), deep=1))
@@ -117,6 +171,11 @@ class FaceGrid:
         return poly
 
 
-def node_grids(depth_cube, cells: int = MESH_MAX) -> list[FaceGrid]:
+def tile_scale(n: int) -> float:
+    """k in texture coordinates = 0.5 + k·(a, b) on a padded tile of face size n."""
+    return n / (2.0 * (n + 2 * PAD))
+
+
+def node_grids(depth_cube, cells: int = MESH_MAX, merge: bool = True) -> list[FaceGrid]:
     """The six face grids of a node's depth cube, in g.FACES order."""
-    return [FaceGrid(f, depth_cube.faces[f], cells) for f in g.FACES]
+    return [FaceGrid(f, depth_cube.faces[f], cells, merge) for f in g.FACES]

@@ -27,8 +27,7 @@ import vtk
 
 from .. import geometry as g
 from .camera import FAR, NEAR, Look
-from .depth_mesh import node_grids
-from .skybox import FACE_SHADER
+from .depth_mesh import FLAP_MARK, FaceGrid, tile_scale
 
 #: Turn toward a target first when it lies more than this off the view, degrees.
 TURN_OVER = 60.0
@@ -72,11 +71,35 @@ def turn_needed(look: Look, offset) -> Look | None:
 OVER_DEPTHS, UNDER_DEPTHS = (0.0, 0.45), (0.45, 0.9)
 
 
+#: The meshes' colour: the face texture where the pixel's ray (the model
+#: point, relative to the node's eye in its faces' frame) meets the face
+#: plane, so a triangle however large samples it as the cube would; the
+#: flaps (coordinates marked by FLAP_MARK) take the colour given.
+MESH_SHADER = f"""//VTK::System::Dec
+in vec2 tcoordVCVSOutput;
+in vec3 faceRayVSOutput;
+uniform sampler2D actortexture;
+uniform vec3 faceForward;
+uniform vec3 faceRight;
+uniform vec3 faceUp;
+uniform float tileScale;
+//VTK::Output::Dec
+void main()
+{{
+  vec3 ray = faceRayVSOutput;
+  vec2 through = 0.5 + tileScale * vec2(dot(ray, faceRight), dot(ray, faceUp)) / dot(ray, faceForward);
+  float flap = step(0.5 * {FLAP_MARK:.1f}, tcoordVCVSOutput.x);
+  vec2 tc = mix(through, tcoordVCVSOutput - {FLAP_MARK:.1f}, flap);
+  gl_FragData[0] = vec4(texture(actortexture, tc).rgb, 1.0);
+}}
+"""
+
+
 def _depth_range(low: float, high: float) -> str:
     """Vertex shader lines squeezing window depth D into low + (high − low)·D
     (glDepthRange, which VTK does not wrap), for clip z in [−w, w]."""
     s = high - low
-    return ("//VTK::PositionVC::Impl\n"
+    return ("//VTK::PositionVC::Impl\n  faceRayVSOutput = vertexMC.xyz;\n"
             f"  gl_Position.z = {s:.6f} * gl_Position.z + {s + 2 * low - 1:.6f} * gl_Position.w;\n")
 
 
@@ -109,18 +132,29 @@ def _outside(points, eye, basis, tx: float, ty: float) -> bool:
                 or (y > ty * z).all() or (y < -ty * z).all())
 
 
-def _actors(renderer, depths, count: int = 6) -> list:
+def _actors(renderer, depths) -> list:
+    """Six face actors (g.FACES order) drawing into ``depths`` of the depth range."""
     out = []
-    for _ in range(count):
+    for face in g.FACES:
         a = vtk.vtkActor()
-        a.SetMapper(vtk.vtkPolyDataMapper())
+        mapper = vtk.vtkPolyDataMapper()
+        # The shader needs the points as given: no shift and scale of the
+        # vertex buffer (which VTK applies to large coordinates).
+        mapper.SetVBOShiftScaleMethod(0)
+        a.SetMapper(mapper)
         p = a.GetProperty()
         p.LightingOff()
         p.SetAmbient(1.0)
         p.SetDiffuse(0.0)
         shader = a.GetShaderProperty()
-        shader.SetFragmentShaderCode(FACE_SHADER)
+        shader.SetFragmentShaderCode(MESH_SHADER)
+        shader.AddVertexShaderReplacement("//VTK::PositionVC::Dec", True,
+                                          "//VTK::PositionVC::Dec\nout vec3 faceRayVSOutput;\n", False)
         shader.AddVertexShaderReplacement("//VTK::PositionVC::Impl", True, _depth_range(*depths), False)
+        uniforms = shader.GetFragmentCustomUniforms()
+        for name, axis in zip(("faceForward", "faceRight", "faceUp"), g.frame(face)):
+            uniforms.SetUniform3f(name, [float(x) for x in axis])
+        uniforms.SetUniformf("tileScale", 0.5)
         a.SetVisibility(False)
         renderer.AddActor(a)
         out.append(a)
@@ -128,17 +162,38 @@ def _actors(renderer, depths, count: int = 6) -> list:
 
 
 class NodeMesh:
-    """A node's six face grids and their polydata by colour face size."""
+    """A node's six face grids and their polydata by colour face size, each
+    built when first asked for (so idle work can build them a face at a time)."""
 
-    def __init__(self, grids):
-        self.grids = grids
+    def __init__(self, depth_cube):
+        self.depth = depth_cube
+        self.grids: list = [None] * 6
         self._polys: dict = {}
+
+    def grid(self, face: int) -> FaceGrid:
+        if self.grids[face] is None:
+            name = g.FACES[face]
+            self.grids[face] = FaceGrid(name, self.depth.faces[name])
+        return self.grids[face]
 
     def polydata(self, face: int, n: int):
         key = (face, n)
         if key not in self._polys:
-            self._polys[key] = self.grids[face].polydata(n)
+            self._polys[key] = self.grid(face).polydata(n)
         return self._polys[key]
+
+    def build_one(self, sizes) -> bool:
+        """Build the next face grid or polydata (at colour face ``sizes``)
+        missing; False if none is."""
+        for face in range(6):
+            if self.grids[face] is None:
+                self.grid(face)
+                return True
+            for n in sizes:
+                if (face, n) not in self._polys:
+                    self.polydata(face, n)
+                    return True
+        return False
 
 
 class Flight:
@@ -180,7 +235,7 @@ class Flight:
             cube = self.tour.nodes[node_id].load_depth()
         except (TourError, OSError):
             cube = None
-        mesh = None if cube is None else NodeMesh(node_grids(cube))
+        mesh = None if cube is None else NodeMesh(cube)
         self.meshes[node_id] = mesh
         while len(self.meshes) > KEEP:
             self.meshes.popitem(last=False)
@@ -189,16 +244,22 @@ class Flight:
     def prepare(self, node_id: str, pyramid=None) -> bool:
         """Build a node's mesh ahead of a jump (idle work), with its polydata
         for the pyramid levels a jump would draw now (the level the fov
-        needs and the preloaded one below it); True if it did."""
-        if self.mode != "fly" or node_id in self.meshes:
+        needs and the preloaded one below it), one piece a call (reading
+        the depth, a face's grid, a polydata: a few ms each) so that no
+        idle tick holds up a turn; True if it built one."""
+        if self.mode != "fly":
             return False
-        mesh = self.mesh(node_id)
-        if mesh is not None and pyramid is not None:
+        if node_id not in self.meshes:
+            self.mesh(node_id)
+            return True
+        mesh = self.meshes[node_id]
+        if mesh is None:
+            return False
+        sizes = []
+        if pyramid is not None:
             level = pyramid.level_for(self.scene.look.fov, self.scene.size[1])
-            for i in {level, min(level + 1, len(pyramid.levels) - 1)}:
-                for face in range(6):
-                    mesh.polydata(face, pyramid.levels[i][0])
-        return True
+            sizes = [pyramid.levels[i][0] for i in sorted({level, min(level + 1, len(pyramid.levels) - 1)})]
+        return mesh.build_one(sizes)
 
     # --- a jump ---------------------------------------------------------------
 
@@ -337,13 +398,14 @@ class Flight:
             drawn = sky.drawn[face]
             texture = sky.actors[face].GetTexture()
             if (drawn is None or texture is None
-                    or _outside(mesh.grids[face].corners @ rotation.T + position, *view)):
+                    or _outside(mesh.grid(face).corners @ rotation.T + position, *view)):
                 actor.SetVisibility(False)
                 continue
             n = drawn[0].levels[drawn[1]][0]
             poly = mesh.polydata(face, n)
             if actor.GetMapper().GetInput() is not poly:
                 actor.GetMapper().SetInputData(poly)
+                actor.GetShaderProperty().GetFragmentCustomUniforms().SetUniformf("tileScale", tile_scale(n))
             actor.SetTexture(texture)
             actor.SetOrientation(0.0, 0.0, -sky.yaw_offset)
             actor.SetPosition(*position)
