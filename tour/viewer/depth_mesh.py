@@ -12,7 +12,10 @@ drawn instead as a flap of its own, every corner pushed back along its ray
 to the farthest corner's distance and coloured as that corner: a sliver of
 the background reaching under the foreground's silhouette, which fills the crack a step aside would open
 and is hidden behind the foreground otherwise. ``inf`` (nothing hit) is drawn
-at FAR, a far sphere that stands in for the sky.
+at FAR, a far sphere that stands in for the sky. Where the surface is one
+plane across a block of whole cells (1/z affine in the face coordinates),
+the block is two triangles: a wall costs a few, not thousands. Neighbouring
+blocks of other sizes meet in T-junctions whose vertices lie on the plane.
 """
 
 from __future__ import annotations
