@@ -1,7 +1,7 @@
 """The depth-displaced mesh of a node: on a plain box room the vertices,
 the ring on the faces' edges included, lie on the walls, and no triangle is
-split; its walls are a few large triangles tiling each face once; across a
-jump in depth the triangles become flaps at the far side."""
+split; its walls are fewer, larger triangles tiling each face once without
+cracks; across a jump in depth the triangles become flaps at the far side."""
 
 import numpy as np
 
@@ -50,11 +50,20 @@ def _on_walls(grid) -> float:
     return float(area[off < 1e-4].sum() / 4.0)
 
 
-def test_a_box_room_s_walls_are_few_large_triangles_tiling_each_face_once():
+def test_a_box_room_s_walls_are_fewer_triangles_tiling_each_face_once_without_cracks():
     depth = empty_room_depth(48)
     for merged, full in zip(node_grids(depth), node_grids(depth, merge=False)):
-        assert len(merged.triangles) < len(full.triangles) / 4
-        assert len(merged.points) < len(full.points) / 2
+        assert len(merged.triangles) < len(full.triangles) / 1.5
+        assert len(merged.points) < len(full.points) / 1.5
+        # Watertight: every edge inside the face is shared by two triangles
+        # (a T-junction would leave one side's edge alone), those on the
+        # face's border by one.
+        edges = np.sort(np.concatenate([merged.triangles[:, [0, 1]], merged.triangles[:, [1, 2]],
+                                        merged.triangles[:, [2, 0]]]), 1)
+        edges, count = np.unique(edges, axis=0, return_counts=True)
+        a, b = merged.a[edges], merged.b[edges]
+        border = ((np.abs(a) == 1).all(1) & (a[:, 0] == a[:, 1])) | ((np.abs(b) == 1).all(1) & (b[:, 0] == b[:, 1]))
+        assert (count[border] == 1).all() and (count[~border] == 2).all()
         # The triangles tile the face square once: all turn the same way and
         # their areas in (a, b) add up to the square's.
         ab = np.stack([merged.a, merged.b], -1)[merged.triangles]

@@ -14,8 +14,9 @@ the background reaching under the foreground's silhouette, which fills the crack
 and is hidden behind the foreground otherwise. ``inf`` (nothing hit) is drawn
 at FAR, a far sphere that stands in for the sky. Where the surface is one
 plane across a block of whole cells (1/z affine in the face coordinates),
-the block is two triangles: a wall costs a few, not thousands. Neighbouring
-blocks of other sizes meet in T-junctions whose vertices lie on the plane.
+the block is a fan from its centre to the vertices on its edges: a wall
+costs a few hundred triangles, not thousands, and meets its neighbours
+vertex to vertex.
 """
 
 from __future__ import annotations
@@ -38,12 +39,12 @@ FAR = 900.0
 #: Largest relative difference of distances within one triangle.
 JUMP = 0.2
 
-#: Square blocks of cells (sides in cells, largest first) drawn as two
-#: triangles where the surface is one plane across them, within PLANAR
+#: Square blocks of cells (sides in cells, largest first) drawn as a fan of
+#: 4·side triangles where the surface is one plane across them, within PLANAR
 #: (relative, of 1/z). A plane is affine in 1/z across a face, so a wall is a
 #: few large blocks; the texture is looked up per pixel through the ray
 #: (flight.py's MESH_SHADER), so large triangles sample it exactly.
-BLOCKS, PLANAR = (32, 16, 8, 4, 2), 1e-3
+BLOCKS, PLANAR = (32, 16, 8, 4), 1e-3
 
 #: Added to the texture coordinates of the flaps: the shader takes their
 #: colour from the coordinates given, not through the ray.
@@ -89,6 +90,19 @@ def _planar_blocks(w: np.ndarray, a: np.ndarray, b: np.ndarray, whole: np.ndarra
     return claimed, blocks
 
 
+def _fan(i: int, j: int, s: int, m: int) -> np.ndarray:
+    """Triangles of a block of s × s cells from vertex (i, j) of a grid m
+    vertices wide: a fan from its centre to every vertex on its edges, so
+    that it meets smaller neighbours vertex to vertex (no T-junction, whose
+    rounding lets single pixels through)."""
+    k = np.arange(s)
+    rows = np.concatenate([np.full(s, i), i + k, np.full(s, i + s), i + s - k])
+    cols = np.concatenate([j + k, np.full(s, j + s), j + s - k, np.full(s, j)])
+    ring = rows * m + cols
+    centre = (i + s // 2) * m + j + s // 2
+    return np.stack([np.full(4 * s, centre), np.roll(ring, -1), ring], 1)
+
+
 class FaceGrid:
     """One face's mesh: points (relative to the eye, the faces' own frame),
     the triangles kept, and the grid's face-plane coordinates for texturing.
@@ -124,12 +138,8 @@ class FaceGrid:
             c = m - 1
             claimed, blocks = _planar_blocks(w, a, b, (keep[:c * c] & keep[c * c:]).reshape(c, c))
             cell = np.concatenate([np.arange(c * c)] * 2)[keep]
-            corner = np.array([i * m + j for i, j, _ in blocks], np.int64).reshape(-1)
-            side = np.array([s for *_, s in blocks], np.int64).reshape(-1)
-            drawn = np.concatenate([drawn[~claimed.ravel()[cell]],
-                                    np.stack([corner, corner + side * m, corner + side], 1),
-                                    np.stack([corner + side, corner + side * m,
-                                              corner + side * m + side], 1)])
+            drawn = np.concatenate([drawn[~claimed.ravel()[cell]]]
+                                   + [_fan(i, j, s, m) for i, j, s in blocks])
         # The flaps: corners of their own, at the farthest corner's distance.
         flap = points[split] * (dt[~keep].max(1)[:, None] / dt[~keep])[..., None]
         # Only the grid's vertices a triangle uses, in their order.
@@ -148,6 +158,7 @@ class FaceGrid:
         # The truncated pyramid holding every point: the face's square at the
         # nearest and the farthest distance along its axis (for culling).
         z = self.points @ f
+        self.nearest = float(np.linalg.norm(self.points, axis=1).min())
         square = np.array([f + i * r + j * u for i in (-1, 1) for j in (-1, 1)])
         self.corners = np.concatenate([square * z.min(), square * z.max()])
 

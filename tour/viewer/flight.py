@@ -182,6 +182,11 @@ class NodeMesh:
             self._polys[key] = self.grid(face).polydata(n)
         return self._polys[key]
 
+    @property
+    def nearest(self) -> float:
+        """The distance from the node's eye to its nearest mesh point, metres."""
+        return min(self.grid(face).nearest for face in range(6))
+
     def build_one(self, sizes) -> bool:
         """Build the next face grid or polydata (at colour face ``sizes``)
         missing; False if none is."""
@@ -378,8 +383,17 @@ class Flight:
         w, h = self.scene.size
         ty = math.tan(math.radians(look.fov) / 2)
         view = (eye, np.array([f, right, u]), ty * w / max(h, 1), ty)
-        self._dress(self.under, *under, view)
         self._dress(self.over, *over, view)
+        # An eye (all but) at the nearer node's own eye sees its mesh whole:
+        # parallax there opens gaps of at most a hundredth of a pixel, and
+        # the other mesh would only be drawn to be hidden (a flight's first
+        # frames, and every frame of the turn before it).
+        pixel = math.radians(look.fov) / max(h, 1)
+        if np.linalg.norm(eye - np.asarray(over[2])) <= 0.01 * pixel * over[1].nearest:
+            for actor in self.under:
+                actor.SetVisibility(False)
+        else:
+            self._dress(self.under, *under, view)
         cam = self.camera
         cam.SetPosition(*eye)
         cam.SetFocalPoint(*(eye + f))
