@@ -14,9 +14,9 @@ the background reaching under the foreground's silhouette, which fills the crack
 and is hidden behind the foreground otherwise. ``inf`` (nothing hit) is drawn
 at FAR, a far sphere that stands in for the sky. Where the surface is one
 plane across a block of whole cells (1/z affine in the face coordinates),
-the block is a fan from its centre to the vertices on its edges: a wall
-costs a few hundred triangles, not thousands, and meets its neighbours
-vertex to vertex.
+the block is a fan from its centre to its corners and to the vertices its
+neighbours have on its edges: a wall costs tens of triangles, not
+thousands, and meets its neighbours vertex to vertex.
 """
 
 from __future__ import annotations
@@ -40,11 +40,11 @@ FAR = 900.0
 JUMP = 0.2
 
 #: Square blocks of cells (sides in cells, largest first) drawn as a fan of
-#: 4·side triangles where the surface is one plane across them, within PLANAR
+#: a few triangles where the surface is one plane across them, within PLANAR
 #: (relative, of 1/z). A plane is affine in 1/z across a face, so a wall is a
 #: few large blocks; the texture is looked up per pixel through the ray
 #: (flight.py's MESH_SHADER), so large triangles sample it exactly.
-BLOCKS, PLANAR = (32, 16, 8, 4), 1e-3
+BLOCKS, PLANAR = (32, 16, 8, 4, 2), 1e-3
 
 #: Added to the texture coordinates of the flaps: the shader takes their
 #: colour from the coordinates given, not through the ray.
@@ -90,17 +90,19 @@ def _planar_blocks(w: np.ndarray, a: np.ndarray, b: np.ndarray, whole: np.ndarra
     return claimed, blocks
 
 
-def _fan(i: int, j: int, s: int, m: int) -> np.ndarray:
+def _fan(i: int, j: int, s: int, m: int, used: np.ndarray) -> np.ndarray:
     """Triangles of a block of s × s cells from vertex (i, j) of a grid m
-    vertices wide: a fan from its centre to every vertex on its edges, so
-    that it meets smaller neighbours vertex to vertex (no T-junction, whose
-    rounding lets single pixels through)."""
+    vertices wide: a fan from its centre to its corners and to every vertex
+    on its edges that a neighbour (or the next face, on the face's border)
+    ``used``, so that it meets its neighbours vertex to vertex (a
+    T-junction's rounding lets single pixels through)."""
     k = np.arange(s)
     rows = np.concatenate([np.full(s, i), i + k, np.full(s, i + s), i + s - k])
     cols = np.concatenate([j + k, np.full(s, j + s), j + s - k, np.full(s, j)])
     ring = rows * m + cols
+    ring = ring[used[ring]]
     centre = (i + s // 2) * m + j + s // 2
-    return np.stack([np.full(4 * s, centre), np.roll(ring, -1), ring], 1)
+    return np.stack([np.full(len(ring), centre), np.roll(ring, -1), ring], 1)
 
 
 class FaceGrid:
@@ -138,8 +140,14 @@ class FaceGrid:
             c = m - 1
             claimed, blocks = _planar_blocks(w, a, b, (keep[:c * c] & keep[c * c:]).reshape(c, c))
             cell = np.concatenate([np.arange(c * c)] * 2)[keep]
-            drawn = np.concatenate([drawn[~claimed.ravel()[cell]]]
-                                   + [_fan(i, j, s, m) for i, j, s in blocks])
+            drawn = drawn[~claimed.ravel()[cell]]
+            used = np.zeros((m, m), bool)
+            used[[0, -1], :] = used[:, [0, -1]] = True    # the next face's ring meets these
+            used = used.ravel()
+            used[drawn.ravel()] = True
+            for i, j, s in blocks:
+                used[[i * m + j, i * m + j + s, (i + s) * m + j, (i + s) * m + j + s]] = True
+            drawn = np.concatenate([drawn] + [_fan(i, j, s, m, used) for i, j, s in blocks])
         # The flaps: corners of their own, at the farthest corner's distance.
         flap = points[split] * (dt[~keep].max(1)[:, None] / dt[~keep])[..., None]
         # Only the grid's vertices a triangle uses, in their order.
