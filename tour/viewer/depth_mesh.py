@@ -90,17 +90,17 @@ def _planar_blocks(w: np.ndarray, a: np.ndarray, b: np.ndarray, whole: np.ndarra
     return claimed, blocks
 
 
-def _fan(i: int, j: int, s: int, m: int, used: np.ndarray) -> np.ndarray:
+def _fan(i: int, j: int, s: int, m: int, meets: np.ndarray) -> np.ndarray:
     """Triangles of a block of s × s cells from vertex (i, j) of a grid m
     vertices wide: a fan from its centre to its corners and to every vertex
     on its edges that a neighbour (or the next face, on the face's border)
-    ``used``, so that it meets its neighbours vertex to vertex (a
+    ``meets``, so that it meets its neighbours vertex to vertex (a
     T-junction's rounding lets single pixels through)."""
     k = np.arange(s)
     rows = np.concatenate([np.full(s, i), i + k, np.full(s, i + s), i + s - k])
     cols = np.concatenate([j + k, np.full(s, j + s), j + s - k, np.full(s, j)])
     ring = rows * m + cols
-    ring = ring[used[ring]]
+    ring = ring[meets[ring]]
     centre = (i + s // 2) * m + j + s // 2
     return np.stack([np.full(len(ring), centre), np.roll(ring, -1), ring], 1)
 
@@ -109,7 +109,7 @@ class FaceGrid:
     """One face's mesh: points (relative to the eye, the faces' own frame),
     the triangles kept, and the grid's face-plane coordinates for texturing.
     Points from ``flaps_from`` on are the flaps' (coloured as given by a, b);
-    with ``merge``, planar blocks of cells are two triangles each."""
+    with ``merge``, planar blocks of cells are a fan of a few triangles each."""
 
     def __init__(self, face: str, depth: np.ndarray, cells: int = MESH_MAX, merge: bool = True):
         n = depth.shape[0]
@@ -141,13 +141,13 @@ class FaceGrid:
             claimed, blocks = _planar_blocks(w, a, b, (keep[:c * c] & keep[c * c:]).reshape(c, c))
             cell = np.concatenate([np.arange(c * c)] * 2)[keep]
             drawn = drawn[~claimed.ravel()[cell]]
-            used = np.zeros((m, m), bool)
-            used[[0, -1], :] = used[:, [0, -1]] = True    # the next face's ring meets these
-            used = used.ravel()
-            used[drawn.ravel()] = True
+            meets = np.zeros((m, m), bool)
+            meets[[0, -1], :] = meets[:, [0, -1]] = True    # the next face's ring meets these
+            meets = meets.ravel()
+            meets[drawn.ravel()] = True
             for i, j, s in blocks:
-                used[[i * m + j, i * m + j + s, (i + s) * m + j, (i + s) * m + j + s]] = True
-            drawn = np.concatenate([drawn] + [_fan(i, j, s, m, used) for i, j, s in blocks])
+                meets[[i * m + j, i * m + j + s, (i + s) * m + j, (i + s) * m + j + s]] = True
+            drawn = np.concatenate([drawn] + [_fan(i, j, s, m, meets) for i, j, s in blocks])
         # The flaps: corners of their own, at the farthest corner's distance.
         flap = points[split] * (dt[~keep].max(1)[:, None] / dt[~keep])[..., None]
         # Only the grid's vertices a triangle uses, in their order.
