@@ -4,12 +4,13 @@ taking over from A as the eye approaches it.
 
 A jump first turns toward a target more than TURN_OVER degrees off the view
 (at most TURN_SECONDS), whatever the transition; then it flies (both nodes
-have depth), fades (one has none) or cuts. Frames are drawn by two
-renderers in the cube's layer, after it, each with a depth buffer of its
-own: the node farther from the eye, then the nearer one over it, so each
-frame shows the mesh that sees best from there and the other fills what it
-does not cover; behind both, the cube shows B's faces. B is over A from half
-way. (Not a cross-fade of the meshes: VTK draws translucent actors without
+have depth), fades (one has none) or cuts. A flight frame is drawn in one
+depth buffer, front to back: the mesh of the node nearer the eye, in the
+front part of the depth range, then the other's behind it, so each frame
+shows the mesh that sees best from there and the other fills what it does
+not cover; then the cube, B's faces, where neither drew. B is over A from
+half way. Front to back, llvmpipe rejects the hidden fragments before it
+textures them. (Not a cross-fade of the meshes: VTK draws translucent actors without
 writing depth, so a mesh blended over another shows through itself, and a
 depth-only pre-pass needs a colour mask that VTK's passes set back.) The
 last frame is B's static cube: the meshes are hidden once the eye arrives.
@@ -26,7 +27,7 @@ import vtk
 
 from .. import geometry as g
 from .camera import FAR, NEAR, Look
-from .depth_mesh import node_grids
+from .depth_mesh import FLAP_MARK, FaceGrid, tile_scale
 
 #: Turn toward a target first when it lies more than this off the view, degrees.
 TURN_OVER = 60.0
@@ -64,29 +65,96 @@ def turn_needed(look: Look, offset) -> Look | None:
     return look.changed(yaw=yaw, pitch=pitch)
 
 
-def _mesh_renderer(window, camera):
+#: Where each mesh's depths go in the one depth buffer of a flight frame (a
+#: window-depth range): the nearer node's in front of the other's, both in
+#: front of the cube (at 500 m or more, window depth > 0.9999).
+OVER_DEPTHS, UNDER_DEPTHS = (0.0, 0.45), (0.45, 0.9)
+
+
+#: The meshes' colour: the face texture where the pixel's ray (the model
+#: point, relative to the node's eye in its faces' frame) meets the face
+#: plane, so a triangle however large samples it as the cube would; the
+#: flaps (coordinates marked by FLAP_MARK) take the colour given.
+MESH_SHADER = f"""//VTK::System::Dec
+in vec2 tcoordVCVSOutput;
+in vec3 faceRayVSOutput;
+uniform sampler2D actortexture;
+uniform vec3 faceForward;
+uniform vec3 faceRight;
+uniform vec3 faceUp;
+uniform float tileScale;
+//VTK::Output::Dec
+void main()
+{{
+  vec3 ray = faceRayVSOutput;
+  vec2 through = 0.5 + tileScale * vec2(dot(ray, faceRight), dot(ray, faceUp)) / dot(ray, faceForward);
+  float flap = step(0.5 * {FLAP_MARK:.1f}, tcoordVCVSOutput.x);
+  vec2 tc = mix(through, tcoordVCVSOutput - {FLAP_MARK:.1f}, flap);
+  gl_FragData[0] = vec4(texture(actortexture, tc).rgb, 1.0);
+}}
+"""
+
+
+def _depth_range(low: float, high: float) -> str:
+    """Vertex shader lines squeezing window depth D into low + (high − low)·D
+    (glDepthRange, which VTK does not wrap), for clip z in [−w, w]."""
+    s = high - low
+    return ("//VTK::PositionVC::Impl\n  faceRayVSOutput = vertexMC.xyz;\n"
+            f"  gl_Position.z = {s:.6f} * gl_Position.z + {s + 2 * low - 1:.6f} * gl_Position.w;\n")
+
+
+def _mesh_renderer(window, camera, sky_renderer):
+    """The flight's renderer, drawn before the cube's: it clears the depth
+    buffer, the cube's renderer then keeps it, so the cube is only shaded
+    where neither mesh drew (llvmpipe tests depth before texturing)."""
     r = vtk.vtkRenderer()
     r.SetLayer(0)
-    r.SetPreserveColorBuffer(True)
-    r.SetPreserveDepthBuffer(False)
+    r.SetBackground(*sky_renderer.GetBackground())
     r.SetActiveCamera(camera)
     r.AutomaticLightCreationOff()
     r.InteractiveOff()
     r.SetUseOIT(False)
     r.SetDraw(False)
     window.AddRenderer(r)
+    # Renderers of one layer draw in the order they were added.
+    window.RemoveRenderer(sky_renderer)
+    window.AddRenderer(sky_renderer)
     return r
 
 
-def _actors(renderer, count: int = 6) -> list:
+def _outside(points, eye, basis, tx: float, ty: float) -> bool:
+    """Whether the convex hull of ``points`` (world) lies wholly outside the
+    view from ``eye`` (basis rows forward, right, up; tangents of the half
+    angles tx, ty), a little margin kept."""
+    z, x, y = basis @ (np.asarray(points) - eye).T
+    tx, ty = 1.01 * tx, 1.01 * ty
+    return bool((z <= 0).all() or (x > tx * z).all() or (x < -tx * z).all()
+                or (y > ty * z).all() or (y < -ty * z).all())
+
+
+def _actors(renderer, depths) -> list:
+    """Six face actors (g.FACES order) drawing into ``depths`` of the depth range."""
     out = []
-    for _ in range(count):
+    for face in g.FACES:
         a = vtk.vtkActor()
-        a.SetMapper(vtk.vtkPolyDataMapper())
+        mapper = vtk.vtkPolyDataMapper()
+        # The shader needs the points as given: no shift and scale of the
+        # vertex buffer (which VTK applies to large coordinates).
+        mapper.SetVBOShiftScaleMethod(0)
+        a.SetMapper(mapper)
         p = a.GetProperty()
         p.LightingOff()
         p.SetAmbient(1.0)
         p.SetDiffuse(0.0)
+        shader = a.GetShaderProperty()
+        shader.SetFragmentShaderCode(MESH_SHADER)
+        shader.AddVertexShaderReplacement("//VTK::PositionVC::Dec", True,
+                                          "//VTK::PositionVC::Dec\nout vec3 faceRayVSOutput;\n", False)
+        shader.AddVertexShaderReplacement("//VTK::PositionVC::Impl", True, _depth_range(*depths), False)
+        uniforms = shader.GetFragmentCustomUniforms()
+        for name, axis in zip(("faceForward", "faceRight", "faceUp"), g.frame(face)):
+            uniforms.SetUniform3f(name, [float(x) for x in axis])
+        uniforms.SetUniformf("tileScale", 0.5)
         a.SetVisibility(False)
         renderer.AddActor(a)
         out.append(a)
@@ -94,17 +162,43 @@ def _actors(renderer, count: int = 6) -> list:
 
 
 class NodeMesh:
-    """A node's six face grids and their polydata by colour face size."""
+    """A node's six face grids and their polydata by colour face size, each
+    built when first asked for (so idle work can build them a face at a time)."""
 
-    def __init__(self, grids):
-        self.grids = grids
+    def __init__(self, depth_cube):
+        self.depth = depth_cube
+        self.grids: list = [None] * 6
         self._polys: dict = {}
+
+    def grid(self, face: int) -> FaceGrid:
+        if self.grids[face] is None:
+            name = g.FACES[face]
+            self.grids[face] = FaceGrid(name, self.depth.faces[name])
+        return self.grids[face]
 
     def polydata(self, face: int, n: int):
         key = (face, n)
         if key not in self._polys:
-            self._polys[key] = self.grids[face].polydata(n)
+            self._polys[key] = self.grid(face).polydata(n)
         return self._polys[key]
+
+    @property
+    def nearest(self) -> float:
+        """The distance from the node's eye to its nearest mesh point, metres."""
+        return min(self.grid(face).nearest for face in range(6))
+
+    def build_one(self, sizes) -> bool:
+        """Build the next face grid or polydata (at colour face ``sizes``)
+        missing; False if none is."""
+        for face in range(6):
+            if self.grids[face] is None:
+                self.grid(face)
+                return True
+            for n in sizes:
+                if (face, n) not in self._polys:
+                    self.polydata(face, n)
+                    return True
+        return False
 
 
 class Flight:
@@ -116,9 +210,11 @@ class Flight:
         self.scene, self.tour, self.mode = scene, tour, mode
         self.camera = vtk.vtkCamera()
         win = scene.window
-        self.renderers = [_mesh_renderer(win, self.camera), _mesh_renderer(win, self.camera)]
-        self.under = _actors(self.renderers[0])
-        self.over = _actors(self.renderers[1])
+        self.renderer = _mesh_renderer(win, self.camera, scene.sky_renderer)
+        # Drawn in this order: the nearer node's mesh first, so the other's
+        # fragments behind it are rejected before they are textured.
+        self.over = _actors(self.renderer, OVER_DEPTHS)
+        self.under = _actors(self.renderer, UNDER_DEPTHS)
         self.meshes: OrderedDict = OrderedDict()
         self._t0: float | None = None
         self.turn: tuple[Look, Look, float] | None = None
@@ -144,7 +240,7 @@ class Flight:
             cube = self.tour.nodes[node_id].load_depth()
         except (TourError, OSError):
             cube = None
-        mesh = None if cube is None else NodeMesh(node_grids(cube))
+        mesh = None if cube is None else NodeMesh(cube)
         self.meshes[node_id] = mesh
         while len(self.meshes) > KEEP:
             self.meshes.popitem(last=False)
@@ -153,16 +249,22 @@ class Flight:
     def prepare(self, node_id: str, pyramid=None) -> bool:
         """Build a node's mesh ahead of a jump (idle work), with its polydata
         for the pyramid levels a jump would draw now (the level the fov
-        needs and the preloaded one below it); True if it did."""
-        if self.mode != "fly" or node_id in self.meshes:
+        needs and the preloaded one below it), one piece a call (reading
+        the depth, a face's grid, a polydata: a few ms each) so that no
+        idle tick holds up a turn; True if it built one."""
+        if self.mode != "fly":
             return False
-        mesh = self.mesh(node_id)
-        if mesh is not None and pyramid is not None:
+        if node_id not in self.meshes:
+            self.mesh(node_id)
+            return True
+        mesh = self.meshes[node_id]
+        if mesh is None:
+            return False
+        sizes = []
+        if pyramid is not None:
             level = pyramid.level_for(self.scene.look.fov, self.scene.size[1])
-            for i in {level, min(level + 1, len(pyramid.levels) - 1)}:
-                for face in range(6):
-                    mesh.polydata(face, pyramid.levels[i][0])
-        return True
+            sizes = [pyramid.levels[i][0] for i in sorted({level, min(level + 1, len(pyramid.levels) - 1)})]
+        return mesh.build_one(sizes)
 
     # --- a jump ---------------------------------------------------------------
 
@@ -202,8 +304,7 @@ class Flight:
             self.skies = (old, scene.sky, meshes)
             self.seconds = flight_seconds(float(np.linalg.norm(offset)))
             scene.overlay.SetDraw(False)
-            for r in self.renderers:
-                r.SetDraw(True)
+            self._layered(True)
         if self.flying or self.turn is not None:
             self._t0 = time.perf_counter()
             self._turn_s = turn_s
@@ -256,12 +357,18 @@ class Flight:
         self._t0, self.paused = None, None
         if self.flying:
             self.flying = False
-            for r in self.renderers:
-                r.SetDraw(False)
+            self._layered(False)
             for a in self.under + self.over:
                 a.SetVisibility(False)
             self.scene.overlay.SetDraw(True)
             self.skies = None
+
+    def _layered(self, on: bool) -> None:
+        """Draw the meshes, then the cube where they left the depth buffer clear (on);
+        or the cube alone, clearing the window itself (off)."""
+        self.renderer.SetDraw(on)
+        self.scene.sky_renderer.SetPreserveColorBuffer(on)
+        self.scene.sky_renderer.SetPreserveDepthBuffer(on)
 
     # --- a frame of the flight -------------------------------------------------
 
@@ -270,11 +377,23 @@ class Flight:
         old, new, (mesh_a, mesh_b) = self.skies
         a, b = (old, mesh_a, (0.0, 0.0, 0.0)), (new, mesh_b, self.offset)
         under, over = (b, a) if at < 0.5 else (a, b)
-        self._dress(self.under, *under)
-        self._dress(self.over, *over)
         look = self.scene.look
-        f, _, u = g.view_basis(look.yaw, look.pitch, look.roll)
+        f, right, u = g.view_basis(look.yaw, look.pitch, look.roll)
         eye = self.offset * float(at)
+        w, h = self.scene.size
+        ty = math.tan(math.radians(look.fov) / 2)
+        view = (eye, np.array([f, right, u]), ty * w / max(h, 1), ty)
+        self._dress(self.over, *over, view)
+        # An eye (all but) at the nearer node's own eye sees its mesh whole:
+        # parallax there opens gaps of at most a hundredth of a pixel, and
+        # the other mesh would only be drawn to be hidden (a flight's first
+        # frames, and every frame of the turn before it).
+        pixel = math.radians(look.fov) / max(h, 1)
+        if np.linalg.norm(eye - np.asarray(over[2])) <= 0.01 * pixel * over[1].nearest:
+            for actor in self.under:
+                actor.SetVisibility(False)
+        else:
+            self._dress(self.under, *under, view)
         cam = self.camera
         cam.SetPosition(*eye)
         cam.SetFocalPoint(*(eye + f))
@@ -283,18 +402,24 @@ class Flight:
         cam.SetClippingRange(NEAR, FAR)
 
     @staticmethod
-    def _dress(actors, sky, mesh: NodeMesh, position) -> None:
-        """Face actors drawing ``mesh`` with the textures ``sky`` draws now."""
+    def _dress(actors, sky, mesh: NodeMesh, position, view) -> None:
+        """Face actors drawing ``mesh`` with the textures ``sky`` draws now;
+        faces wholly outside the view are not drawn."""
+        turn = math.radians(-sky.yaw_offset)
+        c, s = math.cos(turn), math.sin(turn)
+        rotation = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
         for face, actor in enumerate(actors):
             drawn = sky.drawn[face]
             texture = sky.actors[face].GetTexture()
-            if drawn is None or texture is None:
+            if (drawn is None or texture is None
+                    or _outside(mesh.grid(face).corners @ rotation.T + position, *view)):
                 actor.SetVisibility(False)
                 continue
             n = drawn[0].levels[drawn[1]][0]
             poly = mesh.polydata(face, n)
             if actor.GetMapper().GetInput() is not poly:
                 actor.GetMapper().SetInputData(poly)
+                actor.GetShaderProperty().GetFragmentCustomUniforms().SetUniformf("tileScale", tile_scale(n))
             actor.SetTexture(texture)
             actor.SetOrientation(0.0, 0.0, -sky.yaw_offset)
             actor.SetPosition(*position)
@@ -308,12 +433,14 @@ class Flight:
         renderer, sky = scene.sky_renderer, scene.sky
         background = renderer.GetBackground()
         renderer.SetBackground(1.0, 0.0, 1.0)
+        self.renderer.SetBackground(1.0, 0.0, 1.0)
         sky.set_visible(False)
         try:
             image = scene.capture(chrome=False)
         finally:
             sky.set_visible(True)
             renderer.SetBackground(*background)
+            self.renderer.SetBackground(*background)
         return np.all(image == (255, 0, 255), axis=-1)
 
     def close(self) -> None:
