@@ -83,29 +83,6 @@ def unseen_baked(house, mid, a, b, yaw, pitch, tolerance=0.03) -> float:
     return float((~seen).mean())
 
 
-def uncovered(v) -> float:
-    """The share of the frame now that neither node's mesh covers: drawn once
-    more with the cube behind them hidden and pure magenta behind that.
-    (Through the window, not Scene.render or Flight.holes: Scene.step ends
-    the fade that is not running and shows the cube again first.)"""
-    from tour.render_window import window_pixels
-
-    scene = v.scene
-    renderer, sky, chrome = scene.sky_renderer, scene.sky, scene.hud_renderer.GetDraw()
-    background = renderer.GetBackground()
-    renderer.SetBackground(1.0, 0.0, 1.0)
-    sky.set_visible(False)
-    scene.set_chrome(False)
-    try:
-        scene.window.Render()
-        image = window_pixels(scene.window)
-    finally:
-        sky.set_visible(True)
-        renderer.SetBackground(*background)
-        scene.set_chrome(chrome)
-    return float(np.all(image == (255, 0, 255), axis=-1).mean())
-
-
 def assert_mid_flight_frames_beat_the_cross_fade(t, pairs, reference, unseen_share):
     """For each pair and view: the flight's frame at T = 0.5 against
     ``reference(a, b, yaw, pitch)`` (PSNR, and that of the cross-fade of the
@@ -123,7 +100,7 @@ def assert_mid_flight_frames_beat_the_cross_fade(t, pairs, reference, unseen_sha
                         for n in (a, b)]
                 _look(v, a, dict(yaw=yaw, pitch=pitch, fov=90.0))
                 mid = frame_toward(v, b, 0.5, stay=True)
-                hole_share = uncovered(v)
+                hole_share = float(v.flight.holes().mean())
                 v.flight.finish()
                 ref = reference(a, b, yaw, pitch)
                 rows.append((f"{a}>{b}", yaw, pitch, psnr(mid, ref),

@@ -31,7 +31,7 @@ from ..atlas import PAD
 
 #: Grid cells per face edge at most: a 1024² face's 256² depth is drawn at 64²
 #: (at 128² a flight frame costs llvmpipe 1.5 times as much CPU).
-MESH_MAX = 64
+MESH_MAX = 128
 
 #: Where rays that hit nothing are drawn, metres (inside the sky's cube).
 FAR = 900.0

@@ -5,11 +5,13 @@ taking over from A as the eye approaches it.
 A jump first turns toward a target more than TURN_OVER degrees off the view
 (at most TURN_SECONDS), whatever the transition; then it flies (both nodes
 have depth), fades (one has none) or cuts. A flight frame is drawn in one
-depth buffer, front to back: the mesh of the node nearer the eye, in the
-front part of the depth range, then the other's behind it, so each frame
-shows the mesh that sees best from there and the other fills what it does
-not cover; then the cube, B's faces, where neither drew. B is over A from
-half way. Front to back, llvmpipe rejects the hidden fragments before it
+depth buffer, front to back: the mesh of the node nearer the eye, then the
+other's, both at their true depths, so the surface nearer the eye wins
+whichever node sees it (an occluder only the farther node sees still hides
+what is behind it), and where both show the same surface the nearer node's
+wins (it is drawn OVER_BIAS nearer); then the cube, B's faces, where
+neither drew. B is the nearer from half way. Front to back, llvmpipe rejects
+the hidden fragments before it
 textures them. (Not a cross-fade of the meshes: VTK draws translucent actors without
 writing depth, so a mesh blended over another shows through itself, and a
 depth-only pre-pass needs a colour mask that VTK's passes set back.) The
@@ -65,10 +67,17 @@ def turn_needed(look: Look, offset) -> Look | None:
     return look.changed(yaw=yaw, pitch=pitch)
 
 
-#: Where each mesh's depths go in the one depth buffer of a flight frame (a
-#: window-depth range): the nearer node's in front of the other's, both in
-#: front of the cube (at 500 m or more, window depth > 0.9999).
-OVER_DEPTHS, UNDER_DEPTHS = (0.0, 0.45), (0.45, 0.9)
+#: Where the meshes' depths go in the one depth buffer of a flight frame (a
+#: window-depth range): in front of the cube (at 500 m or more, window depth
+#: > 0.9999), both meshes in the same range, so the surface nearer the eye
+#: wins whichever node's mesh it is on.
+MESH_DEPTHS = (0.0, 0.9)
+
+#: The nearer node's mesh is drawn as if this fraction nearer than it is, so
+#: it wins where both meshes show the same surface (their depths differ by
+#: their tessellation there), while anything of the other node's more than
+#: this much nearer still hides it: an occluder the nearer node cannot see.
+OVER_BIAS = 0.02
 
 
 #: The meshes' colour: the face texture where the pixel's ray (the model
@@ -95,11 +104,15 @@ void main()
 """
 
 
-def _depth_range(low: float, high: float) -> str:
+def _depth_range(low: float, high: float, nearer: float = 0.0) -> str:
     """Vertex shader lines squeezing window depth D into low + (high − low)·D
-    (glDepthRange, which VTK does not wrap), for clip z in [−w, w]."""
+    (glDepthRange, which VTK does not wrap), for clip z in [−w, w]; with
+    ``nearer``, depth as if every point were that fraction nearer the eye:
+    clip z = −A·d + B becomes −A·d + B/(1 − nearer), B from NEAR and FAR."""
     s = high - low
+    bias = 2.0 * FAR * NEAR / (NEAR - FAR) * (1.0 / (1.0 - nearer) - 1.0)
     return ("//VTK::PositionVC::Impl\n  faceRayVSOutput = vertexMC.xyz;\n"
+            f"  gl_Position.z += {bias:.9f};\n"
             f"  gl_Position.z = {s:.6f} * gl_Position.z + {s + 2 * low - 1:.6f} * gl_Position.w;\n")
 
 
@@ -132,8 +145,9 @@ def _outside(points, eye, basis, tx: float, ty: float) -> bool:
                 or (y > ty * z).all() or (y < -ty * z).all())
 
 
-def _actors(renderer, depths) -> list:
-    """Six face actors (g.FACES order) drawing into ``depths`` of the depth range."""
+def _actors(renderer, nearer: float = 0.0) -> list:
+    """Six face actors (g.FACES order) drawing into MESH_DEPTHS of the depth
+    range, as if ``nearer`` (a fraction) nearer the eye than they are."""
     out = []
     for face in g.FACES:
         a = vtk.vtkActor()
@@ -150,7 +164,7 @@ def _actors(renderer, depths) -> list:
         shader.SetFragmentShaderCode(MESH_SHADER)
         shader.AddVertexShaderReplacement("//VTK::PositionVC::Dec", True,
                                           "//VTK::PositionVC::Dec\nout vec3 faceRayVSOutput;\n", False)
-        shader.AddVertexShaderReplacement("//VTK::PositionVC::Impl", True, _depth_range(*depths), False)
+        shader.AddVertexShaderReplacement("//VTK::PositionVC::Impl", True, _depth_range(*MESH_DEPTHS, nearer), False)
         uniforms = shader.GetFragmentCustomUniforms()
         for name, axis in zip(("faceForward", "faceRight", "faceUp"), g.frame(face)):
             uniforms.SetUniform3f(name, [float(x) for x in axis])
@@ -213,8 +227,8 @@ class Flight:
         self.renderer = _mesh_renderer(win, self.camera, scene.sky_renderer)
         # Drawn in this order: the nearer node's mesh first, so the other's
         # fragments behind it are rejected before they are textured.
-        self.over = _actors(self.renderer, OVER_DEPTHS)
-        self.under = _actors(self.renderer, UNDER_DEPTHS)
+        self.over = _actors(self.renderer, OVER_BIAS)
+        self.under = _actors(self.renderer)
         self.meshes: OrderedDict = OrderedDict()
         self._t0: float | None = None
         self.turn: tuple[Look, Look, float] | None = None
@@ -435,9 +449,15 @@ class Flight:
         renderer.SetBackground(1.0, 0.0, 1.0)
         self.renderer.SetBackground(1.0, 0.0, 1.0)
         sky.set_visible(False)
+        chrome = scene.hud_renderer.GetDraw()
+        scene.set_chrome(False)
         try:
-            image = scene.capture(chrome=False)
+            # The window drawn as it is: scene.render() would step the
+            # transition first (and end a flight that is held).
+            scene.window.Render()
+            image = scene.screenshot()
         finally:
+            scene.set_chrome(chrome)
             sky.set_visible(True)
             renderer.SetBackground(*background)
             self.renderer.SetBackground(*background)
