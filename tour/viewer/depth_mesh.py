@@ -29,8 +29,10 @@ from vtk.util import numpy_support
 from .. import geometry as g
 from ..atlas import PAD
 
-#: Grid cells per face edge at most: a 1024² face's 256² depth is drawn at 64²
-#: (at 128² a flight frame costs llvmpipe 1.5 times as much CPU).
+#: Grid cells per face edge at most: the demo's 128² depth is drawn whole (at
+#: 64² its attic pair floor1-02>03 fell under the mid-flight test's 3 dB gain);
+#: with planar blocks merged, a flight frame costs 1.09× the CPU of 64²
+#: (bench_flight.py --against, load 6.5).
 MESH_MAX = 128
 
 #: Where rays that hit nothing are drawn, metres (inside the sky's cube).
