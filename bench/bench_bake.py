@@ -49,19 +49,22 @@ def main() -> None:
         for name in a.renderers.split(","):
             scene, up, nodes = scenes[name]
             for preset in a.presets.split(","):
-                per = {}
+                per, cpus = {}, {}
                 for workers in (1, 2):
                     out = tmp / f"{name}-{preset}-w{workers}"
                     wall, cpu = timed(lambda: bake(
                         scene, out, tour=nodes, size=a.size, up=up, renderer=name,
                         workers=workers, force=True, progress=False, preset=preset,
                         open_doors=DOORS if name == "vtk" else None))
-                    per[workers] = wall / a.nodes
+                    per[workers], cpus[workers] = wall / a.nodes, cpu
                     print(f"{name:8} {preset:5} workers {workers}: {per[workers]:6.2f} s per node "
                           f"(cpu {cpu / a.nodes:6.2f} s; six {a.size}² faces, {a.nodes} nodes; "
                           f"load {os.getloadavg()[0]:.1f})", flush=True)
-                print(f"{name:8} {preset:5} speed-up 1 -> 2 workers: {per[1] / per[2]:.2f}x",
-                      flush=True)
+                # on a loaded machine the wall clock says little; the CPU seconds
+                # say how much work two workers repeat: on two free cores the
+                # speed-up would be about 2 x cpu1 / cpu2 (less the start-up)
+                print(f"{name:8} {preset:5} speed-up 1 -> 2 workers: {per[1] / per[2]:.2f}x "
+                      f"(work 1 -> 2: {cpus[2] / cpus[1]:.2f}x the CPU seconds)", flush=True)
         if a.house_size:
             nodes = house_nodes(tmp, 2)
             wall, _ = timed(lambda: bake(HOUSE, tmp / "house", tour=nodes, size=a.house_size,

@@ -13,7 +13,7 @@ room for the faces, is refused before any work.
 from __future__ import annotations
 
 import sys
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from .. import geometry as g
@@ -325,6 +325,8 @@ def _render(work: Work, out: Path, workers, scheduler, quality, progress) -> Non
         shared = scratch.make("radiance")  # the workers' ambient file; removed below
         for job in work.jobs:
             job.shared = str(shared)
+        if workers != 1:
+            work.jobs = _face_jobs(work.jobs)
     bar = tqdm(total=total, unit="face", file=sys.stderr, desc="bake", disable=_quiet(progress))
     try:
         for result in run(work.jobs, workers, scheduler):
@@ -351,6 +353,19 @@ def _render(work: Work, out: Path, workers, scheduler, quality, progress) -> Non
         bar.close()
         if shared is not None:
             scratch.close(shared)
+
+
+def _face_jobs(jobs: list) -> list:
+    """Radiance's jobs one face each, for local workers that share an ambient
+    file. The first faces rendered compute nearly all of a room's indirect
+    light (in a 4-node test room, the first node took 29 CPU seconds and each
+    later one 3); rpict hands its new values to the file only in batches, so
+    two workers starting on two nodes of one room computed the same values
+    twice (two workers were 0.42x as fast as one). One face per job puts the
+    workers on different faces of the same node at once (px beside nx, ...):
+    they look at different walls, compute different values, and each face
+    read later finds the others' values in the file."""
+    return [replace(job, faces=[face]) for job in jobs for face in job.faces]
 
 
 def face_bytes(size: int, suffix: str) -> int:
