@@ -36,6 +36,8 @@ OPEN_FLOOR = (2.6, 3.0)
 SUNLIT_FLOOR = (3.4, 1.4)
 CORNER = (0.08, 4.92)
 UNDER_TABLE = (4.5, 4.1)
+#: the floor within 0.3 m of the west and north walls: (centre (x, y), half side)
+CORNER_BAND = ((0.15, 4.85), 0.15)
 #: the window's middle, seen from EYE
 WINDOW = (3.0, 0.0, 1.65)
 
@@ -57,3 +59,39 @@ def quality_room(folder) -> str:
         f"newmtl {m}\nKd {r} {g} {b}\nKa 0 0 0\nKs 0 0 0\nillum 1\n\n"
         for m, (r, g, b) in MATERIALS.items()))
     return str(folder / "room.obj")
+
+
+#: the sun of the POV-Ray room: the direction toward it (vtk_environment.SUN)
+#: and the sky's colours at the zenith and the horizon, and the ground's
+POV_SUN = (-0.35, -0.55, 0.76)
+POV_SKY = ((0.20, 0.36, 0.78), (0.78, 0.86, 0.96), (0.30, 0.28, 0.24))
+#: how much brighter than that the sky shines (an 8-bit picture of a room lit
+#: by one window is nearly black otherwise: POV-Ray has no exposure)
+SKY_GAIN = 6.0
+
+
+def quality_room_pov(folder) -> str:
+    """The same room as a POV-Ray scene (room.pov): the boxes and colours of
+    ROOM, a parallel sun from POV_SUN and a sky sphere, no ambient light, so
+    that only radiosity (the good preset) lights what the sun does not reach."""
+    folder = Path(folder)
+
+    def pov(x, y, z):  # our (x, y, z) is POV-Ray's <x, z, y>
+        return f"<{x!r}, {z!r}, {y!r}>"
+
+    def rgb(c, gain=1.0):
+        return "rgb <%.3f, %.3f, %.3f>" % tuple(gain * v for v in c)
+
+    zenith, horizon, ground = POV_SKY
+    sun = pov(*(100.0 * v for v in POV_SUN))
+    lines = [f"light_source {{ {sun} color {rgb((1.0, 0.95, 0.86), 8)} parallel point_at <0, 0, 0> }}",
+             "sky_sphere { pigment { gradient y color_map { "
+             f"[0.0 color {rgb(ground, SKY_GAIN)}] [0.5 color {rgb(ground, SKY_GAIN)}] "
+             f"[0.5 color {rgb(horizon, SKY_GAIN)}] [1.0 color {rgb(zenith, SKY_GAIN)}] }} "
+             "translate -0.5 scale 2 } }"]
+    for name, (x0, x1, y0, y1, z0, z1), material in ROOM:
+        lines.append(f"box {{ {pov(x0, y0, z0)}, {pov(x1, y1, z1)} "
+                     f"pigment {{ {rgb(MATERIALS[material])} }} finish {{ ambient 0 diffuse 0.9 }} }}"
+                     f"  // {name}")
+    (folder / "room.pov").write_text("\n".join(lines) + "\n")
+    return str(folder / "room.pov")

@@ -5,7 +5,8 @@ faces that still match direct renders of the same views."""
 import numpy as np
 import pytest
 
-from quality_scenes import EYE, SUNLIT_FLOOR, UNDER_TABLE, WINDOW, quality_room
+from quality_scenes import (CORNER_BAND, EYE, OPEN_FLOOR, SUNLIT_FLOOR, UNDER_TABLE, WINDOW,
+                            quality_room, quality_room_pov)
 from scene_models import FIDELITY_VIEWS, psnr
 from tour import CubeMap
 from tour import geometry as g
@@ -13,6 +14,12 @@ from tour.renderers.base import open_renderer
 
 #: a shadowed floor point is at most this share of the sunlit floor's luminance
 SHADOW_MARGIN = 0.6
+#: the floor in a room's corner is at most this share of the open floor's
+#: luminance (at least 10 % darker) where a preset claims ambient occlusion
+AO_MARGIN = 0.9
+#: (renderer, preset) that give ambient occlusion: POV-Ray's radiosity and
+#: Radiance's ambient bounces at good, VTK's SSAO at best (good has none)
+AO_PRESETS = [("vtk", "best"), ("radiance", "good"), ("povray", "good")]
 
 
 def luminance(image) -> float:
@@ -25,6 +32,27 @@ def spot(renderer, point, eye=EYE) -> float:
     forward /= np.linalg.norm(forward)
     up = np.cross(np.cross(forward, (0, 0, 1)), forward)
     return luminance(renderer.view(eye, forward, up / np.linalg.norm(up), 1.5, (8, 8)))
+
+
+def floor_luminance(renderer, centre, half: float, eye=EYE, n: int = 48) -> float:
+    """Mean luminance of the floor square ``centre`` ± ``half`` (x, y, metres)
+    as ``renderer`` draws it from ``eye``: only the pixels whose rays reach
+    the floor inside the square (walls and the sky around it are left out;
+    the room is a box, so nothing else stands between the eye and those
+    points of these squares)."""
+    target = np.array((*centre, 0.0))
+    forward = target - eye
+    forward /= np.linalg.norm(forward)
+    right = np.cross(forward, (0, 0, 1))
+    right /= np.linalg.norm(right)
+    up = np.cross(right, forward)
+    fov = 2 * np.degrees(np.arctan(1.6 * half / np.linalg.norm(target - eye)))
+    image = np.asarray(renderer.view(eye, forward, up, fov, (n, n)), float)
+    s = (2 * (np.arange(n) + 0.5) / n - 1) * np.tan(np.radians(fov) / 2)
+    rays = forward + s[None, :, None] * right - s[:, None, None] * up
+    points = np.asarray(eye) + (-eye[2] / rays[..., 2])[..., None] * rays
+    inside = np.all(np.abs(points[..., :2] - centre) <= half, axis=-1)
+    return luminance(image[inside])
 
 
 @pytest.fixture(scope="module")
@@ -42,6 +70,24 @@ def test_the_sun_casts_shadows_under_the_table(good):
     under = spot(good, (*UNDER_TABLE, 0.0))
     print(f"floor luminance at good: sunlit {sunlit:.1f}, under the table {under:.1f}")
     assert under < SHADOW_MARGIN * sunlit
+
+
+@pytest.mark.parametrize("name,preset", AO_PRESETS)
+def test_corners_are_darker_than_the_open_floor(name, preset, tmp_path):
+    # ambient occlusion: the floor in the corner band (within 0.3 m of two
+    # walls, away from the sun) takes less light than the open floor. Without
+    # it (vtk ssao=0, radiance -ab 0, POV-Ray without radiosity) the corner
+    # is as bright as the open floor or brighter, or the room is black
+    scene = (quality_room_pov if name == "povray" else quality_room)(tmp_path)
+    r = open_renderer(scene, name, preset=preset, shared=tmp_path)
+    try:
+        corner, half = CORNER_BAND
+        in_corner, open_floor = floor_luminance(r, corner, half), floor_luminance(r, OPEN_FLOOR, half)
+    finally:
+        r.close()
+    print(f"{name} {preset}: corner band {in_corner:.3g}, open floor {open_floor:.3g} "
+          f"({in_corner / max(open_floor, 1e-12):.2f})")
+    assert open_floor > 0 and in_corner <= AO_MARGIN * open_floor
 
 
 def test_the_window_shows_the_sky_not_a_flat_colour(good, tmp_path):
