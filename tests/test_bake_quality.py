@@ -131,9 +131,47 @@ def test_bad_look_options_are_one_line_each(tmp_path):
     from cli_runs import one_line, tour_cli
 
     room = quality_room(tmp_path)
+    tour = tmp_path / "one.yaml"
+    tour.write_text("name: one\nnodes:\n- id: a\n  position: [3.0, 2.2, 1.6]\n")
     missing = tour_cli("bake", room, "-o", str(tmp_path / "a"), "--grid", "2",
                        "--environment", str(tmp_path / "sky.hdr"))
     assert missing.returncode == 2 and "no such environment image" in one_line(missing)
     no_names = tour_cli("bake", room, "-o", str(tmp_path / "b"), "--grid", "2", "--open", "door*")
     assert no_names.returncode == 2 and "keeps no part names" in one_line(no_names)
-    assert not (tmp_path / "a").exists() and not (tmp_path / "b").exists()
+    rad_obj = tour_cli("bake", room, "-o", str(tmp_path / "c"), "--tour", str(tour),
+                       "--renderer", "radiance", "--open", "door*")
+    assert rad_obj.returncode == 2 and "keeps no part names" in one_line(rad_obj)
+    pov = tour_cli("bake", quality_room_pov(tmp_path), "-o", str(tmp_path / "d"), "--grid", "2",
+                   "--open", "door*")
+    assert pov.returncode == 2 and "--open leaves parts out of models" in one_line(pov)
+    assert not any((tmp_path / d).exists() for d in "abcd")
+
+
+@pytest.mark.slow
+def test_radiance_opens_the_doors_of_an_ifc(tmp_path):
+    # the FZK-Haus through a door leaf: with --open the ray through the
+    # door's middle goes on into the next room; without, it stops at the leaf
+    from tour.renderers.model_parts import part_boxes
+    from tour.renderers.vtk_scene import _turned, up_matrix
+
+    house = "/usr/share/assimp/models/IFC/AC14-FZK-Haus.ifc"
+    name, box = part_boxes(house, "IfcDoor*")[0]
+    lo, hi = _turned(box, up_matrix("y"))
+    middle = (lo + hi) / 2
+    thin = int(np.argmin((hi - lo)[:2]))  # the leaf's normal, horizontal
+    eye = middle.copy()
+    eye[thin] -= 1.0
+    forward = np.zeros(3)
+    forward[thin] = 1.0
+    up = (0.0, 0.0, 1.0)
+    seen = {}
+    for opened in ([], ["open=IfcDoor*"]):
+        r = open_renderer(house, "radiance", up="y", options=opened)
+        try:
+            depth = r.view_depth(eye, forward, up, 10.0, (8, 8))
+        finally:
+            r.close()
+        seen[bool(opened)] = float(np.median(depth))
+    print(f"{name}: {seen[False]:.2f} m to the closed leaf, {seen[True]:.2f} m with it open")
+    assert abs(seen[False] - 1.0) < 0.15
+    assert seen[True] > 1.5

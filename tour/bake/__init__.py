@@ -23,7 +23,7 @@ from ..errors import TourError
 from ..images import write_image
 from ..model import Floor, Link, Node, Tour, View
 from ..outputs import inside, make_writable, need_space
-from ..renderers.base import PRESETS, renderer_class, renderer_name
+from ..renderers.base import PRESETS, SUFFIXES, renderer_class, renderer_name
 from .log import BakeLog
 from .manifest import Manifest, file_digest, remove_stale_temporaries, settings_key
 from .work import NodeJob
@@ -76,9 +76,15 @@ def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024
                             "equirectangular .hdr, .exr, .png or .jpg file")
     look = Look(preset, str(environment) if environment else None)
     if open_doors:
-        if name != "vtk":
-            raise TourError(f"{scene}: --open leaves parts out of models the vtk renderer "
-                            f"draws, not of {name} scenes")
+        if SUFFIXES.get(scene.suffix.lower()):
+            raise TourError(f"{scene}: --open leaves parts out of models (IFC, OBJ...) the vtk "
+                            f"and radiance renderers draw, not of {name} scenes")
+        from ..renderers.vtk_scene import ASSIMP
+
+        if scene.suffix.lower() not in ASSIMP:
+            raise TourError(f"{scene}: --open finds parts by name in models assimp reads "
+                            f"({' '.join(sorted(ASSIMP))}); a {scene.suffix.lower()} file "
+                            "keeps no part names")
         options.append(f"open={open_doors}")
     out = Path(output)
     if out.exists() and not out.is_dir():

@@ -35,7 +35,7 @@ from ..images import read_image
 from . import sandbox, scratch
 from .base import Renderer, parse_options
 from .radiance_commands import scene_commands
-from .radiance_model import SKY, convert
+from .radiance_model import MODEL, SKY, convert
 
 ALLOW = ("pass --allow-scene-commands to run scene commands; they run programs through "
          "the shell with your permissions")
@@ -112,7 +112,7 @@ class RadianceRenderer(Renderer):
         if up != "z" and not self.model:
             raise TourError(f"{self.scene}: Radiance scenes are z-up already; drop --up y")
         preset = PRESETS[self.preset]
-        defaults = {"ssaa": preset["ssaa"], **(SKY if self.model else {})}
+        defaults = {"ssaa": preset["ssaa"], **(MODEL if self.model else {})}
         self.config, args = parse_options(options, defaults, str(self.scene))
         self.args = [*preset["args"], *args]  # the user's switches come last and win
         self.scene = self.scene.resolve()

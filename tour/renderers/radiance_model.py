@@ -17,6 +17,9 @@ from ..errors import TourError
 #: (gensky's convention): a spring afternoon in Karlsruhe, the FZK-Haus's city
 SKY = {"sky_date": "4 21 14", "latitude": 49.0, "longitude": -8.4, "meridian": -15.0,
        "ground": 0.2, "exposure": -4.0}
+#: --option defaults of a converted model: its sky, and the parts left out
+#: (opened doors: a name pattern, ``tour bake --open``)
+MODEL = {**SKY, "open": ""}
 
 
 def materials(mtl: Path | None) -> str:
@@ -66,6 +69,39 @@ def sky(settings: dict) -> str:
             "ground_glow source ground 0 0 4 0 0 -1 180\n")
 
 
+def without_parts(obj: Path, boxes, out: Path) -> Path:
+    """``obj`` written to ``out`` without the faces of the material runs (the
+    faces between two ``usemtl`` lines, which VTK's importer makes one actor
+    each) that lie inside one of ``boxes`` (model frame): the parts ``--open``
+    leaves out, as the vtk renderer leaves out their actors."""
+    import numpy as np
+
+    from .model_parts import inside_any
+
+    lines = obj.read_text(errors="replace").splitlines()
+    vertices = [tuple(float(v) for v in line.split()[1:4]) for line in lines
+                if line.startswith("v ")]
+    runs, run = [], []  # runs of face line numbers, split at usemtl
+    for k, line in enumerate(lines):
+        if line.startswith("usemtl"):
+            runs.append(run)
+            run = []
+        elif line.startswith("f "):
+            run.append(k)
+    runs.append(run)
+    dropped = set()
+    for run in runs:
+        ids = [int(w.split("/")[0]) for k in run for w in lines[k].split()[1:]]
+        if not ids:
+            continue
+        p = np.array([vertices[i - 1 if i > 0 else len(vertices) + i] for i in ids])
+        lo, hi = p.min(axis=0), p.max(axis=0)
+        if inside_any((lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]), [(None, b) for b in boxes]):
+            dropped.update(run)
+    out.write_text("\n".join(line for k, line in enumerate(lines) if k not in dropped) + "\n")
+    return out
+
+
 def convert(model: Path, up: str, folder: Path, settings: dict, tool) -> Path:
     """Write ``folder/scene.rad`` for ``model`` (materials, geometry, sky) and
     return it; ``tool(name)`` finds a Radiance program."""
@@ -76,6 +112,16 @@ def convert(model: Path, up: str, folder: Path, settings: dict, tool) -> Path:
         raise TourError(f"{model}: the radiance renderer converts OBJ models and those assimp "
                         "reads (IFC, DAE, FBX...); export this one to OBJ first")
     mtl = next((obj.with_suffix(".mtl") for _ in [0] if obj.with_suffix(".mtl").exists()), None)
+    if settings.get("open"):
+        from .model_parts import part_boxes
+
+        if model.suffix.lower() not in ASSIMP:
+            raise TourError(f"{model}: --open finds parts by name in models assimp reads "
+                            f"({' '.join(sorted(ASSIMP))}); a {model.suffix.lower()} file keeps "
+                            "no part names")
+
+        obj = without_parts(obj, [b for _, b in part_boxes(model, settings["open"])],
+                            folder / "opened.obj")
     geometry = folder / "geometry.rad"
     with open(geometry, "wb") as f:
         run = subprocess.run([tool("obj2rad"), str(obj)], stdout=f, stderr=subprocess.PIPE)
