@@ -2,6 +2,7 @@
 the same run; and the demo house at a preset, for the re-bake's estimate.
 
     PYTHONPATH=. python bench/bench_bake.py [--nodes 4] [--size 256]
+        [--draft-nodes 16] [--draft-size 512]
         [--renderers vtk,povray,radiance] [--presets draft,good] [--house-size 1024]
 
 vtk bakes the first N grid nodes of the FZK-Haus (doors open), POV-Ray and
@@ -10,6 +11,12 @@ folder with --workers 1 and --workers 2 (forced, so nothing is skipped),
 and prints seconds per node (wall clock, start-up included), the CPU
 seconds our processes used, and the speed-up. Timings on a shared machine
 are noisy: the load average is printed with them.
+
+The draft preset bakes more and larger faces (--draft-nodes, --draft-size):
+at 4 nodes of 256² a vtk draft node renders in 0.15 s, so the two workers'
+start-up (about a second to import, a second to load the FZK-Haus, each)
+was all that bench measured. ``--draft-nodes 4 --draft-size 256`` is the
+old setting.
 """
 
 from __future__ import annotations
@@ -35,6 +42,10 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--nodes", type=int, default=4)
     ap.add_argument("--size", type=int, default=256)
+    ap.add_argument("--draft-nodes", type=int, default=16,
+                    help="nodes for the draft preset (its nodes are cheap; 4 was the old setting)")
+    ap.add_argument("--draft-size", type=int, default=512,
+                    help="face size for the draft preset (256 was the old setting)")
     ap.add_argument("--renderers", default="vtk,povray,radiance")
     ap.add_argument("--presets", default="draft,good")
     ap.add_argument("--house-size", type=int, default=0,
@@ -43,22 +54,24 @@ def main() -> None:
     print("machine:", describe())
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
-        scenes = {"vtk": (HOUSE, "y", house_nodes(tmp, a.nodes)),
-                  "povray": (_scene(tmp, "fidelity_pov", "room.pov"), "z", room_nodes(tmp, a.nodes)),
-                  "radiance": (_scene(tmp, "fidelity_rad", "room.rad"), "z", room_nodes(tmp, a.nodes))}
+        scenes = {"vtk": (HOUSE, "y", house_nodes),
+                  "povray": (_scene(tmp, "fidelity_pov", "room.pov"), "z", room_nodes),
+                  "radiance": (_scene(tmp, "fidelity_rad", "room.rad"), "z", room_nodes)}
         for name in a.renderers.split(","):
-            scene, up, nodes = scenes[name]
+            scene, up, make_nodes = scenes[name]
             for preset in a.presets.split(","):
+                count, size = (a.draft_nodes, a.draft_size) if preset == "draft" else (a.nodes, a.size)
+                nodes = make_nodes(tmp, count)
                 per, cpus = {}, {}
                 for workers in (1, 2):
                     out = tmp / f"{name}-{preset}-w{workers}"
                     wall, cpu = timed(lambda: bake(
-                        scene, out, tour=nodes, size=a.size, up=up, renderer=name,
+                        scene, out, tour=nodes, size=size, up=up, renderer=name,
                         workers=workers, force=True, progress=False, preset=preset,
                         open_doors=DOORS if name == "vtk" else None))
-                    per[workers], cpus[workers] = wall / a.nodes, cpu
+                    per[workers], cpus[workers] = wall / count, cpu
                     print(f"{name:8} {preset:5} workers {workers}: {per[workers]:6.2f} s per node "
-                          f"(cpu {cpu / a.nodes:6.2f} s; six {a.size}² faces, {a.nodes} nodes; "
+                          f"(cpu {cpu / count:6.2f} s; six {size}² faces, {count} nodes; "
                           f"load {os.getloadavg()[0]:.1f})", flush=True)
                 # on a loaded machine the wall clock says little; the CPU seconds
                 # say how much work two workers repeat: on two free cores the
@@ -95,10 +108,11 @@ def house_nodes(tmp: Path, n: int) -> Path:
 
 
 def room_nodes(tmp: Path, n: int) -> Path:
-    """n eyes around the test room's EYE, 0.2 m apart."""
+    """n eyes around the test room's EYE, 0.2 m apart: rows of four along x."""
     from scene_models import EYE
 
-    return _tour(tmp / f"room-{n}.yaml", [(EYE[0] + 0.2 * k, EYE[1], EYE[2]) for k in range(n)])
+    return _tour(tmp / f"room-{n}.yaml", [(EYE[0] + 0.2 * (k % 4), EYE[1] + 0.2 * (k // 4), EYE[2])
+                                          for k in range(n)])
 
 
 def _tour(path: Path, eyes) -> Path:
