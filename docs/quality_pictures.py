@@ -1,0 +1,58 @@
+"""Before and after: one node of the FZK-Haus baked at each --quality preset
+(six faces rendered as the bake renders them, not the demo's faces), and
+the same view of each, side by side, into docs/quality-presets.jpg.
+
+    PYTHONPATH=. python docs/quality_pictures.py [--renderers vtk] [--size 512] [--out FILE]
+
+The node is the demo's start (Wohnen 1, the living room) with its first view.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from tour import CubeMap
+from tour import geometry as g
+from tour.images import tone_map
+from tour.renderers.base import open_renderer
+
+HOUSE = "/usr/share/assimp/models/IFC/AC14-FZK-Haus.ifc"
+EYE = (5.0, 1.0, 1.6)
+VIEW = {"yaw": 140, "pitch": -10, "roll": 0, "fov": 90}
+OUT = Path(__file__).resolve().parent / "quality-presets.jpg"
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--renderers", default="vtk", help="vtk, radiance (slow at good)")
+    ap.add_argument("--presets", default="draft,good,best")
+    ap.add_argument("--size", type=int, default=512)
+    ap.add_argument("--out", default=str(OUT))
+    a = ap.parse_args()
+    tiles = []
+    for name in a.renderers.split(","):
+        for preset in a.presets.split(","):
+            r = open_renderer(HOUSE, name, up="y", options=["open=IfcDoor*"], preset=preset)
+            try:
+                faces = {f: r.face(EYE, f, a.size) for f in g.FACES}
+            finally:
+                r.close()
+            if r.hdr:
+                faces = {f: tone_map(v) for f, v in faces.items()}
+            view = CubeMap(faces).view(**VIEW, size=(480, 360), interpolation="bicubic")
+            view = np.ascontiguousarray(view[..., ::-1])
+            cv2.putText(view, f"{name} {preset}", (12, 30), cv2.FONT_HERSHEY_SIMPLEX, 0.8,
+                        (255, 255, 255), 2, cv2.LINE_AA)
+            tiles.append(view)
+            print(f"{name} {preset} done", file=sys.stderr, flush=True)
+    cv2.imwrite(a.out, np.hstack(tiles), [cv2.IMWRITE_JPEG_QUALITY, 88])
+    print(a.out)
+
+
+if __name__ == "__main__":
+    main()
