@@ -77,8 +77,8 @@ def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024
     look = Look(preset, str(environment) if environment else None)
     if open_doors:
         if SUFFIXES.get(scene.suffix.lower()):
-            raise TourError(f"{scene}: --open leaves parts out of models (IFC, OBJ...) the vtk "
-                            f"and radiance renderers draw, not of {name} scenes")
+            raise TourError(f"{scene}: --open leaves parts out of models (IFC, DAE, FBX...) "
+                            f"the vtk and radiance renderers draw, not of {name} scenes")
         from ..renderers.vtk_scene import ASSIMP
 
         if scene.suffix.lower() not in ASSIMP:
@@ -367,7 +367,7 @@ def _face_jobs(jobs: list) -> list:
     light (in a 4-node test room, the first node took 29 CPU seconds and each
     later one 3); rpict hands its new values to the file only in batches, so
     two workers starting on two nodes of one room computed the same values
-    twice (two workers were 0.42x as fast as one). One face per job puts the
+    twice (two workers used 1.77x the CPU seconds of one). One face per job puts the
     workers on different faces of the same node at once (px beside nx, ...):
     they look at different walls, compute different values, and each face
     read later finds the others' values in the file."""

@@ -79,22 +79,24 @@ def without_parts(obj: Path, boxes, out: Path) -> Path:
     from .model_parts import inside_any
 
     lines = obj.read_text(errors="replace").splitlines()
-    vertices = [tuple(float(v) for v in line.split()[1:4]) for line in lines
-                if line.startswith("v ")]
-    runs, run = [], []  # runs of face line numbers, split at usemtl
+    vertices, runs, run = [], [], []  # runs: face line numbers, split at usemtl
+    faces = {}  # face line number -> its vertices' indices (negative: relative)
     for k, line in enumerate(lines):
-        if line.startswith("usemtl"):
+        if line.startswith("v "):
+            vertices.append(tuple(float(v) for v in line.split()[1:4]))
+        elif line.startswith("usemtl"):
             runs.append(run)
             run = []
         elif line.startswith("f "):
             run.append(k)
+            ids = (int(w.split("/")[0]) for w in line.split()[1:])
+            faces[k] = [i - 1 if i > 0 else len(vertices) + i for i in ids]
     runs.append(run)
     dropped = set()
     for run in runs:
-        ids = [int(w.split("/")[0]) for k in run for w in lines[k].split()[1:]]
-        if not ids:
+        if not run:
             continue
-        p = np.array([vertices[i - 1 if i > 0 else len(vertices) + i] for i in ids])
+        p = np.array([vertices[i] for k in run for i in faces[k]])
         lo, hi = p.min(axis=0), p.max(axis=0)
         if inside_any((lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]), [(None, b) for b in boxes]):
             dropped.update(run)
