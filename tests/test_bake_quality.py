@@ -175,3 +175,17 @@ def test_radiance_opens_the_doors_of_an_ifc(tmp_path):
     print(f"{name}: {seen[False]:.2f} m to the closed leaf, {seen[True]:.2f} m with it open")
     assert abs(seen[False] - 1.0) < 0.15
     assert seen[True] > 1.5
+
+
+def test_povray_keeps_its_radiosity_samples_for_later_views(tmp_path):
+    # POV-Ray 3.7 ignores save_file in a scene: the cache is named on the
+    # command line, and each view adds its samples to the worker's file
+    r = open_renderer(quality_room_pov(tmp_path), "povray", preset="good")
+    try:
+        cache = r.work / "radiosity.rca"
+        r.face(EYE, "px", 32)
+        first = cache.stat().st_size
+        r.face(EYE, "nx", 32)
+        assert first > 0 and cache.stat().st_size > first
+    finally:
+        r.close()

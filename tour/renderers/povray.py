@@ -40,7 +40,9 @@ DEFAULT_ARGS = ["-D", "+FN", "+A0.3", "+AM2", "+R3"]
 #: none, the scene's own lights only). The radiosity samples go to a file in
 #: the work folder and are loaded by every later view of the worker, so the
 #: six faces of a node (and its neighbours) share one cache: no seams from
-#: samples placed differently per face, and less work per face.
+#: samples placed differently per face, and less work per face. POV-Ray 3.7
+#: ignores ``save_file``/``load_file`` in the scene (with a warning): the file
+#: is named on the command line (RADIOSITY_FILE), and it keeps every view's samples.
 PRESETS = {
     "draft": {"args": [], "radiosity": None},
     "good": {"args": ["+A0.1", "+AM2", "+R3"],
@@ -52,6 +54,10 @@ PRESETS = {
                           "error_bound 0.3 recursion_limit 2 low_error_factor 0.5 "
                           "gray_threshold 0 brightness 1 always_sample off"},
 }
+
+#: the radiosity cache's switches: its name, written after each view (+RFO),
+#: read before every view after the first (+RFI)
+RADIOSITY_FILE = "radiosity.rca"
 
 #: quiet but for warnings and fatal errors, which name the file and line (``-GA``
 #: would silence them too); they change no pixel, so they are not in the fingerprint
@@ -135,7 +141,8 @@ class PovRayRenderer(Renderer):
         out.unlink(missing_ok=True)
         cmd = [self.exe, f"+I{wrapper.name}", f"+O{out.name}", f"+W{w}", f"+H{h}",
                f"+L{self.scene.parent}", *DEFAULT_ARGS, *PRESETS[self.preset]["args"],
-               *([f"+WT{self.threads}"] if self.threads else []), *MESSAGES, *self.options]
+               *([f"+WT{self.threads}"] if self.threads else []), *self._cache(), *MESSAGES,
+               *self.options]
         if self.confined:
             cmd = sandbox.command(cmd, read=[*self.reads, self.home, "/etc/povray"],
                                   write=[self.work], execute=[self.exe])
@@ -150,13 +157,18 @@ class PovRayRenderer(Renderer):
         return read_image(out)[..., :3]
 
     def _radiosity(self) -> str:
-        """The preset's radiosity block, loading the samples earlier views saved."""
+        """The preset's radiosity block."""
         settings = PRESETS[self.preset]["radiosity"]
         if settings is None:
             return ""
-        cache = self.work / "radiosity.rca"
-        load = f' load_file "{cache.name}"' if cache.exists() else ""
-        return (f'global_settings {{ radiosity {{ {settings}{load} save_file "{cache.name}" }} }}\n')
+        return f"global_settings {{ radiosity {{ {settings} }} }}\n"
+
+    def _cache(self) -> list[str]:
+        """The switches that save the radiosity samples and load earlier views' ones."""
+        if PRESETS[self.preset]["radiosity"] is None:
+            return []
+        load = ["+RFI"] if (self.work / RADIOSITY_FILE).exists() else []
+        return [*load, "+RFO", f"+RF{RADIOSITY_FILE}"]
 
     def _failure(self, stderr: str) -> str:
         """POV-Ray's error as one line; a file the sandbox refused says so."""
@@ -179,7 +191,7 @@ class PovRayRenderer(Renderer):
 
     @classmethod
     def fingerprint(cls) -> dict:
-        return {"args": DEFAULT_ARGS, "presets": PRESETS}
+        return {"args": DEFAULT_ARGS, "presets": PRESETS, "cache": RADIOSITY_FILE}
 
     def close(self) -> None:
         scratch.close(getattr(self, "tmp", None))
