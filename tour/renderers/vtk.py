@@ -53,6 +53,11 @@ DEFAULTS = {
     "sky_lights": 4,    # ... and the directional lights standing for the sky
     "sky_share": 0.6,   # ... which share this intensity
     "shadow_size": 2048,  # shadow-map pixels per side
+    # VTK's shadow maps are exponential: light leaks where a receiver is near
+    # its occluder (a bright band along a sunny wall's inner base, fading over
+    # a metre: the test room's floor 0.05 m from the west wall had 1.6x the
+    # shadowed floor's luminance at 11, none at 60); exp(88) overflows a float
+    "shadow_exponent": 11.0,
     "tone": False,      # filmic tone mapping (renders in floating point)
     "exposure": 1.0,    # its exposure
     "open": "",         # parts left out (opened doors): a name pattern, `tour bake --open`
@@ -61,12 +66,13 @@ DEFAULTS = {
 #: --quality presets: settings that differ from DEFAULTS (draft is DEFAULTS;
 #: --option key=value still wins). good: a sky through the windows, a sun
 #: casting shadow maps, four sky fill lights, tone mapping, 2x2 supersampling;
-#: best: eight fill lights, finer shadow maps and SSAO (about 7x slower).
+#: best: eight fill lights, finer shadow maps without light leaking along wall
+#: bases (shadow_exponent), and SSAO (about 7x slower).
 PRESETS = {
     "draft": {},
     "good": {"sky": True, "shadows": True, "tone": True, "ambient": 0.3},
     "best": {"sky": True, "shadows": True, "tone": True, "ambient": 0.3, "ssao": True,
-             "sky_lights": 8, "shadow_size": 4096},
+             "sky_lights": 8, "shadow_size": 4096, "shadow_exponent": 60.0},
 }
 
 #: default world lights (direction *toward* the light, intensity) for files
@@ -304,6 +310,7 @@ def _passes(config):
     if config["shadows"]:
         baker = vtkShadowMapBakerPass()
         baker.SetResolution(int(config["shadow_size"]))
+        baker.SetExponentialConstant(config["shadow_exponent"])
         shadows = vtkShadowMapPass()
         shadows.SetShadowMapBakerPass(baker)
         steps.AddItem(baker)
