@@ -157,6 +157,9 @@ def scene_settings(scene: Path, name: str, up: str, options, size: int,
     settings = {"renderer": name, "scene": [file_digest(p) for p in files], "up": up,
                 "options": list(options), "size": size,
                 "defaults": renderer_class(name).fingerprint(), "preset": look.preset}
+    later = renderer_class(name).preset_fingerprint(look.preset)
+    if later:
+        settings["preset_defaults"] = later
     if look.environment:
         settings["environment"] = file_digest(Path(look.environment))
     return settings

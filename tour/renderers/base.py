@@ -111,6 +111,13 @@ class Renderer:
         arguments): part of each face's settings, so changing them re-renders."""
         return {}
 
+    @classmethod
+    def preset_fingerprint(cls, preset: str) -> dict:
+        """Settings added to the back-end after faces were baked that change
+        the pixels of ``preset`` only: part of that preset's faces' settings,
+        where they are not empty, so other presets' faces keep their keys."""
+        return {}
+
     def close(self) -> None:
         """Free what the back-end holds (windows, temp files)."""
 

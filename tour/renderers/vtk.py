@@ -53,11 +53,6 @@ DEFAULTS = {
     "sky_lights": 4,    # ... and the directional lights standing for the sky
     "sky_share": 0.6,   # ... which share this intensity
     "shadow_size": 2048,  # shadow-map pixels per side
-    # VTK's shadow maps are exponential: light leaks where a receiver is near
-    # its occluder (a bright band along a sunny wall's inner base, fading over
-    # a metre: the test room's floor 0.05 m from the west wall had 1.6x the
-    # shadowed floor's luminance at 11, none at 60); exp(88) overflows a float
-    "shadow_exponent": 11.0,
     "tone": False,      # filmic tone mapping (renders in floating point)
     "exposure": 1.0,    # its exposure
     "open": "",         # parts left out (opened doors): a name pattern, `tour bake --open`
@@ -72,8 +67,20 @@ PRESETS = {
     "draft": {},
     "good": {"sky": True, "shadows": True, "tone": True, "ambient": 0.3},
     "best": {"sky": True, "shadows": True, "tone": True, "ambient": 0.3, "ssao": True,
-             "sky_lights": 8, "shadow_size": 4096, "shadow_exponent": 60.0},
+             "sky_lights": 8, "shadow_size": 4096},
 }
+
+#: settings added after the demo was baked at good, with their defaults (what
+#: VTK drew before them) and the presets that change them; they enter the
+#: fingerprint only of those presets' faces (preset_fingerprint), so the faces
+#: baked at draft and good keep their keys.
+#: shadow_exponent: VTK's shadow maps are exponential, and light leaks where a
+#: receiver is near its occluder (a bright band along a sunny wall's inner
+#: base, fading over a metre: the test room's floor 0.05 m from the west wall
+#: had 1.6x the shadowed floor's luminance at VTK's 11, none at 60; exp(88)
+#: would overflow a float)
+LATER = {"shadow_exponent": 11.0}
+LATER_PRESETS = {"best": {"shadow_exponent": 60.0}}
 
 #: default world lights (direction *toward* the light, intensity) for files
 #: that bring none: a sun-like key from above, a cool fill, a weak bounce
@@ -97,13 +104,14 @@ class VTKRenderer(Renderer):
 
     def __init__(self, scene, up: str = "z", options=(), **more):
         super().__init__(scene, up, options, **more)
-        self.config, rest = parse_options(options, {**DEFAULTS, **PRESETS[self.preset]},
-                                          f"{self.scene}")
+        self.config, rest = parse_options(
+            options, {**DEFAULTS, **LATER, **PRESETS[self.preset],
+                      **LATER_PRESETS.get(self.preset, {})}, f"{self.scene}")
         if rest:
             from ..errors import TourError
 
             raise TourError(f"{self.scene}: the vtk renderer has no option "
-                            f"{rest[0]!r}; it knows {', '.join(k + '=' for k in DEFAULTS)}")
+                            f"{rest[0]!r}; it knows {', '.join(k + '=' for k in {**DEFAULTS, **LATER})}")
         actors, lights = load_actors(self.scene, up, self.config["open"] or None)
         self.actors = actors
         self.renderer = vtkRenderer()
@@ -149,6 +157,10 @@ class VTKRenderer(Renderer):
         return {"defaults": DEFAULTS, "presets": PRESETS, "lights": DEFAULT_LIGHTS,
                 "sky": [ZENITH, HORIZON, GROUND, SUN, SUN_COLOUR, SKY_COLOUR, BOUNCE], "near": NEAR,
                 "layers": [LAYER_OFFSET, LAYER_LEVELS], "far": "fitted"}
+
+    @classmethod
+    def preset_fingerprint(cls, preset: str) -> dict:
+        return LATER_PRESETS.get(preset, {})
 
     def view(self, eye, forward, up, fov: float, size: tuple[int, int]) -> np.ndarray:
         w, h = size
