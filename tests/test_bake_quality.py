@@ -1,6 +1,9 @@
 """The quality presets, measured on a real room (tests/quality_scenes.py):
-shadows where the sun cannot reach, the sky through the window, and baked
-faces that still match direct renders of the same views."""
+shadows where the sun cannot reach, ambient occlusion in a corner, the sky
+through the window, and baked faces that still match direct renders of the
+same views; and the radiance renderer's opened doors."""
+
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -189,3 +192,15 @@ def test_povray_keeps_its_radiosity_samples_for_later_views(tmp_path):
         assert first > 0 and cache.stat().st_size > first
     finally:
         r.close()
+
+
+def test_later_vtk_settings_leave_the_demos_keys_alone(tmp_path):
+    # the demo was baked at good before shadow_exponent existed: its faces'
+    # settings (hence their keys) must not change; best's do, as its pixels did
+    from tour.bake import Look, scene_settings
+
+    room = Path(quality_room(tmp_path))
+    good, best = (scene_settings(room, "vtk", "z", [], 64, Look(p)) for p in ("good", "best"))
+    assert "preset_defaults" not in good
+    assert best["preset_defaults"] == {"shadow_exponent": 60.0}
+    assert "shadow_exponent" not in good["defaults"]["defaults"]
