@@ -13,7 +13,7 @@ room for the faces, is refused before any work.
 from __future__ import annotations
 
 import sys
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from .. import geometry as g
@@ -23,7 +23,7 @@ from ..errors import TourError
 from ..images import write_image
 from ..model import Floor, Link, Node, Tour, View
 from ..outputs import inside, make_writable, need_space
-from ..renderers.base import PRESETS, renderer_class, renderer_name
+from ..renderers.base import PRESETS, SUFFIXES, renderer_class, renderer_name
 from .log import BakeLog
 from .manifest import Manifest, file_digest, remove_stale_temporaries, settings_key
 from .work import NodeJob
@@ -76,9 +76,15 @@ def bake(scene, output, tour=None, grid=None, eye: float = 1.6, size: int = 1024
                             "equirectangular .hdr, .exr, .png or .jpg file")
     look = Look(preset, str(environment) if environment else None)
     if open_doors:
-        if name != "vtk":
-            raise TourError(f"{scene}: --open leaves parts out of models the vtk renderer "
-                            f"draws, not of {name} scenes")
+        if SUFFIXES.get(scene.suffix.lower()):
+            raise TourError(f"{scene}: --open leaves parts out of models (IFC, DAE, FBX...) "
+                            f"the vtk and radiance renderers draw, not of {name} scenes")
+        from ..renderers.vtk_scene import ASSIMP
+
+        if scene.suffix.lower() not in ASSIMP:
+            raise TourError(f"{scene}: --open finds parts by name in models assimp reads "
+                            f"({' '.join(sorted(ASSIMP))}); a {scene.suffix.lower()} file "
+                            "keeps no part names")
         options.append(f"open={open_doors}")
     out = Path(output)
     if out.exists() and not out.is_dir():
@@ -151,6 +157,9 @@ def scene_settings(scene: Path, name: str, up: str, options, size: int,
     settings = {"renderer": name, "scene": [file_digest(p) for p in files], "up": up,
                 "options": list(options), "size": size,
                 "defaults": renderer_class(name).fingerprint(), "preset": look.preset}
+    later = renderer_class(name).preset_fingerprint(look.preset)
+    if later:
+        settings["preset_defaults"] = later
     if look.environment:
         settings["environment"] = file_digest(Path(look.environment))
     return settings
@@ -325,6 +334,8 @@ def _render(work: Work, out: Path, workers, scheduler, quality, progress) -> Non
         shared = scratch.make("radiance")  # the workers' ambient file; removed below
         for job in work.jobs:
             job.shared = str(shared)
+        if workers != 1:
+            work.jobs = _face_jobs(work.jobs)
     bar = tqdm(total=total, unit="face", file=sys.stderr, desc="bake", disable=_quiet(progress))
     try:
         for result in run(work.jobs, workers, scheduler):
@@ -351,6 +362,19 @@ def _render(work: Work, out: Path, workers, scheduler, quality, progress) -> Non
         bar.close()
         if shared is not None:
             scratch.close(shared)
+
+
+def _face_jobs(jobs: list) -> list:
+    """Radiance's jobs one face each, for local workers that share an ambient
+    file. The first faces rendered compute nearly all of a room's indirect
+    light (in a 4-node test room, the first node took 29 CPU seconds and each
+    later one 3); rpict hands its new values to the file only in batches, so
+    two workers starting on two nodes of one room computed the same values
+    twice (two workers used 1.77x the CPU seconds of one). One face per job puts the
+    workers on different faces of the same node at once (px beside nx, ...):
+    they look at different walls, compute different values, and each face
+    read later finds the others' values in the file."""
+    return [replace(job, faces=[face]) for job in jobs for face in job.faces]
 
 
 def face_bytes(size: int, suffix: str) -> int:
