@@ -48,3 +48,26 @@ def test_flush_parts_do_not_z_fight(tmp_path):
         f"slab shows through the battens: {1 - blue[batten].mean():.1%}"
     assert (~blue[roof]).mean() > 0.995, f"battens show through the slab: {blue[roof].mean():.1%}"
     assert ROOF_RGB[0] > ROOF_RGB[2] and BATTEN_RGB[2] > BATTEN_RGB[0]
+
+
+@pytest.mark.parametrize("before", ["px", "a narrow view"])
+def test_a_good_face_does_not_depend_on_what_was_rendered_before(tmp_path, before):
+    # VTK's shadow-map baker draws only the props the current camera did not
+    # cull, and keeps its maps until a light or prop changes: a face showed
+    # the shadows of the view before it (ny after px: 24 dB from ny alone)
+    from quality_scenes import EYE as ROOM_EYE
+    from quality_scenes import quality_room
+    from scene_models import psnr
+
+    room = quality_room(tmp_path)
+    first = open_renderer(room, preset="good")
+    alone = first.face(ROOM_EYE, "ny", 128)
+    first.close()
+    later = open_renderer(room, preset="good")
+    if before == "px":
+        later.face(ROOM_EYE, "px", 128)
+    else:
+        later.view(ROOM_EYE, (0.3, 0.9, -0.3), (0, 0, 1), 20.0, (8, 8))
+    after = later.face(ROOM_EYE, "ny", 128)
+    later.close()
+    assert psnr(alone, after) >= 50, psnr(alone, after)

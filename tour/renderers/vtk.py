@@ -135,6 +135,13 @@ class VTKRenderer(Renderer):
         for light in lights or _default_lights():
             light.SetLightTypeToSceneLight()
             self.renderer.AddLight(light)
+        if c["shadows"]:
+            # the shadow maps VTK bakes depend on which props the camera
+            # culled, and it keeps them until a light or prop changes, so a
+            # face showed the shadows of the view rendered before it (ny
+            # after px: 24 dB from ny alone); unculled, they hold the whole
+            # model whatever the camera
+            self.renderer.GetCullers().RemoveAllItems()
         self.passes = None
         if c["shadows"] or c["tone"]:
             # kept, with the chain without tone mapping that untoned() swaps in
