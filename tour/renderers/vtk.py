@@ -140,7 +140,7 @@ class VTKRenderer(Renderer):
             # culled, and it keeps them until a light or prop changes, so a
             # face showed the shadows of the view rendered before it (ny
             # after px: 24 dB from ny alone); unculled, they hold the whole
-            # model whatever the camera
+            # model whatever the camera (view() has them baked each frame)
             self.renderer.GetCullers().RemoveAllItems()
         self.passes = None
         if c["shadows"] or c["tone"]:
@@ -180,6 +180,12 @@ class VTKRenderer(Renderer):
         W, H = k * (w + 2 * guard), k * (h + 2 * guard)
         self._aim(eye, forward, up, wide)
         self.window.SetSize(W, H)
+        if self.config["shadows"]:
+            # VTK re-bakes its shadow maps only when a light or prop changes,
+            # but bakes them at the window's aspect ratio of the time and
+            # reads them at the current one: after a 2:1 view, a square face's
+            # shadows were off (17 dB from the face alone); bake each frame
+            self.renderer.GetLights().Modified()
         # the offsets take effect only in polygon-offset mode, a process-wide
         # setting: switch it on for this render and restore it
         mode = vtkMapper.GetResolveCoincidentTopology()
