@@ -50,11 +50,11 @@ def test_flush_parts_do_not_z_fight(tmp_path):
     assert ROOF_RGB[0] > ROOF_RGB[2] and BATTEN_RGB[2] > BATTEN_RGB[0]
 
 
-@pytest.mark.parametrize("before", ["px", "a narrow view"])
+@pytest.mark.parametrize("before", ["px", "a narrow view", "a 2:1 view"])
 def test_a_good_face_does_not_depend_on_what_was_rendered_before(tmp_path, before):
-    # VTK's shadow-map baker draws only the props the current camera did not
-    # cull, and keeps its maps until a light or prop changes: a face showed
-    # the shadows of the view before it (ny after px: 24 dB from ny alone)
+    # VTK keeps its shadow maps until a light or prop changes, and they were
+    # baked from the view of the time (its culling, its aspect ratio): ny
+    # after px was 24 dB from ny alone, after a 2:1 view 17 dB
     from quality_scenes import EYE as ROOM_EYE
     from quality_scenes import quality_room
     from scene_models import psnr
@@ -66,8 +66,30 @@ def test_a_good_face_does_not_depend_on_what_was_rendered_before(tmp_path, befor
     later = open_renderer(room, preset="good")
     if before == "px":
         later.face(ROOM_EYE, "px", 128)
-    else:
+    elif before == "a narrow view":
         later.view(ROOM_EYE, (0.3, 0.9, -0.3), (0, 0, 1), 20.0, (8, 8))
+    else:
+        later.view(ROOM_EYE, (0.0, -0.95, -0.3), (0, 0, 1), 60.0, (120, 60))
     after = later.face(ROOM_EYE, "ny", 128)
     later.close()
     assert psnr(alone, after) >= 50, psnr(alone, after)
+
+
+def test_a_narrow_view_sees_the_shadows_of_the_wide_one(tmp_path):
+    # the middle 64x64 pixels of a 256x256 view at 90 degrees are a 64x64
+    # view at 2 atan(1/4): the same rays, so the same pixels, the sun patch's
+    # shadow edges too (with the camera's culling, the shadow map depended
+    # on what the view saw: 55 dB)
+    from quality_scenes import EYE as ROOM_EYE
+    from quality_scenes import SUNLIT_FLOOR, quality_room
+    from scene_models import psnr
+
+    r = open_renderer(quality_room(tmp_path), preset="good")
+    forward = np.subtract((*SUNLIT_FLOOR, 0.0), ROOM_EYE)
+    forward /= np.linalg.norm(forward)
+    right = np.cross(forward, (0, 0, 1))
+    up = np.cross(right / np.linalg.norm(right), forward)
+    wide = r.view(ROOM_EYE, forward, up, 90.0, (256, 256))[96:160, 96:160]
+    narrow = r.view(ROOM_EYE, forward, up, np.degrees(2 * np.arctan(0.25)), (64, 64))
+    r.close()
+    assert psnr(wide, narrow) >= 70, psnr(wide, narrow)

@@ -16,7 +16,9 @@ each eye for the best depth precision.
 Quality presets (PRESETS, ``--quality``) add a world-fixed sky or HDR
 environment (vtk_environment.py), a sun with shadow maps and sky fills, SSAO
 and filmic tone mapping; all of them are per pixel of what it sees, so the
-faces still meet without seams.
+faces still meet without seams. The shadow maps are baked from the whole
+model (no culling) at every view, so a face does not depend on what the
+renderer drew before it.
 """
 
 from __future__ import annotations
