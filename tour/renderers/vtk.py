@@ -139,10 +139,9 @@ class VTKRenderer(Renderer):
             self.renderer.AddLight(light)
         if c["shadows"]:
             # the shadow maps VTK bakes depend on which props the camera
-            # culled, and it keeps them until a light or prop changes, so a
-            # face showed the shadows of the view rendered before it (ny
-            # after px: 24 dB from ny alone); unculled, they hold the whole
-            # model whatever the camera (view() has them baked each frame)
+            # culled (a narrow view of the sun patch was 55 dB from the middle
+            # of a wide view of it); unculled, they hold the whole model
+            # whatever the camera
             self.renderer.GetCullers().RemoveAllItems()
         self.passes = None
         if c["shadows"] or c["tone"]:
@@ -184,9 +183,9 @@ class VTKRenderer(Renderer):
         self.window.SetSize(W, H)
         if self.config["shadows"]:
             # VTK re-bakes its shadow maps only when a light or prop changes,
-            # but bakes them at the window's aspect ratio of the time and
-            # reads them at the current one: after a 2:1 view, a square face's
-            # shadows were off (17 dB from the face alone); bake each frame
+            # so a face had the maps of the view before it: its culling and
+            # its window's aspect ratio (ny after px was 24 dB from ny
+            # alone, after a 2:1 view 17 dB); bake them for each view
             self.renderer.GetLights().Modified()
         # the offsets take effect only in polygon-offset mode, a process-wide
         # setting: switch it on for this render and restore it
