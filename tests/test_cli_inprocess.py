@@ -808,8 +808,9 @@ def test_run_opens_the_window_asked_for_and_q_closes_it(capsys, rooms, tmp_path,
                                                         display):
     """`tour run` in this process under Xvfb, as a person types it: the window has the
     --size asked for and draws the --node and view asked for with construction lines
-    (its `s` snapshot is the offscreen scene's), and q ends it with status 0; with
-    --fullscreen it fills the screen."""
+    (its `s` snapshot is the offscreen scene's), the window's viewer jumps with the
+    --transition asked for (fly, none), and q ends it with status 0; with --fullscreen
+    it fills the screen."""
     import gc
     import signal
     import subprocess
@@ -845,6 +846,11 @@ def test_run_opens_the_window_asked_for_and_q_closes_it(capsys, rooms, tmp_path,
                         env=env, check=True, capture_output=True, text=True,
                         timeout=5).stdout.split()[0]
             seen["title"] = xdotool(env, "getwindowname", window).strip()
+            # --transition leaves no mark on a picture that does not time a jump: it is
+            # read off the window's own Viewer (the one on screen, not the test's ghost)
+            (shown,) = [o for o in gc.get_objects()
+                        if isinstance(o, Viewer) and not o.offscreen and not o.closed]
+            seen["transition"] = (shown.flight.mode, shown.scene.fade.mode)
             geometry = xdotool(env, "getwindowgeometry", window)
             seen["size"] = tuple(map(int, geometry.split("Geometry:")[1].split()[0].split("x")))
             if snapshot:
@@ -863,7 +869,7 @@ def test_run_opens_the_window_asked_for_and_q_closes_it(capsys, rooms, tmp_path,
             seen["error"] = repr(e)
             os.kill(os.getpid(), signal.SIGINT)
 
-    def run_window(*extra, snapshot=False):
+    def run_window(*extra, snapshot=False, transition="none"):
         seen.clear()
         returned.clear()
         before = signal.signal(signal.SIGINT, ctrl_c)
@@ -872,7 +878,7 @@ def test_run_opens_the_window_asked_for_and_q_closes_it(capsys, rooms, tmp_path,
         try:
             helper.start()
             status = cli.main(["run", str(rooms), "--node", "n1", "--yaw", "30", "--pitch",
-                               "-10", "--fov", "70", *extra, "--transition", "none"])
+                               "-10", "--fov", "70", *extra, "--transition", transition])
         finally:
             returned.set()
             running.clear()
@@ -883,8 +889,10 @@ def test_run_opens_the_window_asked_for_and_q_closes_it(capsys, rooms, tmp_path,
             # later, they find it gone: "XIO: fatal IO error", and the process exits 1)
         assert status == 0 and "error" not in seen, (extra, seen, capsys.readouterr())
         assert seen["title"] == "tour: test tour - n1", seen
+        assert seen["transition"] == {"none": ("none", "none"), "fly": ("fly", "fade"),
+                                      "fade": ("fade", "fade")}[transition], seen
 
-    run_window("--fullscreen")
+    run_window("--fullscreen", transition="fly")
     assert seen["size"] == (1600, 1000), seen   # Xvfb's screen
     run_window("--size", "96x64", "--construction", snapshot=True)
     assert seen["size"] == (96, 64), seen
