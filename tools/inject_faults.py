@@ -131,7 +131,8 @@ FAULTS = [
             "        return srgb_encode(linear)\n")],
           ["tests/test_export_snapshot.py"]),
     Fault("o", "tour bake --scheduler ignored by the command line",
-          [(CLI, "workers=a.workers, scheduler=a.scheduler,", "workers=a.workers, scheduler=None,")],
+          [(CLI, "renderer=a.renderer, up=a.up, workers=a.workers, scheduler=a.scheduler,\n",
+            "renderer=a.renderer, up=a.up, workers=a.workers, scheduler=None,\n")],
           ["tests/test_cli_options.py"]),
     Fault("p", "tour convert --convention ignored by the command line",
           [(CLI, "convention=a.convention, to_convention", "convention=None, to_convention")],
@@ -142,7 +143,7 @@ FAULTS = [
             "    a = lines(segs[::2], (0.32, 0.32, 0.36))\n")],
           ["tests/test_viewer_mouse.py"]),
     Fault("r", "HDR faces read as float64",
-          [("tour/images.py", "    return cv2.cvtColor(a, cv2.COLOR_BGR2RGB)  # OpenCV gives BGR; faster than a[..., ::-1]\n",
+          [("tour/images.py", "    return cv2.cvtColor(a, cv2.COLOR_BGR2RGB)\n",
             "    return cv2.cvtColor(a, cv2.COLOR_BGR2RGB).astype(np.float64)\n")],
           ["tests/test_faceio.py"]),
     Fault("s", "the viewer's screenshot() includes the HUD text",
@@ -164,7 +165,7 @@ FAULTS = [
             "        self.path.write_bytes(text.encode())\n")],
           ["tests/test_atomic.py"]),
     Fault("m-image", "images written in place (partial on a failed write)",
-          [("tour/images.py", "        with replacing(path, suffix) as tmp:\n"
+          [("tour/images.py", "        with replacing(path, \".hdr\" if suffix in HDR_SUFFIXES else suffix) as tmp:\n"
             "            _encode(path, tmp, image, suffix, quality)\n",
             "        _encode(path, str(path), image, suffix, quality)\n")],
           ["tests/test_atomic.py"]),

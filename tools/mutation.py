@@ -13,6 +13,7 @@ equivalent and score = killed / (mutants - equivalent).
     python tools/mutation.py --recount seams                  # score the last run again
     nice -n 19 python tools/mutation.py --timeouts seams      # its timed-out mutants again
     nice -n 19 python tools/mutation.py --survivors cli       # and its survivors (new tests)
+    nice -n 19 python tools/mutation.py skybox --only 'xǁSkyboxǁshow' _fill   # some functions
 
 mutmut leaves decorated functions (@lru_cache, @property) unmutated; the functions they
 call are mutated, and tools/mutation_fresh_caches.py empties the caches before each test
@@ -64,7 +65,8 @@ MODULES: dict[str, Module] = {
         "tests/test_cubemap.py", "tests/test_atlas_exact.py", "tests/test_hdr_sampling_exact.py")),
     "layouts": Module("tour/layouts.py", (
         "tests/test_layouts.py", "tests/test_py360convert.py", "tests/test_layouts_exact.py")),
-    "seams": Module("tour/seams.py", ("tests/test_seams.py", "tests/test_seams_exact.py")),
+    "seams": Module("tour/seams.py", ("tests/test_seams.py", "tests/test_seams_exact.py",
+                                      "tests/test_seams_scene_edges.py")),
     "panorama": Module("tour/panorama.py", (
         "tests/test_cubemap.py", "tests/test_py360convert.py",
         "tests/test_export_projections.py", "tests/test_panorama_exact.py",
@@ -86,7 +88,7 @@ MODULES: dict[str, Module] = {
         "tests/test_export_snapshot.py", "tests/test_snapshot_exact.py")),
     "skybox": Module("tour/viewer/skybox.py", (
         "tests/test_viewer_fidelity.py", "tests/test_viewer_cache.py",
-        "tests/test_skybox_exact.py")),
+        "tests/test_skybox_exact.py", "tests/test_viewer_draft.py")),
     # [bprv]*: not sandbox.py (nor scratch.py), which runs as a script under `python -I -S`
     # where mutmut's trampolines cannot be imported
     "renderers": Module("tour/renderers/[bprv]*.py", (
@@ -97,7 +99,10 @@ MODULES: dict[str, Module] = {
          "tour.renderers.radiance.x__rpict_error__mutmut_*",
          "tour.renderers.povray.xǁPovRayRendererǁview__mutmut_*",
          "tour.renderers.radiance.xǁRadianceRendererǁview__mutmut_*",
-         "tour.renderers.vtk.xǁVTKRendererǁview__mutmut_*")),
+         "tour.renderers.vtk.xǁVTKRendererǁview__mutmut_*",
+         # the camera set-up view() and view_depth() share, and rpict's run, out of view()
+         "tour.renderers.vtk.xǁVTKRendererǁ_aim__mutmut_*",
+         "tour.renderers.radiance.xǁRadianceRendererǁ_rpict__mutmut_*")),
     # in-process tests only: a `python -m tour` subprocess is invisible to mutmut's
     # record of which tests reach a function, so its mutants would read "no tests".
     # parser() and _view_options() (739 mutants, mostly option declarations and help
@@ -108,7 +113,8 @@ MODULES: dict[str, Module] = {
                   ("tour.cli.x_dispatch__mutmut_*", "tour.cli.x_main__mutmut_*",
                    "tour.cli.x__os_fix__mutmut_*", "tour.cli.x__size__mutmut_*",
                    "tour.cli.x__view_args__mutmut_*", "tour.cli.x__version__mutmut_*",
-                   "tour.cli.x__out_of_memory__mutmut_*"),
+                   "tour.cli.x__out_of_memory__mutmut_*", "tour.cli.x__bake_size__mutmut_*",
+                   "tour.cli.x__frame__mutmut_*"),
                   # child processes: invisible to mutmut, and its clean run failed on each
                   # (the capped one; Ctrl-C reached the other while it imported, at a load of 12)
                   skip="test_running_out_of_memory_is_one_line"
@@ -198,6 +204,25 @@ def rerun(work: Path, module: Module, children: int, env: dict, survivors: bool)
     return timed
 
 
+def only_these(name: str, module: Module, functions: list[str]) -> Module:
+    """``module`` narrowed to some of its functions, named as mutmut names them less the
+    module and the number ("x_dispatch", "xǁSkyboxǁshow"; "_fill" for x__fill), for a run
+    after a change to those functions only: the others keep the results of their last
+    full run (tests were only added since), and this run's figures count only these.
+    A name with a dot is taken as a whole mutmut glob ("tour.renderers.vtk.x_f__mutmut_*")."""
+    dotted = module.path.removesuffix(".py").replace("/", ".")
+    globs = []
+    for f in functions:
+        if "." in f:
+            globs.append(f)
+            continue
+        if "*" in dotted or "[" in dotted:
+            raise SystemExit(f"{name}: its files are {module.path}: give --only whole globs")
+        f = f if f.startswith(("x_", "xǁ")) else "x_" + f
+        globs.append(f"{dotted}.{f}__mutmut_*")
+    return Module(module.path, module.tests, tuple(globs), module.skip)
+
+
 def run(name: str, module: Module, children: int, again: bool = True,
         timeouts: bool = False, survivors: bool = False) -> dict:
     """Run (or, with again=False, only report the last run of; with timeouts=True, run
@@ -262,6 +287,9 @@ def main(argv=None) -> int:
                         help="run the mutants that timed out in the last run again, keep the rest")
     parser.add_argument("--survivors", action="store_true",
                         help="as --timeouts, and the survivors too (after adding tests)")
+    parser.add_argument("--only", nargs="+", metavar="FUNCTION",
+                        help="only these functions' mutants (x_name or xǁClassǁname), for one "
+                             "module whose other functions did not change since its last run")
     args = parser.parse_args(argv)
     if args.list:
         for name, m in MODULES.items():
@@ -270,11 +298,14 @@ def main(argv=None) -> int:
     unknown = [m for m in args.modules if m not in MODULES]
     if unknown:
         parser.error(f"unknown module(s) {' '.join(unknown)}; choose from {' '.join(MODULES)}")
+    if args.only and len(args.modules) != 1:
+        parser.error("--only names functions of one module")
     rows = []
     print(f"{'module':12} {'mutants':>7} {'killed':>7} {'timeouts':>8} {'survived':>8} "
           f"{'equiv':>6} {'score':>7} {'seconds':>8} {'load':>5}", flush=True)
     for name in args.modules or list(MODULES):
-        r = run(name, MODULES[name], args.children, again=not args.recount,
+        module = only_these(name, MODULES[name], args.only) if args.only else MODULES[name]
+        r = run(name, module, args.children, again=not args.recount,
                 timeouts=args.timeouts, survivors=args.survivors)
         rows.append(r)
         print(f"{name:12} {r['mutants']:7} {r['killed']:7} {r['timeouts']:8} {r['survived']:8} "
