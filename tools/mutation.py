@@ -85,7 +85,10 @@ MODULES: dict[str, Module] = {
     "projections": Module("tour/export/projections.py", (
         "tests/test_export_projections.py", "tests/test_projections_exact.py")),
     "snapshot": Module("tour/export/snapshot.py", (
-        "tests/test_export_snapshot.py", "tests/test_snapshot_exact.py")),
+        "tests/test_export_snapshot.py", "tests/test_snapshot_exact.py"),
+        # its `tour snapshot --all` child timed out (120 s) in mutmut's stats run at a load
+        # of 13; test_snapshot_exact runs --all in this process
+        skip="test_all_rectilinear_shares_one_scene_and_equals_single_snapshots"),
     "skybox": Module("tour/viewer/skybox.py", (
         "tests/test_viewer_fidelity.py", "tests/test_viewer_cache.py",
         "tests/test_skybox_exact.py", "tests/test_viewer_draft.py")),
