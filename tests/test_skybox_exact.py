@@ -368,3 +368,49 @@ def test_another_cube_not_kept_never_shows_the_old_cubes_faces():
     assert sky.show(new, 90, 1024, uploads=UPLOAD_BYTES) is True
     assert all(d[0] is new for d in sky.drawn)
     assert sum(d[1] == 0 for d in sky.drawn) == 1 and sky.pending  # one face, stand-ins
+
+
+def test_a_turn_drafts_from_the_coarsest_level_when_it_is_the_level_below():
+    """A 64-px cube has two levels (64, 32): turning at level 0 draws level 1, the
+    last one; the still frame after is level 0 again (draft's guard stops only
+    where no level lies below)."""
+    from tour.viewer import Viewer
+    from viewer_tours import four_node_tour, smooth_cube
+
+    cube = smooth_cube(64, seed=5)
+    v = Viewer(four_node_tour(), size=(320, 240), offscreen=True, transition="none",
+               loader=lambda _: cube)
+    try:
+        v.settle()
+        sky = v.scene.sky
+        assert len(sky.pyramid.levels) == 2 and sky.level == 0
+        for face in range(6):      # the level below on the GPU (as a preload leaves it)
+            sky.pool.get(sky.pyramid, 1, face)
+        still = v.screenshot()
+        assert v.scene.set_moving(True)
+        assert sky.drafted and [d[1] for d in sky.drawn] == [1] * 6
+        assert v.scene.set_moving(False)
+        assert not sky.drafted and [d[1] for d in sky.drawn] == [0] * 6
+        assert np.array_equal(v.screenshot(), still)
+    finally:
+        v.close()
+
+
+def test_a_drag_at_an_object_node_opened_first_drafts_nothing(tmp_path):
+    """A viewer opened at an object node has drawn no cube: turning there (a drag)
+    drafts nothing and the frame stays the object's (draft's guard on a skybox with
+    no pyramid)."""
+    import tour
+    from object_tours import write_object_tour
+    from tour.viewer import Viewer
+
+    v = Viewer(tour.load(write_object_tour(tmp_path)), size=(160, 120), offscreen=True,
+               node="obj", transition="none")
+    try:
+        before = v.screenshot()
+        assert v.scene.sky.pyramid is None
+        assert not v.scene.set_moving(True) and not v.scene.sky.drafted
+        assert np.array_equal(v.screenshot(), before)
+        assert not v.scene.set_moving(False)
+    finally:
+        v.close()
