@@ -384,6 +384,10 @@ def test_a_turn_drafts_from_the_coarsest_level_when_it_is_the_level_below():
         v.settle()
         sky = v.scene.sky
         assert len(sky.pyramid.levels) == 2 and sky.level == 0
+        # the level below not on the GPU yet: nothing drafted, and exactly False (the
+        # window's timer joins it to a bool with |)
+        assert v.scene.set_moving(True) is False and not sky.drafted
+        assert v.scene.set_moving(False) is False
         for face in range(6):      # the level below on the GPU (as a preload leaves it)
             sky.pool.get(sky.pyramid, 1, face)
         still = v.screenshot()
