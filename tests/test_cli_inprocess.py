@@ -520,6 +520,11 @@ def test_bake_refusals_name_the_option(capsys, walls, plan, tmp_path):
     assert not out.exists()
     assert "--workers needs at least 1 process, not -1" in refused(
         capsys, "bake", walls, "-o", out, "--tour", plan, "--workers", "-1")
+    for wxh in ("96x64", "96X64"):   # a frame size, read as one in either case
+        assert "--size 96x64: faces are square; give one number N" in refused(
+            capsys, "bake", walls, "-o", out, "--tour", plan, "--size", wxh)
+    assert "size must be N or WIDTHxHEIGHT, not '96y64'" in usage_error(
+        capsys, "bake", walls, "-o", out, "--tour", plan, "--size", "96y64")
 
 
 def test_bake_scheduler_sends_the_work_to_that_dask_cluster(capsys, walls, plan, tmp_path):
