@@ -933,3 +933,17 @@ def test_ctrl_c_in_this_process_is_one_line_and_exit_130(capsys, monkeypatch):
         armed[0] = False
         signal.signal(signal.SIGINT, before)
     assert (status, capsys.readouterr().err) == (130, "tour schema: interrupted\n")
+
+
+def test_a_frame_is_column_comma_row_from_zero(capsys):
+    """snapshot --frame C,R as typed: two whole numbers from 0, else argparse's line."""
+    a = cli.parser().parse_args(["snapshot", "t.yaml", "-o", "o.png", "--frame", "3,1"])
+    assert a.frame == (3, 1)
+    assert cli.parser().parse_args(["snapshot", "t.yaml", "-o", "o.png",
+                                    "--frame", "0,0"]).frame == (0, 0)
+    for text, why in [("3;1", "a frame is COLUMN,ROW, like 3,1, not '3;1'"),
+                      ("3,1,2", "a frame is COLUMN,ROW, like 3,1, not '3,1,2'"),
+                      ("-1,0", "a frame counts from 0, not '-1,0'"),
+                      ("0,-1", "a frame counts from 0, not '0,-1'")]:
+        err = usage_error(capsys, "snapshot", "t.yaml", "-o", "o.png", f"--frame={text}")
+        assert err.endswith(f"tour snapshot: error: argument --frame: {why}\n"), err
