@@ -6,8 +6,23 @@ seam diagnosis of a correct cube and of one with a turned face, and the
 ratio decode / diagnose.
 
     PYTHONPATH=. python bench/seams.py [N ...]
+
+With ``--sweep`` it instead breaks real and synthetic cubes in every single
+way a user can (each face turned 90/180/270°, mirrored four ways, each pair
+of files exchanged; changes that alter no pixel are left out) and runs what
+``tour validate`` runs on each (tour.validate.seam_problems). The cubes:
+photograph-like synthetic cubes (tests/scenes.py photo_cube) of 16 to 64 px,
+seeds 0-5; the real sky boxes of tests/assets/engines read in their engines'
+conventions; and the demo house's 46 nodes (1024 px). It prints how each
+broken cube was reported, and for every one called clean why: the edges
+that disagree by the plain score (residual above the agreement limit), the
+ones of those forgiven as a scene edge, and how near the worst edge came to
+disagreeing (its residual over the limit, 1 = disagreeing).
+
+    PYTHONPATH=. nice -n 10 python bench/seams.py --sweep [--no-demo]
 """
 
+import itertools
 import os
 import platform
 import sys
@@ -52,5 +67,104 @@ def main(sizes):
               f"   decode/seams {t_load / t_bad:5.1f}x")
 
 
+def _mistakes(files: dict):
+    """(what, files) for every single change to the files that alters a pixel."""
+    for label, a in files.items():
+        for t, f in seams.TRANSFORMS.items():
+            b = f(a)
+            if t != "identity" and not np.array_equal(a, b):
+                yield f"{t} {label}", {**files, label: np.ascontiguousarray(b)}
+    for a, b in itertools.combinations(files, 2):
+        if not np.array_equal(files[a], files[b]):
+            yield f"exchange {a} {b}", {**files, a: files[b], b: files[a]}
+
+
+def _bases(demo: bool):
+    """(name, Sources) of every correct cube the sweep breaks."""
+    from tour import faceio
+    from tour import geometry as g
+
+    def ours(faces, suffix=".png"):
+        return faceio.Sources({f: faces[f] for f in g.FACES}, {f: f + suffix for f in g.FACES},
+                              "ours", [Path(f + suffix) for f in g.FACES])
+
+    for n in (16, 24, 32, 48, 64):
+        for seed in range(6):
+            yield f"photo {n}px seed {seed}", ours(photo_cube(n, seed).faces)
+    from test_engine_assets import CASES, sources
+    for folder, convention in CASES.items():
+        yield folder, sources(folder, convention)
+    if demo:
+        from PIL import Image
+        root = Path(__file__).resolve().parent.parent / "assets" / "house" / "nodes"
+        for node in sorted(p.name for p in root.iterdir() if (p / "px.jpg").exists()):
+            yield f"demo {node}", ours({f: np.asarray(Image.open(root / node / f"{f}.jpg")
+                                                      .convert("RGB")) for f in g.FACES}, ".jpg")
+
+
+def _why_clean(s) -> tuple[int, int, float]:
+    """For a cube called clean: (edges disagreeing by the plain score between
+    faces that are not uniform, how many of those are forgiven as scene
+    edges, the worst edge's residual over its agreement limit)."""
+    faces = s.cube().faces
+    strips = seams._Strips(faces)
+    flat = {f for f in faces if seams._spread(strips, f) < seams.UNIFORM}
+    sc = seams.score(faces, strips=strips)
+    plain = [e for e in sc.disagreeing() if e.a not in flat and e.b not in flat]
+    forgiven = sc.scene_edges(plain) if faces["px"].shape[0] >= seams.SCENE_EDGE_SIZE else []
+    worst = max(sc.residual[e] / (seams.AGREE_STEPS * sc.inner[e]
+                                  + seams.AGREE_CONTRAST * sc.contrast) for e in seams.EDGES)
+    return len(plain), len(forgiven), worst
+
+
+def sweep(demo: bool = True):
+    from collections import Counter
+
+    from test_engine_assets import by_label, clean, with_files
+    from tour.validate import seam_problems
+
+    print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
+          f"load {os.getloadavg()[0]:.1f}")
+    outcome, called_clean, t0 = Counter(), [], time.perf_counter()
+    for name, s in _bases(demo):
+        assert clean(s), (name, seam_problems(s))
+        group = name.split(" ")[0] if " " in name else "engine"
+        for what, wrong in _mistakes(by_label(s)):
+            broken = with_files(s, wrong)
+            found = [p for p in seam_problems(broken) if p.kind != "unchecked"]
+            if not found:
+                outcome[group, "called clean"] += 1
+                called_clean.append((name, what, *_why_clean(broken)))
+                continue
+            p = found[0]
+            if p.kind == "convention":
+                after = with_files(s, wrong, convention=p.files[0])
+            elif p.kind in ("turn", "exchange"):
+                after = with_files(s, p.apply(wrong))
+            else:
+                outcome[group, "seams disagree"] += 1
+                continue
+            outcome[group, "fixed by the printed fix" if clean(after)
+                    else "named, but its fix leaves seams disagreeing"] += 1
+    total = sum(outcome.values())
+    print(f"{total} broken cubes in {time.perf_counter() - t0:.0f} s")
+    for group in sorted({g for g, _ in outcome}):
+        n = sum(v for (g, _), v in outcome.items() if g == group)
+        print(f"  {group:7s} {n:5d}: " + ", ".join(
+            f"{k} {v} ({100 * v / n:.1f} %)" for (g, k), v in sorted(outcome.items()) if g == group))
+    plain = [c for c in called_clean if c[2]]
+    print(f"called clean: {len(called_clean)}; with an edge disagreeing by the plain score: "
+          f"{len(plain)} (of those forgiven as scene edges: {sum(c[3] > 0 for c in plain)})")
+    if called_clean:
+        print(f"  worst edge of a broken cube called clean: {max(c[4] for c in called_clean):.2f}"
+              " of the agreement limit")
+    for name, what, n_plain, n_forgiven, worst in called_clean:
+        print(f"  {name}: {what}: {n_plain} disagreeing, {n_forgiven} forgiven, "
+              f"worst edge {worst:.2f} of its limit")
+
+
 if __name__ == "__main__":
-    main([int(a) for a in sys.argv[1:]] or [256, 1024, 2048])
+    if "--sweep" in sys.argv:
+        sweep(demo="--no-demo" not in sys.argv)
+    else:
+        main([int(a) for a in sys.argv[1:]] or [256, 1024, 2048])
