@@ -116,3 +116,23 @@ def test_jpeg_photographs_and_hdr():
     hdr["nz"] = hdr["nz"][:, ::-1]
     assert seams.diagnose(CubeMap(hdr)) == ["face nz looks mirrored left-right: "
                                             "mirror face nz left-right"]
+
+
+@pytest.mark.parametrize("n, face, change, looks", [
+    (16, "ny", "fliplr", "mirrored left-right"),
+    (24, "nz", "rot180", "rotated by 180°"),
+    (32, "nz", "flipud", "mirrored top-bottom")])
+def test_a_faint_face_turned_on_a_small_cube_is_named_though_every_edge_agrees(
+        n, face, change, looks):
+    # The floor straight down and the view back, at 16-32 px, carry so little
+    # detail that the changed face's edges stay under the agreement limit;
+    # the true arrangement still meets better, and every change of a correct
+    # cube meets worse.
+    cube = photo_cube(n).faces
+    assert seams.problems(cube) == []
+    faces = dict(cube, **{face: np.ascontiguousarray(seams.TRANSFORMS[change](cube[face]))})
+    assert not seams.score(faces).disagreeing()
+    found = seams.problems(faces)
+    assert [p.message.split(":")[0] for p in found] == [f"face {face} looks {looks}"]
+    fixed = found[0].apply({f"face {f}": a for f, a in faces.items()})
+    assert seams.problems({f: fixed[f"face {f}"] for f in g.FACES}) == []

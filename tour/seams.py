@@ -8,9 +8,15 @@ one face to the first of the next is about the step between neighbouring
 pixels inside either face. So each edge is scored by how far that step is
 from the mean of the two inner steps (a second difference, which is small on
 gradients and large where unrelated content meets), in units of the cube's
-own contrast. A real edge of the scene may lie exactly along a cube edge (a
-room's corner 45° from an eye on a baked grid): a step steady along the edge,
-on a few edges only, is that and not a broken cube (Seams.scene_edges).
+own contrast. An edge disagrees when that residual is above its limit
+(Seams.limit: two inner steps plus 3 % of the contrast) and it is not a real
+edge of the scene lying exactly along the cube edge (a room's corner 45° from
+an eye on a baked grid): a step steady along the edge, on at most three edges
+and two of any face, on faces of 32 px or more (Seams.scene_edges). Every
+cube with an edge that disagrees so is reported. A cube whose edges all agree
+is still reported when one change makes the changed edges meet clearly
+better (faint faces of small cubes, QUIET_IMPROVEMENT); `bench/seams.py
+--sweep` counts both on every single mistake of real and synthetic cubes.
 """
 
 from __future__ import annotations
@@ -100,6 +106,13 @@ SCENE_EDGE_SIZE = 32
 MAX_SCENE_EDGES = 3
 #: A candidate fix must lower the score of the edges it changes below this fraction.
 IMPROVEMENT = 0.8
+#: When no edge disagrees but one comes within this fraction of its limit ...
+NEAR = 0.5
+#: ... a change is still the fix if it lowers the cost of the edges it
+#: changes below this fraction (faint faces, 16-32 px, turned or mirrored:
+#: every edge agrees, yet the true arrangement meets better; on correct
+#: cubes every change raises that cost, by 5 % or more on the ones measured).
+QUIET_IMPROVEMENT = 0.98
 #: A seam agrees when its score is at most this many inner steps ...
 AGREE_STEPS = 2.0
 #: ... plus this fraction of the cube's contrast.
@@ -249,12 +262,15 @@ class Seams:
     def cost(self, edges=None) -> float:
         return sum(self.mismatch(e) for e in (EDGES if edges is None else edges))
 
+    def limit(self, e: Edge) -> float:
+        """The largest residual at which an edge still agrees."""
+        return AGREE_STEPS * self.inner[e] + AGREE_CONTRAST * self.contrast
+
     def agrees(self, e: Edge, lenient: bool = False) -> bool:
         """Whether the image continues across the edge; ``lenient`` also
         accepts a step that runs along the edge (a real edge in the scene)."""
-        limit = AGREE_STEPS * self.inner[e] + AGREE_CONTRAST * self.contrast
         r = min(self.residual[e], self.local[e]) if lenient else self.residual[e]
-        return r <= limit
+        return r <= self.limit(e)
 
     def disagreeing(self) -> list[Edge]:
         return [e for e in EDGES if not self.agrees(e)]
@@ -270,7 +286,7 @@ class Seams:
             return []
         count = {f: sum(f in (e.a, e.b) for e in edges) for f in g.FACES}
         return [e for e in edges if count[e.a] <= 2 and count[e.b] <= 2
-                and self.steady[e] <= AGREE_STEPS * self.inner[e] + AGREE_CONTRAST * self.contrast]
+                and self.steady[e] <= self.limit(e)]
 
 
 def score(faces: dict[str, np.ndarray], config: dict | None = None,
@@ -371,7 +387,8 @@ def _best_fix(faces, files, flat=()):
     disagreeing edges, or None."""
     strips = _Strips(faces)
     given = score(faces, strips=strips)
-    if not [e for e in given.disagreeing() if e.a not in flat and e.b not in flat]:
+    loud = [e for e in given.disagreeing() if e.a not in flat and e.b not in flat]
+    if not loud and max(given.residual[e] / given.limit(e) for e in EDGES) < NEAR:
         return None
     best = None
     for config, changed, problem in _candidates(files):
@@ -380,7 +397,11 @@ def _best_fix(faces, files, flat=()):
             best = (s, config, changed, problem)
     s, config, changed, problem = best
     touched = [e for e in EDGES if e.a in changed or e.b in changed]
-    if (s.cost(touched) < IMPROVEMENT * given.cost(touched)
-            and all(s.agrees(e, lenient=True) for e in touched)):
+    if loud:
+        if (s.cost(touched) < IMPROVEMENT * given.cost(touched)
+                and all(s.agrees(e, lenient=True) for e in touched)):
+            return config, problem
+    elif (s.cost(touched) < QUIET_IMPROVEMENT * given.cost(touched)
+          and all(s.agrees(e) for e in touched)):
         return config, problem
     return None
