@@ -13,7 +13,8 @@ of files exchanged; changes that alter no pixel are left out) and runs what
 ``tour validate`` runs on each (tour.validate.seam_problems). The cubes:
 photograph-like synthetic cubes (tests/scenes.py photo_cube) of 16 to 64 px,
 seeds 0-5; the real sky boxes of tests/assets/engines read in their engines'
-conventions; and the demo house's 46 nodes (1024 px). It prints how each
+conventions, and the real py360convert's cube of a real panorama (Debian's
+assimp-testmodels); and the demo house's 46 nodes (1024 px). It prints how each
 broken cube was reported, and for every one called clean why: the edges
 that disagree by the plain score (residual above the agreement limit), the
 ones of those forgiven as a scene edge, and how near the worst edge came to
@@ -91,9 +92,11 @@ def _bases(demo: bool):
     for n in (16, 24, 32, 48, 64):
         for seed in range(6):
             yield f"photo {n}px seed {seed}", ours(photo_cube(n, seed).faces)
-    from test_engine_assets import CASES, sources
+    from test_engine_assets import CASES, EARTH, earth_cube, sources
     for folder, convention in CASES.items():
         yield folder, sources(folder, convention)
+    if EARTH.exists():
+        yield "py360convert/earth (made by e2c)", earth_cube()
     if demo:
         from PIL import Image
         root = Path(__file__).resolve().parent.parent / "assets" / "house" / "nodes"

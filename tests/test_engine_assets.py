@@ -76,7 +76,13 @@ def test_real_sky_box_meets_on_every_edge_in_its_engines_convention(folder):
 
 @pytest.mark.parametrize("folder", list(CASES))
 def test_every_single_mistake_is_reported_and_its_fix_makes_it_clean(folder):
-    s = sources(folder, CASES[folder])
+    every_single_mistake_is_reported_and_fixed(sources(folder, CASES[folder]))
+
+
+def every_single_mistake_is_reported_and_fixed(s: faceio.Sources):
+    """Each face of ``s`` turned or mirrored, each pair exchanged: all
+    reported, and the printed fix makes at least 95 % of them clean."""
+    folder = s.paths[0].parent.name
     files = by_label(s)
     # Turning a uniform face (philo's black ground) changes no pixel: no mistake.
     mistakes = [(f"{name} {label}", {**files, label: change(files[label])})
@@ -89,7 +95,7 @@ def test_every_single_mistake_is_reported_and_its_fix_makes_it_clean(folder):
         found = seam_problems(with_files(s, wrong))
         found = [p for p in found if p.kind != "unchecked"]  # philo's black ground
         assert found, f"{folder}: {what} was called clean"
-        assert f"convention: {CASES[folder]}'" not in found[0].message, ("in force", found[0])
+        assert f"convention: {s.convention}'" not in found[0].message, ("in force", found[0])
         if found[0].kind == "convention":
             after = with_files(s, wrong, convention=found[0].files[0])
         elif found[0].kind in ("turn", "exchange"):
@@ -182,6 +188,34 @@ def test_py360convert_faces_of_a_real_sky_meet_in_its_convention():
     found = seam_problems(with_files(s, wrong))
     assert found[0].message.startswith("U.png looks rotated by 90° counter-clockwise: "
                                        "rotate U.png 90° clockwise")
+
+
+EARTH = Path("/usr/share/assimp/models/LWO/LWO2/MappingModes/earthSpherical.jpg")
+
+
+def earth_cube() -> faceio.Sources:
+    """A real equirectangular image from a Debian package (assimp's test
+    models: the Earth for spherical mapping, BSD-3-clause), made into a cube
+    by the real py360convert's e2c, read in its F R B L U D order."""
+    import cv2
+    import py360convert
+
+    pano = cv2.resize(np.asarray(Image.open(EARTH).convert("RGB")), (512, 256),
+                      interpolation=cv2.INTER_AREA)
+    theirs = py360convert.e2c(pano, face_w=64, cube_format="dict")
+    return faceio.Sources({k: np.ascontiguousarray(np.clip(theirs[k], 0, 255).astype(np.uint8))
+                           for k in "FRBLUD"},
+                          {k: f"{k}.png" for k in "FRBLUD"}, "py360convert",
+                          [Path("earth") / f"{k}.png" for k in "FRBLUD"])
+
+
+@pytest.mark.skipif(not EARTH.exists(), reason="needs Debian's assimp-testmodels")
+def test_py360convert_faces_of_a_real_panorama_meet_and_every_mistake_in_them_is_reported():
+    s = earth_cube()
+    assert not seams.score(s.cube().faces).disagreeing()
+    assert clean(s)
+    assert seams.score(s.cube("ours").faces).disagreeing()
+    every_single_mistake_is_reported_and_fixed(s)
 
 
 def test_any_convention_reads_files_of_any_naming_in_order():
