@@ -384,7 +384,8 @@ def _spread(strips: _Strips, face: str) -> float:
 
 def _best_fix(faces, files, flat=()):
     """(arrangement, Problem) of the single change that explains the
-    disagreeing edges, or None."""
+    disagreeing edges (or, none disagreeing, makes the edges it changes meet
+    clearly better: QUIET_IMPROVEMENT), or None."""
     strips = _Strips(faces)
     given = score(faces, strips=strips)
     loud = [e for e in given.disagreeing() if e.a not in flat and e.b not in flat]
