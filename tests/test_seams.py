@@ -136,3 +136,15 @@ def test_a_faint_face_turned_on_a_small_cube_is_named_though_every_edge_agrees(
     assert [p.message.split(":")[0] for p in found] == [f"face {face} looks {looks}"]
     fixed = found[0].apply({f"face {f}": a for f, a in faces.items()})
     assert seams.problems({f: fixed[f"face {f}"] for f in g.FACES}) == []
+
+
+@pytest.mark.parametrize("n", [16, 24, 32])
+def test_no_single_mistake_on_a_small_cube_is_called_clean(n):
+    cube = photo_cube(n).faces
+    for f in g.FACES:
+        for t, change in seams.TRANSFORMS.items():
+            if t != "identity":
+                faces = dict(cube, **{f: np.ascontiguousarray(change(cube[f]))})
+                assert seams.problems(faces), f"{t} {f}"
+    for a, b in itertools.combinations(g.FACES, 2):
+        assert seams.problems(dict(cube, **{a: cube[b], b: cube[a]})), f"exchange {a} {b}"
