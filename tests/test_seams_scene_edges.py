@@ -133,3 +133,15 @@ def test_a_fresh_fzk_bake_with_room_corners_at_cube_corners_is_clean_and_broken_
     lines = r.stderr.splitlines()
     assert r.returncode == 2 and len(lines) == 2, r.stderr
     assert "node a: pz.jpg" in lines[0] and "node b: " in lines[1], r.stderr
+
+
+def test_a_quiet_mistake_beside_a_scene_edge_is_reported():
+    # floor0-22's ceiling mirrored left-right: it is nearly symmetric, so none
+    # of its edges disagrees, and the one edge that does is the room's real
+    # corner (px/py), forgiven; the ceiling as it was still meets clearly better.
+    faces = demo_faces("floor0-22")
+    assert seams.problems(faces) == []
+    wrong = dict(faces, pz=np.ascontiguousarray(faces["pz"][:, ::-1]))
+    assert [(e.a, e.b) for e in seams.score(wrong).disagreeing()] == [("px", "py")]
+    assert seams.diagnose(wrong) == ["face pz looks mirrored left-right: "
+                                     "mirror face pz left-right"]

@@ -389,6 +389,10 @@ def _best_fix(faces, files, flat=()):
     strips = _Strips(faces)
     given = score(faces, strips=strips)
     loud = [e for e in given.disagreeing() if e.a not in flat and e.b not in flat]
+    # A real edge of the scene is no mistake to fix, but a quiet mistake may
+    # lie beside it (the demo's floor0-22, its ceiling mirrored).
+    scene = given.scene_edges(loud) if faces["px"].shape[0] >= SCENE_EDGE_SIZE else []
+    loud = [e for e in loud if e not in scene]
     if not loud and max(given.residual[e] / given.limit(e) for e in EDGES) < NEAR:
         return None
     best = None
@@ -403,6 +407,6 @@ def _best_fix(faces, files, flat=()):
                 and all(s.agrees(e, lenient=True) for e in touched)):
             return config, problem
     elif (s.cost(touched) < QUIET_IMPROVEMENT * given.cost(touched)
-          and all(s.agrees(e) for e in touched)):
+          and all(s.agrees(e) or e in scene for e in touched)):
         return config, problem
     return None
