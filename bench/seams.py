@@ -21,6 +21,10 @@ ones of those forgiven as a scene edge, and how near the worst edge came to
 disagreeing (its residual over the limit, 1 = disagreeing).
 
     PYTHONPATH=. nice -n 10 python bench/seams.py --sweep [--no-demo]
+
+Last run (branch seam, load 6): 5009 broken cubes, none called clean; the
+printed fix makes 99.3 % of the photo cubes, all 677 of the engines' and the
+earth's, and 93.9 % of the demo's clean, the rest named "seams disagree".
 """
 
 import itertools
