@@ -418,3 +418,36 @@ def test_a_drag_at_an_object_node_opened_first_drafts_nothing(tmp_path):
         assert not v.scene.set_moving(False)
     finally:
         v.close()
+
+
+def test_a_turn_drafts_only_faces_at_the_level_needed_of_this_cube_and_lets_them_go():
+    """draft(True) draws the level below only for faces that draw this cube at the
+    level needed (not the last cube's faces a jump kept, not stand-ins), each face on
+    its own (one that cannot draft stops no other); draft(False) draws them at the
+    level needed again and pins no texture in the pool any more."""
+    from tour.viewer.skybox import Skybox, TexturePool
+
+    pool = TexturePool(10 ** 9)
+    old, new = Pyramid(direction_cube(64)), Pyramid(direction_cube(64))   # two levels each
+    sky = Skybox(pool)
+    sky.show(old, 90, 64)
+    for face in range(1, 6):                  # face 0's level below is not on the GPU
+        pool.get(old, 1, face)
+    assert sky.draft(True) is True
+    assert [d[1] for d in sky.drawn] == [0, 1, 1, 1, 1, 1] and all(d[0] is old for d in sky.drawn)
+    assert pool.in_use                       # the full faces kept while turning
+    assert sky.draft(False) is True and not sky.drafted
+    assert [d for d in sky.drawn] == [(old, 0)] * 6
+    assert not pool.in_use                   # nothing pinned after the turn
+    # a jump that keeps the old cube's faces until the new ones are made
+    for face in range(6):
+        pool.get(new, 1, face)
+    sky.show(new, 90, 64, uploads=0, keep=True)
+    assert all(d == (old, 0) for d in sky.drawn) and sky.pyramid is new and sky.level == 0
+    assert sky.draft(True) is False and not sky.drafted
+    assert all(d == (old, 0) for d in sky.drawn)
+    # stand-ins of the new cube (its level below), not the level needed: nothing to draft
+    sky.clear()
+    sky.show(new, 90, 64, uploads=0)
+    assert all(d == (new, 1) for d in sky.drawn)
+    assert sky.draft(True) is False and not sky.drafted and not pool.in_use
