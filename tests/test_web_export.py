@@ -127,7 +127,9 @@ def test_the_folder_holds_the_page_its_scripts_and_licences(house, tmp_path):
         assert all(f.shape == (16, 16, 3) for f in faces.values())
     licences = (out / "LICENSES.txt").read_text("utf-8")
     assert "Photo Sphere Viewer" in licences and "three.js" in licences
-    assert licences.count("Permission is hereby granted") == 2
+    # PSV's core, its map and markers plugins, three.js: one MIT text each
+    assert licences.count("Permission is hereby granted") == 4
+    assert "=== Photo Sphere Viewer map-plugin ===" in licences
     # Classic scripts only, nothing fetched from elsewhere.
     page = (out / "index.html").read_text()
     assert 'type="module"' not in page and "http" not in page.split("window.TOUR")[0]
