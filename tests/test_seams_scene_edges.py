@@ -58,6 +58,15 @@ def test_a_steady_step_is_forgiven_on_at_most_two_edges_a_face_and_three_in_all(
     assert s.scene_edges([e1, e2, e4, e5]) == []          # more than three in all
     over = seams.Seams(s.residual, s.inner, s.local, 0.5, {**zero, e1: np.nextafter(limit, 1)})
     assert over.scene_edges([e1, e4]) == [e4]
+    at = seams.Seams(s.residual, s.inner, s.local, 0.5, {**zero, e1: limit})
+    assert at.scene_edges([e1, e4]) == [e1, e4]            # a step at the limit is steady
+    edge = {frozenset((e.a, e.b)): e for e in seams.EDGES}
+    corner = [edge[frozenset(p)] for p in (("px", "py"), ("px", "pz"), ("py", "pz"))]
+    assert s.scene_edges(corner) == corner                 # three in all: a room's corner
+    into_py = [edge[frozenset(p)] for p in (("px", "py"), ("nx", "py"))]
+    assert [e.b for e in into_py] == ["py", "py"] and s.scene_edges(into_py) == into_py
+    into_pz = [edge[frozenset(p)] for p in (("px", "pz"), ("nx", "pz"), ("py", "pz"))]
+    assert [e.b for e in into_pz] == ["pz"] * 3 and s.scene_edges(into_pz) == []  # pz: three
 
 
 def test_faces_under_32_px_forgive_no_scene_edge():
@@ -70,6 +79,10 @@ def test_faces_under_32_px_forgive_no_scene_edge():
     s = seams.score(faces)
     assert s.scene_edges(s.disagreeing()) == s.disagreeing() != []
     assert [p.kind for p in seams.problems(faces)] == ["disagree"]
+    # at 32 px the same corner is forgiven: clean
+    faces = {f: cv2.resize(a, (32, 32), interpolation=cv2.INTER_AREA)
+             for f, a in demo_faces("floor0-06").items()}
+    assert seams.score(faces).disagreeing() != [] and seams.problems(faces) == []
 
 
 def test_a_fresh_box_room_bake_is_clean_and_a_broken_node_is_not(tmp_path):
@@ -145,3 +158,16 @@ def test_a_quiet_mistake_beside_a_scene_edge_is_reported():
     assert [(e.a, e.b) for e in seams.score(wrong).disagreeing()] == [("px", "py")]
     assert seams.diagnose(wrong) == ["face pz looks mirrored left-right: "
                                      "mirror face pz left-right"]
+
+
+@pytest.mark.xfail(strict=True, reason="known gap: at 32 px floor0-22's room corner makes both "
+                   "its disagreeing edges (px/ny, px/py), forgiven as scene edges, and its "
+                   "ceiling mirrored breaks no edge of its own, so the seam check sees nothing")
+def test_a_mirrored_ceiling_beside_a_room_corner_at_32_px_is_reported():
+    import cv2
+
+    faces = {f: cv2.resize(a, (32, 32), interpolation=cv2.INTER_AREA)
+             for f, a in demo_faces("floor0-22").items()}
+    assert seams.problems(faces) == []
+    wrong = dict(faces, pz=np.ascontiguousarray(faces["pz"][:, ::-1]))
+    assert seams.problems(wrong) != []
