@@ -85,10 +85,18 @@ MODULES: dict[str, Module] = {
     "projections": Module("tour/export/projections.py", (
         "tests/test_export_projections.py", "tests/test_projections_exact.py")),
     "snapshot": Module("tour/export/snapshot.py", (
-        "tests/test_export_snapshot.py", "tests/test_snapshot_exact.py"),
+        "tests/test_export_snapshot.py", "tests/test_snapshot_exact.py",
+        # --toward (the flight's frames) and --frame (an object node's) are
+        # tested where flights and object nodes are, and the command's
+        # refusals through tour.cli.main in this process
+        "tests/test_viewer_flight.py", "tests/test_object_viewer.py",
+        "tests/test_cli_inprocess.py"),
         # its `tour snapshot --all` child timed out (120 s) in mutmut's stats run at a load
         # of 13; test_snapshot_exact runs --all in this process
-        skip="test_all_rectilinear_shares_one_scene_and_equals_single_snapshots"),
+        skip="test_all_rectilinear_shares_one_scene_and_equals_single_snapshots"
+             " or test_running_out_of_memory_is_one_line"
+             # the same code as the room's mid-flight test, a minute longer
+             " or test_mid_flight_frames_in_the_demo_house_beat_the_cross_fade"),
     "skybox": Module("tour/viewer/skybox.py", (
         "tests/test_viewer_fidelity.py", "tests/test_viewer_cache.py",
         "tests/test_skybox_exact.py", "tests/test_viewer_draft.py")),
