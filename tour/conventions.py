@@ -241,7 +241,10 @@ PSV_WORLD = np.array([[-1, 0, 0], [0, 0, 1], [0, 1, 0]])
 
 # @photo-sphere-viewer/cubemap-adapter 5.15 (flipTopBottom false): the frames
 # read off sphericalCoordsToTextureCoords, where texture x grows to the image's
-# right and texture y downward, on its BoxGeometry scaled (1, 1, -1).
+# right and texture y downward, on its BoxGeometry scaled (1, 1, -1) (npm
+# package 5.15.1, index.module.js lines 91-137 and 310, from src/CubemapAdapter.ts).
+# Proved on PSV's own example cube (its examples/cubemap.html gives left: px,
+# front: nz, ...) in tests/test_engine_assets.py (assets/engines/psv).
 CONVENTIONS["psv"] = Convention(
     "psv", ("left", "front", "right", "back", "top", "bottom"),
     {"left": (X, Z, Y), "front": (Z, -X, Y), "right": (-X, -Z, Y),
@@ -260,9 +263,14 @@ ALIASES["photo-sphere-viewer"] = "psv"
 MARZIPANO_WORLD = np.array([[1, 0, 0], [0, 0, 1], [0, -1, 0]])
 
 # marzipano 0.10.2 src/geometries/Cube.js: a face's tile corners are (x, y,
-# -0.5) with x right and y up, turned by rotateX(faceRotation.x) and then
-# rotateY(faceRotation.y) (f 0 0, b 0 π, l 0 π/2, r 0 -π/2, u π/2 0, d -π/2
-# 0); the image's first row is at +y (WebGl.js uploads with UNPACK_FLIP_Y).
+# -0.5) with x right and y up (CubeTile.vertices, makeVertex, lines 146-149),
+# turned by rotateX(faceRotation.x) and then rotateY(faceRotation.y) (lines
+# 37-44: f 0 0, b 0 π, l 0 π/2, r 0 -π/2, u π/2 0, d -π/2 0); texture (0, 0)
+# at the corner (-0.5, -0.5) (renderers/WebGlBase.js lines 39-40) and the
+# image's first row at +y (stages/WebGl.js line 335: UNPACK_FLIP_Y_WEBGL).
+# No real Marzipano asset is in the suite: the Marzipano Tool exports found on
+# GitHub carry no licence, and the npm package and google/marzipano ship no
+# tiles (their demos load them from marzipano.net).
 _CUBE_FACES = {"f": (-Z, X, Y), "r": (X, Z, Y), "b": (Z, -X, Y), "l": (-X, -Z, Y),
                "u": (Y, X, Z), "d": (-Y, X, -Z)}
 CONVENTIONS["marzipano"] = Convention(
@@ -272,6 +280,8 @@ CONVENTIONS["marzipano"] = Convention(
 # krpano's cube faces are the usual six photographs of a cube from inside, as
 # Marzipano's: the up face's lower edge meets the front face, the down face's
 # upper edge meets it (krpano documentation, <cube url="..%s.."> with l f r b u d).
+# krpano is closed source: there is no engine file to cite, and no krpanotools
+# tour found on GitHub carries a licence, so none is in the suite.
 CONVENTIONS["krpano"] = Convention(
     "krpano", ("l", "f", "r", "b", "u", "d"), _CUBE_FACES, MARZIPANO_WORLD,
     "krpano's documented cube faces l f r b u d (the common cube-face layout: up "
@@ -280,7 +290,12 @@ CONVENTIONS["krpano"] = Convention(
 # VRML97 (ISO/IEC 14772-1, 6.5 Background): the side images as seen facing
 # each face with +y up, topUrl looking along +y with +z up, bottomUrl looking
 # along -y with -z up; front is -z, the default view. The frames are
-# Marzipano's, in the same y-up world.
+# Marzipano's, in the same y-up world. As view3dscene draws them: Castle Game
+# Engine 7.0 scene/castleinternalbackgroundrenderer.pas RenderTextureSide
+# (lines 250-263) puts each side's corners, e.g. front (-1,-1,-1) (1,-1,-1)
+# (1,1,-1) (-1,1,-1), at texture (0,0) (1,0) (1,1) (0,1), t = 0 the image's
+# bottom row. The same mapping onto ours as Pannellum's, face for face.
+# Proved on Castle Game Engine's demo-model sky boxes (assets/engines/vrml).
 CONVENTIONS["vrml"] = Convention(
     "vrml", ("front", "right", "back", "left", "top", "bottom"),
     {"front": _CUBE_FACES["f"], "right": _CUBE_FACES["r"], "back": _CUBE_FACES["b"],
