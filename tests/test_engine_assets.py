@@ -38,6 +38,13 @@ CASES = {
     "vtk/lorensen": "vtk",
     # py360convert's own e2c example output (its README's), split by its cube_dice2h.
     "py360convert/example_e2c": "py360convert",
+    # Castle Game Engine's demo-model sky boxes, the frontUrl … bottomUrl of
+    # VRML97 Background nodes in its .wrl worlds (see vrml/README.txt).
+    "vrml/sky_lake": "vrml",
+    "vrml/sunset": "vrml",  # its mistakes: see test_sunsets_mistakes_...
+    # Photo Sphere Viewer's own example cube, its files named after the faces
+    # its examples/cubemap.html hands them to (left: px.jpg, front: nz.jpg …).
+    "psv/mercantour": "psv",
 }
 
 MISTAKES = ([(f"{k} turn", lambda a, k=k: np.rot90(a, k)) for k in (1, 2, 3)]
@@ -74,14 +81,24 @@ def test_real_sky_box_meets_on_every_edge_in_its_engines_convention(folder):
     assert clean(s)
 
 
-@pytest.mark.parametrize("folder", list(CASES))
+@pytest.mark.parametrize("folder", [f for f in CASES if f != "vrml/sunset"])
 def test_every_single_mistake_is_reported_and_its_fix_makes_it_clean(folder):
     every_single_mistake_is_reported_and_fixed(sources(folder, CASES[folder]))
 
 
-def every_single_mistake_is_reported_and_fixed(s: faceio.Sources):
+def test_sunsets_mistakes_are_reported_but_one_no_seam_can_see():
+    # Castle's sunset has a nearly black ground (mean 4, sigma 3 grey levels)
+    # almost symmetric top to bottom: mirrored so, it differs by 1.1 grey
+    # levels on average and every seam still agrees, so nothing can report
+    # it. Every other mistake on it is reported and fixed.
+    every_single_mistake_is_reported_and_fixed(sources("vrml/sunset", "vrml"),
+                                               invisible={"mirror tb sunset_bottom.png"})
+
+
+def every_single_mistake_is_reported_and_fixed(s: faceio.Sources, invisible=frozenset()):
     """Each face of ``s`` turned or mirrored, each pair exchanged: all
-    reported, and the printed fix makes at least 95 % of them clean."""
+    reported, and the printed fix makes at least 95 % of them clean. A
+    mistake named in ``invisible`` must leave every seam agreeing instead."""
     folder = s.paths[0].parent.name
     files = by_label(s)
     # Turning a uniform face (philo's black ground) changes no pixel: no mistake.
@@ -91,6 +108,10 @@ def every_single_mistake_is_reported_and_fixed(s: faceio.Sources):
     mistakes += [(f"exchange {a} {b}", {**files, a: files[b], b: files[a]})
                  for a, b in itertools.combinations(files, 2)]
     fixed, unexplained = 0, []
+    for what in invisible:
+        wrong = dict(mistakes)[what]
+        assert not seams.score(with_files(s, wrong).cube().faces).disagreeing(), what
+    mistakes = [(what, wrong) for what, wrong in mistakes if what not in invisible]
     for what, wrong in mistakes:
         found = seam_problems(with_files(s, wrong))
         found = [p for p in found if p.kind != "unchecked"]  # philo's black ground
@@ -238,3 +259,26 @@ def test_learnopengls_own_file_names_read_continuous_by_default(tmp_path):
     s = faceio.load_sources(tmp_path)
     assert s.convention == "pannellum"
     assert clean(s)
+
+
+@pytest.mark.parametrize("folder", ["vrml/sky_lake", "vrml/sunset"])
+def test_vrml_background_files_read_continuous_by_their_own_names(folder):
+    # front back left right top bottom (the Background fields' names) are
+    # the "front" naming, Pannellum's faces, which land on ours face for face
+    # as VRML97's do: the files meet with no convention given.
+    s = sources(folder, None)
+    assert s.convention == "pannellum"
+    assert clean(s)
+    assert not clean(sources(folder, "ours"))
+
+
+def test_photo_sphere_viewer_files_read_by_their_names_are_reported_never_clean():
+    # PSV's left … bottom names are the "front" naming too, read as
+    # Pannellum's, whose top and bottom are PSV's turned half a turn: both
+    # are reported, and doing what the report says makes them meet.
+    s = sources("psv/mercantour", None)
+    assert s.convention == "pannellum"
+    found = seam_problems(s)
+    assert [(p.kind, p.files[0]) for p in found] == [("turn", "top.png"), ("turn", "bottom.png")]
+    assert clean(with_files(s, found[1].apply(found[0].apply(by_label(s)))))
+    assert clean(sources("psv/mercantour", "psv"))
