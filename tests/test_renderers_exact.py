@@ -207,6 +207,19 @@ def test_rpict_runs_in_the_scene_folder_where_its_cal_files_are(tmp_path):
     assert len(np.unique(image.reshape(-1, 3), axis=0)) > 10   # the waves, not one colour
 
 
+def test_a_converted_models_exposure_scales_its_picture_by_two_to_the_ev(tmp_path):
+    """A model (OBJ through obj2rad) under the daylight sky: ``exposure`` (EV)
+    multiplies the picture by 2^EV, one EV more is twice the picture."""
+    box = ((EYE[0] - 1, EYE[0] + 1), (EYE[1] + 3, EYE[1] + 4), (EYE[2] - 2, EYE[2] + 0.5))
+    far = ((90, 91), (90, 91), (90, 91))          # the first box is a room: far away, tiny
+    model = _box_obj(tmp_path / "box.obj", [far, box])
+    forward, _, up = g.frame("py")
+    at = {ev: open_renderer(model, "radiance", options=[f"exposure={ev}"]).view(
+        EYE, forward, up, 60.0, (16, 12)) for ev in (-4, -3)}
+    assert at[-4].mean() > 0.1 and len(np.unique(at[-4])) > 20     # the box and the sky
+    np.testing.assert_allclose(at[-3], 2.0 * at[-4], rtol=1e-6)
+
+
 def test_rpict_error_line_is_its_last_error_line_cut_to_300_characters():
     assert _rpict_error("rpict: warning - a\nrpict: fatal - b\nrpict: 0 rays\n") == "rpict: fatal - b"
     assert _rpict_error("x: system - c\n  \nrpict: fatal - d\nrpict: 0 rays") == "rpict: fatal - d"
