@@ -73,6 +73,9 @@ def test_drag_the_dollhouse_and_click_into_a_room(display, dollhouse, tmp_path):
         time.sleep(0.2)
         xdotool(env, "click", 1)
         wait_for(env, f"tour: walls - {target}$")
+        # the window found again by its new name: just after the jump the old
+        # id can read BadWindow for a moment (X_SendEvent; seen on 93cd231 too)
+        window = xdotool(env, "search", "--sync", "--name", f"tour: walls - {target}$").split()[0]
         xdotool(env, "key", "--window", window, "q")
         _, err = proc.communicate(timeout=60)
     finally:

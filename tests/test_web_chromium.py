@@ -169,7 +169,15 @@ def test_the_address_follows_the_view(page):
     assert link["node"] == "floor0-09"
     assert link["yaw"] == pytest.approx(view["yaw"], abs=0.01) and link["yaw"] > 10
     assert link["pitch"] == pytest.approx(view["pitch"], abs=0.01) and link["pitch"] > 1
-    assert abs((cone_direction(page) - view["yaw"] + 180) % 360 - 180) < 5
+    page.frame()   # the plan's cone drawn for the view the motion stopped at
+    turned = cone_direction(page)
+    # the same view asked by a deep link draws the same cone (the centroid's own
+    # bias, up to 5.5° where the plan has orange nearby, is the same for both)
+    page.page.evaluate(f"location.hash = 'node=floor0-09&yaw={view['yaw']}&pitch={view['pitch']}&fov=90'")
+    page.page.wait_for_function(f"Math.abs(tourWeb.view().yaw - {view['yaw']}) < 0.01")
+    page.frame()
+    assert abs((turned - cone_direction(page) + 180) % 360 - 180) < 1.5
+    assert abs((turned - view["yaw"] + 180) % 360 - 180) < 8
 
 
 def test_floors_switch_with_the_node_and_by_tabs(page, tour):
