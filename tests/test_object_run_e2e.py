@@ -73,10 +73,13 @@ def test_drag_the_dollhouse_and_click_into_a_room(display, dollhouse, tmp_path):
         time.sleep(0.2)
         xdotool(env, "click", 1)
         wait_for(env, f"tour: walls - {target}$")
-        # the window found again by its new name: just after the jump the old
-        # id can read BadWindow for a moment (X_SendEvent; seen on 93cd231 too)
-        window = xdotool(env, "search", "--sync", "--name", f"tour: walls - {target}$").split()[0]
-        xdotool(env, "key", "--window", window, "q")
+        # just after the jump X can answer BadWindow to a key sent to the
+        # window for a moment (X_SendEvent; seen on 93cd231 too): sent again
+        for _ in range(50):
+            if subprocess.run(["xdotool", "key", "--window", window, "q"], env=env,
+                              capture_output=True).returncode == 0 or proc.poll() is not None:
+                break
+            time.sleep(0.1)
         _, err = proc.communicate(timeout=60)
     finally:
         if proc.poll() is None:

@@ -160,9 +160,12 @@ def test_the_address_follows_the_view(page):
         page.page.keyboard.up(key)
     page.page.wait_for_function("tourWeb.view().yaw > 10 && tourWeb.view().pitch > 1")
     # the keys' motion eases out; the address catches up with where it stops
+    # (and the view still over one poll: the address can meet a view still moving)
     page.page.wait_for_function("""() => {
         const v = tourWeb.view(), h = new URLSearchParams(location.hash.slice(1));
-        return Math.abs(h.get('yaw') - v.yaw) < 0.01 && Math.abs(h.get('pitch') - v.pitch) < 0.01;
+        const still = window.lastView && window.lastView.yaw === v.yaw && window.lastView.pitch === v.pitch;
+        window.lastView = v;
+        return still && Math.abs(h.get('yaw') - v.yaw) < 0.01 && Math.abs(h.get('pitch') - v.pitch) < 0.01;
     }""", polling=500, timeout=30000)
     view = page.page.evaluate("tourWeb.view()")
     link = page.hash()
