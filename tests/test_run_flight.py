@@ -19,6 +19,9 @@ from test_run_feel import SIZE, chrome_mask, psnr, snapshot
 
 pytestmark = pytest.mark.slow
 
+#: PSNR against the static view of b from which the window counts as resting on it, dB.
+REST = 45
+
 
 def test_a_key_flies_to_the_target_and_rests_on_its_static_view(display, tmp_path):
     path = room_tour(tmp_path / "room", n=256)
@@ -44,12 +47,15 @@ def test_a_key_flies_to_the_target_and_rests_on_its_static_view(display, tmp_pat
             shots.append((time.perf_counter() - t0, grab()))
         scores = [(t, psnr(img, want["a"], mask), psnr(img, want["b"], mask)) for t, img in shots]
         between = [s for s in scores if s[1] < 30 and s[2] < 30]
-        arrived = next((t for t, _, b in scores if b >= 35), None)
+        # The static view is drawn exactly (it reads inf); the flight's last
+        # frames, the eye a few cm short of b, read 30-35 dB (parallax, the
+        # meshes' split edges), so arriving means reaching REST.
+        arrived = next((t for t, _, b in scores if b >= REST), None)
         print(f"{len(shots)} captures; {len(between)} between the two views; "
               f"the static view of b from {arrived} s")
         assert between, scores                       # it flew: frames that are neither view
         assert arrived is not None and arrived <= 2.5, scores
-        assert min(b for t, _, b in scores if t >= arrived) >= 35, scores   # and stays
+        assert min(b for t, _, b in scores if t >= arrived) >= REST, scores   # and stays
         xdotool(env, "key", "q")
         proc.wait(30)
         assert proc.returncode == 0, proc.stderr.read()
