@@ -30,9 +30,9 @@ CASES = {
     # three.js's example sky boxes, loaded by CubeTextureLoader px nx … nz.
     "threejs/SwedishRoyalCastle": "threejs",
     "threejs/Park3Med": "threejs",
-    # LearnOpenGL's sky box, uploaded by its loadCubemap to GL_TEXTURE_CUBE_MAP_POSITIVE_X + i
-    # (files renamed to those slots: see opengl/README.txt).
-    "opengl/learnopengl": "opengl",
+    # Qt's Boxes example sky box (Debian's qtbase5-examples), uploaded posx … negz
+    # by its GLTextureCube to GL_TEXTURE_CUBE_MAP_POSITIVE_X + i unflipped.
+    "opengl/qtboxes": "opengl",
     # Bill Lorensen's VTKExamples sky box, read by its PBR_Skybox.py read_cubemap
     # (posx … negz into vtkTexture inputs 0-5, each flipped in y) for vtkSkybox.
     "vtk/lorensen": "vtk",
@@ -132,7 +132,7 @@ def every_single_mistake_is_reported_and_fixed(s: faceio.Sources, invisible=froz
     assert fixed >= 0.95 * len(mistakes), unexplained
 
 
-@pytest.mark.parametrize("folder", ["threejs/SwedishRoyalCastle", "opengl/learnopengl",
+@pytest.mark.parametrize("folder", ["threejs/SwedishRoyalCastle", "opengl/qtboxes",
                                     "vtk/lorensen"])
 def test_opengl_vtk_and_three_js_files_are_alike_to_the_seams(folder):
     # All three upload the files unchanged into OpenGL's six slots and differ
@@ -248,14 +248,16 @@ def test_any_convention_reads_files_of_any_naming_in_order():
             assert sources(folder, name).cube().size == 64
 
 
-def test_learnopengls_own_file_names_read_continuous_by_default(tmp_path):
-    # right left top bottom front back (LearnOpenGL's names, and VTK's
-    # examples' skybox0) are the "front" naming, Pannellum's faces: Pannellum
-    # uploads front right back left up down to +Z +X -Z -X +Y -Y, the very
-    # slots those names mean in LearnOpenGL's loadCubemap, so the files meet.
-    names = {"px": "right", "nx": "left", "py": "top", "ny": "bottom", "pz": "front", "nz": "back"}
+def test_right_left_top_bottom_front_back_files_read_continuous_by_default(tmp_path):
+    # right left top bottom front back (LearnOpenGL's names for the slots +X
+    # -X +Y -Y +Z -Z, and VTK's examples' skybox0) are the "front" naming,
+    # Pannellum's faces: Pannellum uploads front right back left up down to
+    # +Z +X -Z -X +Y -Y, the very slots those names mean, so an OpenGL sky
+    # box (Qt's) named so meets.
+    names = {"posx": "right", "negx": "left", "posy": "top", "negy": "bottom",
+             "posz": "front", "negz": "back"}
     for slot, name in names.items():
-        shutil.copy(ASSETS / "opengl" / "learnopengl" / f"{slot}.png", tmp_path / f"{name}.png")
+        shutil.copy(ASSETS / "opengl" / "qtboxes" / f"cubemap_{slot}.png", tmp_path / f"{name}.png")
     s = faceio.load_sources(tmp_path)
     assert s.convention == "pannellum"
     assert clean(s)

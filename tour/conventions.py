@@ -147,10 +147,11 @@ OURS = Convention(
 CONVENTIONS: dict[str, Convention] = {c.name: c for c in [
     OURS,
     # Lookup space y-up, right-handed, our north is -z (the default camera).
-    # As LearnOpenGL's cubemaps_skybox.cpp uploads a sky box: loadCubemap
-    # (line 387) gives file i, unflipped, to GL_TEXTURE_CUBE_MAP_POSITIVE_X + i
-    # (line 399), and 6.1.skybox.vs samples at the position; proved on that
-    # sky box in tests/test_engine_assets.py (assets/engines/opengl).
+    # As Qt 5.15's Boxes example uploads its sky box: GLTextureCube
+    # (glbuffers.cpp lines 219-243) gives file i, a QImage unflipped, to
+    # GL_TEXTURE_CUBE_MAP_POSITIVE_X + i, and its environment shader samples
+    # at the box's own position (basic.vsh line 59); proved on that sky box,
+    # from Debian's qtbase5-examples (assets/engines/opengl).
     _gl("opengl", tuple(GL_SLOTS), tuple(GL_SLOTS),
         [[1, 0, 0], [0, 0, 1], [0, -1, 0]],
         "The OpenGL 4.6 specification, Table 8.19, in a y-up right-handed world "
