@@ -36,6 +36,9 @@ CASES = {
     # Bill Lorensen's VTKExamples sky box, read by its PBR_Skybox.py read_cubemap
     # (posx … negz into vtkTexture inputs 0-5, each flipped in y) for vtkSkybox.
     "vtk/lorensen": "vtk",
+    # vtk.js's own test sky box (npm vtk.js 6.2.5 Data/skybox/mountains), its
+    # arrays as createCubeFromRaw uploads them to TEXTURE_CUBE_MAP_POSITIVE_X + i.
+    "vtk/mountains": "vtk",
     # py360convert's own e2c example output (its README's), split by its cube_dice2h.
     "py360convert/example_e2c": "py360convert",
     # Castle Game Engine's demo-model sky boxes, the frontUrl … bottomUrl of
@@ -133,7 +136,7 @@ def every_single_mistake_is_reported_and_fixed(s: faceio.Sources, invisible=froz
 
 
 @pytest.mark.parametrize("folder", ["threejs/SwedishRoyalCastle", "opengl/qtboxes",
-                                    "vtk/lorensen"])
+                                    "vtk/lorensen", "vtk/mountains"])
 def test_opengl_vtk_and_three_js_files_are_alike_to_the_seams(folder):
     # All three upload the files unchanged into OpenGL's six slots and differ
     # only by a turn or mirror of the whole world, which no seam can see:

@@ -160,7 +160,10 @@ CONVENTIONS: dict[str, Convention] = {c.name: c for c in [
     # Files as VTK's examples load them: PBR_Skybox.py read_cubemap() puts
     # posx … negz in vtkTexture inputs 0-5, each through vtkImageFlip on y
     # (VTK's readers put the file's last row first), so t = 0 is the file's
-    # first row; proved on Lorensen's VTKExamples sky box (assets/engines/vtk).
+    # first row; proved on Lorensen's VTKExamples sky box and on the one the npm
+    # package vtk.js 6.2.5 ships for its cube-map test (Data/skybox/mountains,
+    # createCubeFromRaw: input i to TEXTURE_CUBE_MAP_POSITIVE_X + i, the array's
+    # first row at t = 0), in assets/engines/vtk.
     _gl("vtk", tuple(GL_SLOTS), tuple(GL_SLOTS),
         [[1, 0, 0], [0, 1, 0], [0, 0, -1]],
         "OpenGL's table with vtkSkybox's z negation (vtk 9.6) in our z-up "
