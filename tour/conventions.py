@@ -274,7 +274,10 @@ MARZIPANO_WORLD = np.array([[1, 0, 0], [0, 0, 1], [0, -1, 0]])
 # image's first row at +y (stages/WebGl.js line 335: UNPACK_FLIP_Y_WEBGL).
 # No real Marzipano asset is in the suite: the Marzipano Tool exports found on
 # GitHub carry no licence, and the npm package and google/marzipano ship no
-# tiles (their demos load them from marzipano.net).
+# tiles (their demos load them from marzipano.net; marzipano 0.5.2, 0.7.2,
+# 0.9.0 and 0.10.2 checked), nor do the npm wrappers react-marzipano 0.0.3,
+# react-marzipano-component 0.1.3, rarzipano 0.1.0, @greener-games/vue-marzipano
+# 0.2.0; no Debian package holds Marzipano tiles.
 _CUBE_FACES = {"f": (-Z, X, Y), "r": (X, Z, Y), "b": (Z, -X, Y), "l": (-X, -Z, Y),
                "u": (Y, X, Z), "d": (-Y, X, -Z)}
 CONVENTIONS["marzipano"] = Convention(
@@ -285,7 +288,11 @@ CONVENTIONS["marzipano"] = Convention(
 # Marzipano's: the up face's lower edge meets the front face, the down face's
 # upper edge meets it (krpano documentation, <cube url="..%s.."> with l f r b u d).
 # krpano is closed source: there is no engine file to cite, and no krpanotools
-# tour found on GitHub carries a licence, so none is in the suite.
+# tour found on GitHub carries a licence, so none is in the suite. The npm
+# packages around it (vue-krpano 1.5.3, react-krpano-hooks 2.1.0,
+# react-krpano-toolkit 1.0.5, @0xllllh/react-krpano 0.1.5, @kris7chan/krpano
+# 2.1.0, krpano 0.0.1) ship no tour images (krpano's test.jpg is an
+# equirectangular input), and no Debian package holds l f r b u d faces.
 CONVENTIONS["krpano"] = Convention(
     "krpano", ("l", "f", "r", "b", "u", "d"), _CUBE_FACES, MARZIPANO_WORLD,
     "krpano's documented cube faces l f r b u d (the common cube-face layout: up "
