@@ -147,10 +147,11 @@ OURS = Convention(
 CONVENTIONS: dict[str, Convention] = {c.name: c for c in [
     OURS,
     # Lookup space y-up, right-handed, our north is -z (the default camera).
-    # As LearnOpenGL's cubemaps_skybox.cpp uploads a sky box: loadCubemap
-    # (line 387) gives file i, unflipped, to GL_TEXTURE_CUBE_MAP_POSITIVE_X + i
-    # (line 399), and 6.1.skybox.vs samples at the position; proved on that
-    # sky box in tests/test_engine_assets.py (assets/engines/opengl).
+    # As Qt 5.15's Boxes example uploads its sky box: GLTextureCube
+    # (glbuffers.cpp lines 219-243) gives file i, a QImage unflipped, to
+    # GL_TEXTURE_CUBE_MAP_POSITIVE_X + i, and its environment shader samples
+    # at the box's own position (basic.vsh line 59); proved on that sky box,
+    # from Debian's qtbase5-examples (assets/engines/opengl).
     _gl("opengl", tuple(GL_SLOTS), tuple(GL_SLOTS),
         [[1, 0, 0], [0, 0, 1], [0, -1, 0]],
         "The OpenGL 4.6 specification, Table 8.19, in a y-up right-handed world "
@@ -159,7 +160,10 @@ CONVENTIONS: dict[str, Convention] = {c.name: c for c in [
     # Files as VTK's examples load them: PBR_Skybox.py read_cubemap() puts
     # posx … negz in vtkTexture inputs 0-5, each through vtkImageFlip on y
     # (VTK's readers put the file's last row first), so t = 0 is the file's
-    # first row; proved on Lorensen's VTKExamples sky box (assets/engines/vtk).
+    # first row; proved on Lorensen's VTKExamples sky box and on the one the npm
+    # package vtk.js 6.2.5 ships for its cube-map test (Data/skybox/mountains,
+    # createCubeFromRaw: input i to TEXTURE_CUBE_MAP_POSITIVE_X + i, the array's
+    # first row at t = 0), in assets/engines/vtk.
     _gl("vtk", tuple(GL_SLOTS), tuple(GL_SLOTS),
         [[1, 0, 0], [0, 1, 0], [0, 0, -1]],
         "OpenGL's table with vtkSkybox's z negation (vtk 9.6) in our z-up "
@@ -270,7 +274,10 @@ MARZIPANO_WORLD = np.array([[1, 0, 0], [0, 0, 1], [0, -1, 0]])
 # image's first row at +y (stages/WebGl.js line 335: UNPACK_FLIP_Y_WEBGL).
 # No real Marzipano asset is in the suite: the Marzipano Tool exports found on
 # GitHub carry no licence, and the npm package and google/marzipano ship no
-# tiles (their demos load them from marzipano.net).
+# tiles (their demos load them from marzipano.net; marzipano 0.5.2, 0.7.2,
+# 0.9.0 and 0.10.2 checked), nor do the npm wrappers react-marzipano 0.0.3,
+# react-marzipano-component 0.1.3, rarzipano 0.1.0, @greener-games/vue-marzipano
+# 0.2.0; no Debian package holds Marzipano tiles.
 _CUBE_FACES = {"f": (-Z, X, Y), "r": (X, Z, Y), "b": (Z, -X, Y), "l": (-X, -Z, Y),
                "u": (Y, X, Z), "d": (-Y, X, -Z)}
 CONVENTIONS["marzipano"] = Convention(
@@ -281,7 +288,11 @@ CONVENTIONS["marzipano"] = Convention(
 # Marzipano's: the up face's lower edge meets the front face, the down face's
 # upper edge meets it (krpano documentation, <cube url="..%s.."> with l f r b u d).
 # krpano is closed source: there is no engine file to cite, and no krpanotools
-# tour found on GitHub carries a licence, so none is in the suite.
+# tour found on GitHub carries a licence, so none is in the suite. The npm
+# packages around it (vue-krpano 1.5.3, react-krpano-hooks 2.1.0,
+# react-krpano-toolkit 1.0.5, @0xllllh/react-krpano 0.1.5, @kris7chan/krpano
+# 2.1.0, krpano 0.0.1) ship no tour images (krpano's test.jpg is an
+# equirectangular input), and no Debian package holds l f r b u d faces.
 CONVENTIONS["krpano"] = Convention(
     "krpano", ("l", "f", "r", "b", "u", "d"), _CUBE_FACES, MARZIPANO_WORLD,
     "krpano's documented cube faces l f r b u d (the common cube-face layout: up "
