@@ -66,7 +66,8 @@ MODULES: dict[str, Module] = {
     "layouts": Module("tour/layouts.py", (
         "tests/test_layouts.py", "tests/test_py360convert.py", "tests/test_layouts_exact.py")),
     "seams": Module("tour/seams.py", ("tests/test_seams.py", "tests/test_seams_exact.py",
-                                      "tests/test_seams_scene_edges.py")),
+                                      "tests/test_seams_scene_edges.py",
+                                      "tests/test_seams_mutants.py")),
     "panorama": Module("tour/panorama.py", (
         "tests/test_cubemap.py", "tests/test_py360convert.py",
         "tests/test_export_projections.py", "tests/test_panorama_exact.py",

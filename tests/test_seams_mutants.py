@@ -1,0 +1,77 @@
+"""When the search for a fix (seams._best_fix) forgives a steady step as a
+real edge of the scene, and when a cube whose edges all agree is still
+searched: a room's edge 45° from the eye on cubes of 16 and 32 px, and a
+correct cube of a noisy sky whose edges all meet well within their limits."""
+
+import numpy as np
+
+from directions import unit
+from scenes import scene_colour
+from tour import geometry as g
+from tour import seams
+
+
+def room(n: int, across: float) -> dict:
+    """The photograph-like scene, 30 % brighter where x > across * z: a wall's
+    edge 45° from the eye, a steady step along two opposite cube edges (px-pz
+    and nx-nz for across = 1, px-nz and nx-pz for across = -1)."""
+    faces = {}
+    for f in g.FACES:
+        d = unit(g.face_directions(f, n))
+        lit = (d[..., 0] > across * d[..., 2])[..., None]
+        faces[f] = (np.clip(0.7 * scene_colour(d) + 0.3 * lit, 0, 1) * 255 + 0.5).astype(np.uint8)
+    return faces
+
+
+def pairs(edges) -> set:
+    return {(e.a, e.b) for e in edges}
+
+
+def test_a_32_px_cube_with_a_room_edge_along_its_floor_and_the_floor_turned_gets_the_turn():
+    # At 32 px the steady steps are forgiven in the search too, so the floor's
+    # quiet mistake beside them is found, though the step along nx-nz, which
+    # the turn touches, still disagrees after it.
+    cube = room(32, 1)
+    assert seams.SCENE_EDGE_SIZE == 32
+    s = seams.score(cube)
+    assert pairs(s.disagreeing()) == pairs(s.scene_edges(s.disagreeing())) == {
+        ("px", "pz"), ("nx", "nz")}
+    assert seams.problems(cube) == []
+    turned = dict(cube, nz=np.ascontiguousarray(np.rot90(cube["nz"], 2)))
+    found = seams.problems(turned)
+    assert [(p.kind, p.files, p.transform) for p in found] == [("turn", ("face nz",), "rot180")]
+    fixed = found[0].apply({f"face {f}": a for f, a in turned.items()})
+    assert all(np.array_equal(fixed[f"face {f}"], cube[f]) for f in g.FACES)
+
+
+def test_a_correct_16_px_cube_with_a_room_edge_is_told_its_seams_disagree_with_no_turn_made_up():
+    # Under 32 px a steady step is not forgiven, in the search either: it is
+    # a loud edge, which no change explains, so no quiet change beside it (here
+    # the floor mirrored, which meets a little better) is offered as a fix.
+    cube = room(16, -1)
+    s = seams.score(cube)
+    assert pairs(s.disagreeing()) == pairs(s.scene_edges(s.disagreeing())) == {
+        ("px", "nz"), ("nx", "pz"), ("nx", "nz")}
+    assert [p.kind for p in seams.problems(cube)] == ["disagree"]
+
+
+def sky(n: int, noise: float, seed: int) -> dict:
+    """A correct 8-bit cube of a sky gradient (dark below, bright above) with
+    sensor noise of ``noise`` (0..1) on every pixel."""
+    rng = np.random.default_rng(seed)
+    return {f: (np.clip(0.5 + 0.4 * unit(g.face_directions(f, n))[..., 2:]
+                        + rng.normal(0, noise, (n, n, 3)), 0, 1) * 255 + 0.5).astype(np.uint8)
+            for f in g.FACES}
+
+
+def test_a_correct_cube_whose_edges_all_meet_within_half_their_limit_is_clean_though_noise_favours_a_change():
+    cube = sky(16, 0.005, seed=0)   # noise of 1.3 levels
+    s = seams.score(cube)
+    assert max(s.residual[e] / s.limit(e) for e in seams.EDGES) < seams.NEAR
+    # Mirroring px shuffles its noise into a better fit with its neighbours:
+    # the quiet rule alone would take it for the fix.
+    mirrored = seams.score(cube, {**{f: (f, "identity") for f in g.FACES}, "px": ("px", "fliplr")})
+    touched = [e for e in seams.EDGES if "px" in (e.a, e.b)]
+    assert mirrored.cost(touched) < seams.QUIET_IMPROVEMENT * s.cost(touched)
+    assert all(mirrored.agrees(e) for e in touched)
+    assert seams.problems(cube) == []
