@@ -4,6 +4,7 @@ searched: a room's edge 45° from the eye on cubes of 16 and 32 px, and a
 correct cube of a noisy sky whose edges all meet well within their limits."""
 
 import numpy as np
+import pytest
 
 from directions import unit
 from scenes import scene_colour
@@ -11,14 +12,14 @@ from tour import geometry as g
 from tour import seams
 
 
-def room(n: int, across: float) -> dict:
-    """The photograph-like scene, 30 % brighter where x > across * z: a wall's
-    edge 45° from the eye, a steady step along two opposite cube edges (px-pz
-    and nx-nz for across = 1, px-nz and nx-pz for across = -1)."""
+def room(n: int, across: float, axis: int = 0) -> dict:
+    """The photograph-like scene, 30 % brighter where d[axis] > across * z: a
+    wall's edge 45° from the eye, a steady step along two opposite cube edges
+    (for x: px-pz and nx-nz when across = 1, px-nz and nx-pz when across = -1)."""
     faces = {}
     for f in g.FACES:
         d = unit(g.face_directions(f, n))
-        lit = (d[..., 0] > across * d[..., 2])[..., None]
+        lit = (d[..., axis] > across * d[..., 2])[..., None]
         faces[f] = (np.clip(0.7 * scene_colour(d) + 0.3 * lit, 0, 1) * 255 + 0.5).astype(np.uint8)
     return faces
 
@@ -53,6 +54,21 @@ def test_a_correct_16_px_cube_with_a_room_edge_is_told_its_seams_disagree_with_n
     assert pairs(s.disagreeing()) == pairs(s.scene_edges(s.disagreeing())) == {
         ("px", "nz"), ("nx", "pz"), ("nx", "nz")}
     assert [p.kind for p in seams.problems(cube)] == ["disagree"]
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "known gap: the floor turned 90° moves the steps onto px-nz and nx-nz, where they "
+    "look steady and are forgiven; the turn back brings the step onto ny-nz, which "
+    "agreed before the change and so is not forgiven after it: no fix, and nothing "
+    "disagrees that is not forgiven"))
+def test_a_32_px_cube_with_a_room_edge_and_its_floor_turned_90_degrees_is_reported():
+    cube = room(32, 1, axis=1)   # the steps along py-pz and ny-nz
+    assert seams.problems(cube) == []
+    turned = dict(cube, nz=np.ascontiguousarray(np.rot90(cube["nz"], -1)))
+    s = seams.score(turned)
+    assert pairs(s.disagreeing()) == pairs(s.scene_edges(s.disagreeing())) == {
+        ("px", "nz"), ("nx", "nz"), ("py", "pz")}
+    assert seams.problems(turned) != []
 
 
 def sky(n: int, noise: float, seed: int) -> dict:
