@@ -80,7 +80,7 @@ def sky(n: int, noise: float, seed: int) -> dict:
             for f in g.FACES}
 
 
-def test_a_correct_cube_whose_edges_all_meet_within_half_their_limit_is_clean_though_noise_favours_a_change():
+def test_a_correct_cube_whose_edges_meet_within_half_their_limit_is_clean_though_a_change_fits():
     cube = sky(16, 0.005, seed=0)   # noise of 1.3 levels
     s = seams.score(cube)
     assert max(s.residual[e] / s.limit(e) for e in seams.EDGES) < seams.NEAR
