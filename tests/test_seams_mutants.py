@@ -56,19 +56,26 @@ def test_a_correct_16_px_cube_with_a_room_edge_is_told_its_seams_disagree_with_n
     assert [p.kind for p in seams.problems(cube)] == ["disagree"]
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "known gap: the floor turned 90° moves the steps onto px-nz and nx-nz, where they "
-    "look steady and are forgiven; the turn back brings the step onto ny-nz, which "
-    "agreed before the change and so is not forgiven after it: no fix, and nothing "
-    "disagrees that is not forgiven"))
-def test_a_32_px_cube_with_a_room_edge_and_its_floor_turned_90_degrees_is_reported():
-    cube = room(32, 1, axis=1)   # the steps along py-pz and ny-nz
+@pytest.mark.parametrize("across, broken", [(1, "cw90"), (1, "ccw90"), (1, "transpose"),
+                                            (1, "antitranspose"), pytest.param(
+    -1, "flipud", marks=pytest.mark.xfail(strict=True, reason=(
+        "known gap: the floor mirrored top-bottom leaves the same two edges disagreeing as "
+        "the correct cube (py-nz, ny-pz, both steady) and mirroring it back raises the "
+        "touched edges' cost (x1.009): the seam score cannot see this mistake")))])
+def test_a_32_px_cube_with_a_room_edge_and_its_floor_turned_or_mirrored_gets_the_fix(across, broken):
+    # The wrong floor moves the steps onto px-nz and nx-nz, where they look
+    # steady and are forgiven; the change back brings a step onto ny-nz (or
+    # py-nz), which agreed before it: a scene edge after the change is
+    # forgiven too, or the cube would be called clean.
+    cube = room(32, across, axis=1)   # steps along py-pz and ny-nz (across -1: py-nz, ny-pz)
     assert seams.problems(cube) == []
-    turned = dict(cube, nz=np.ascontiguousarray(np.rot90(cube["nz"], -1)))
+    turned = dict(cube, nz=np.ascontiguousarray(seams.TRANSFORMS[broken](cube["nz"])))
     s = seams.score(turned)
-    assert pairs(s.disagreeing()) == pairs(s.scene_edges(s.disagreeing())) == {
-        ("px", "nz"), ("nx", "nz"), ("py", "pz")}
-    assert seams.problems(turned) != []
+    assert s.disagreeing() and pairs(s.disagreeing()) == pairs(s.scene_edges(s.disagreeing()))
+    found = seams.problems(turned)
+    assert [(p.kind, p.files) for p in found] == [("turn", ("face nz",))]
+    fixed = found[0].apply({f"face {f}": a for f, a in turned.items()})
+    assert all(np.array_equal(fixed[f"face {f}"], cube[f]) for f in g.FACES)
 
 
 def sky(n: int, noise: float, seed: int) -> dict:

@@ -406,7 +406,11 @@ def _best_fix(faces, files, flat=()):
         if (s.cost(touched) < IMPROVEMENT * given.cost(touched)
                 and all(s.agrees(e, lenient=True) for e in touched)):
             return config, problem
-    elif (s.cost(touched) < QUIET_IMPROVEMENT * given.cost(touched)
-          and all(s.agrees(e) or e in scene for e in touched)):
-        return config, problem
+    elif s.cost(touched) < QUIET_IMPROVEMENT * given.cost(touched):
+        # A touched edge may disagree after the change where a scene edge
+        # explains it, before the change or after it (the change may bring
+        # a room's edge back onto the cube edge it lies along).
+        after = s.scene_edges([e for e in s.disagreeing() if e.a not in flat and e.b not in flat])
+        if all(s.agrees(e) or e in scene or e in after for e in touched):
+            return config, problem
     return None
