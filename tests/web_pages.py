@@ -55,9 +55,22 @@ class TourPage:
         self.page.on("request", lambda r: self.requests.append(r.url))
 
     def open(self, fragment: str = "", timeout: float = 60) -> "TourPage":
-        """Open index.html (with ``#fragment``) and wait for its node's full frame."""
+        """Open index.html (with ``#fragment``) and wait for its node's full
+        frame and the view the fragment asks for: on the page already open,
+        only the address's fragment changes, and the page turns to it on its
+        hashchange event, after the node shown meets wait_node."""
         self.page.goto(self.base + "index.html" + (f"#{fragment}" if fragment else ""))
-        return self.wait_node(None, timeout)
+        self.wait_node(None, timeout)
+        asked = {k: float(v) for k, v in (kv.split("=", 1) for kv in fragment.split("&") if "=" in kv)
+                 if k in ("yaw", "pitch", "fov")}
+        if asked:
+            self.page.wait_for_function(
+                "asked => { const v = window.tourWeb.view();"
+                " const off = (k, a, b) => k === 'yaw' ? Math.abs(((a - b + 540) % 360) - 180) : Math.abs(a - b);"
+                " return Object.keys(asked).every(k => off(k, v[k], asked[k]) < 0.01); }",
+                arg=asked, timeout=timeout * 1000)
+            self.frame()
+        return self
 
     def wait_node(self, node: str | None, timeout: float = 60) -> "TourPage":
         """Wait until ``node`` (any when None) is shown and the address says so."""
