@@ -313,3 +313,48 @@ def test_the_cross_of_a_tiny_width_has_faces_of_one_pixel():
     assert s.output_size("cross", (7, 3)) == (4, 3)
     assert s.output_size("cross", (3, 3)) == (4, 3)
     assert s.output_size("cross", (8, 3)) == (8, 6)
+
+
+# --- exposure's bounds -----------------------------------------------------------
+
+@pytest.mark.parametrize("ev, shown", [(float("nan"), "nan"), (float("inf"), "inf"),
+                                       (float("-inf"), "-inf")])
+def test_an_exposure_that_is_not_finite_is_one_line(room, tmp_path, ev, shown):
+    """It was a black picture for nan (and a warning), white or black for ±inf."""
+    want = f"--exposure {shown} is not a number of stops; give a finite EV such as 1 or -0.5"
+    assert message(tour.snapshot, room, size=SIZE, exposure=ev) == want
+    assert message(tour.snapshot, room, node="b", toward="a", size=SIZE, exposure=ev) == want
+    for projection in ("rectilinear", "equirect"):
+        assert message(s.snapshot_command, room, tmp_path / "x.png", size=SIZE, exposure=ev,
+                       projection=projection) == want
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_huge_exposure_is_white_wherever_the_faces_are_not_black(room, tmp_path):
+    """2**2000 overflowed a float: a traceback for the projections, 'node a: (34,
+    'Numerical result out of range')' for a view. Any EV from 12 on makes the
+    darkest non-black 8-bit value white, so 2000 is 40 is white."""
+    plain = tour.snapshot(room, projection="equirect", size=SIZE)
+    (out,) = s.snapshot_command(room, tmp_path / "pano.png", projection="equirect", size=SIZE,
+                                exposure=2000.0)
+    assert np.array_equal(read_image(out), np.where(plain > 0, 255, 0).astype(np.uint8))
+    white = tour.snapshot(room, node="b", size=SIZE, exposure=40.0, **LOOK)
+    (view,) = s.snapshot_command(room, tmp_path / "view.png", node="b", size=SIZE,
+                                 exposure=2000.0, view=LOOK)
+    assert np.array_equal(read_image(view), white)
+    assert np.array_equal(tour.snapshot(room, node="b", toward="a", size=SIZE, exposure=2000.0,
+                                        **LOOK),
+                          tour.snapshot(room, node="b", toward="a", size=SIZE, exposure=40.0,
+                                        **LOOK))
+    # and as far down: black
+    assert not tour.snapshot(room, projection="cross", size=SIZE, exposure=-2000.0).any()
+
+
+def test_the_command_line_says_so_in_one_line(room, tmp_path, capsys):
+    from tour import cli
+
+    assert cli.main(["snapshot", str(room), "--exposure", "nan", "-o", str(tmp_path / "x.png")]) == 2
+    out, err = capsys.readouterr()
+    assert (out, err) == ("", "tour snapshot: --exposure nan is not a number of stops; give a "
+                              "finite EV such as 1 or -0.5\n")
+    assert list(tmp_path.iterdir()) == []

@@ -90,7 +90,9 @@ MODULES: dict[str, Module] = {
         # tested where flights and object nodes are, and the command's
         # refusals through tour.cli.main in this process
         "tests/test_viewer_flight.py", "tests/test_object_viewer.py",
-        "tests/test_cli_inprocess.py"),
+        "tests/test_cli_inprocess.py",
+        # --toward, --frame, exposure, the shared --all scene and the refusals' lines
+        "tests/test_snapshot_paths.py"),
         # its `tour snapshot --all` child timed out (120 s) in mutmut's stats run at a load
         # of 13; test_snapshot_exact runs --all in this process
         skip="test_all_rectilinear_shares_one_scene_and_equals_single_snapshots"

@@ -58,6 +58,7 @@ def snapshot(tour, node: str | None = None, yaw: float | None = None,
     >>> image = tour.snapshot("tours/house.yaml", yaw=90, size=(640, 360))  # doctest: +SKIP
     """
     t = _tour(tour)
+    _check_exposure(exposure)
     asked = {"yaw": yaw, "pitch": pitch, "roll": roll, "fov": fov}
     if toward is not None:
         return _flight_frame(t, node or t.start, toward, at, asked, size, projection,
@@ -172,6 +173,12 @@ def _even(w: int) -> int:
     return max(2, w - w % 2)
 
 
+def _check_exposure(exposure) -> None:
+    if not np.isfinite(exposure):
+        raise TourError(f"--exposure {exposure:g} is not a number of stops; give a finite EV "
+                        "such as 1 or -0.5")
+
+
 def _to_8bit(image: np.ndarray, exposure: float) -> np.ndarray:
     """uint8 sRGB of a face or projection exposed by ``exposure`` EV: HDR is
     scaled and tone-mapped; 8-bit sRGB is decoded to linear light, scaled by
@@ -183,7 +190,10 @@ def _to_8bit(image: np.ndarray, exposure: float) -> np.ndarray:
     if exposure:
         from ..images import srgb_decode, srgb_encode
 
-        linear = np.clip(srgb_decode(image) * np.float32(2.0 ** exposure), 0, 1)
+        # capped as tone_map caps it: 2**1000 overflows, and 1e30 already
+        # makes the darkest non-black 8-bit value white
+        scale = np.float32(min(2.0 ** min(exposure, 1000), 1e30))
+        linear = np.clip(srgb_decode(image) * scale, 0, 1)
         return np.rint(srgb_encode(linear) * 255).astype(np.uint8)
     return image
 
@@ -224,6 +234,7 @@ def snapshot_command(tour_path, output, node=None, every=False, view=None,
     from ..images import write_image
 
     t = _tour(tour_path)
+    _check_exposure(exposure)
     view = dict(view or {})
     if frame is not None:
         if every:
