@@ -71,8 +71,8 @@ def _value(action: argparse.Action) -> list[str]:
     if action.choices:
         return [list(action.choices)[-1]]
     if isinstance(action.nargs, int):
-        return ["2.5"] * action.nargs if action.type is float else ["3"] * action.nargs
-    if action.type is float:
+        return ["2.5"] * action.nargs if action.type is cli._number else ["3"] * action.nargs
+    if action.type is cli._number:
         return ["2.5"]
     if action.type is int:
         return ["3"]
@@ -205,6 +205,35 @@ def test_version_prints_the_package_version():
     from importlib.metadata import version
 
     assert (e.value.code, out.getvalue()) == (0, f"tour {version('tour')}\n")
+
+
+def _number_options():
+    for name, sub in commands().items():
+        for a in sub._actions:
+            if a.type is cli._number:
+                yield name, sub, a
+
+
+def test_every_number_option_refuses_nan_and_infinity_in_one_line():
+    options = list(_number_options())
+    assert len(options) >= 19
+    for name, sub, a in options:
+        least = _required_line(sub, name)
+        n = a.nargs if isinstance(a.nargs, int) else 1
+        got = namespace(least + [a.option_strings[-1], *["2.5"] * n])[a.dest]
+        assert got == (2.5 if n == 1 and a.nargs is None else [2.5] * n), (name, a.dest)
+        for bad in ("nan", "inf", "-inf", "NaN", "ten"):
+            flag = a.option_strings[-1]
+            given = [f"{flag}={bad}"] if n == 1 else [flag, *[bad] * n]
+            if bad == "-inf" and n > 1:
+                continue   # argparse reads it as an option there
+            err = io.StringIO()
+            with contextlib.redirect_stderr(err), pytest.raises(SystemExit) as e:
+                cli.parser().parse_args(least + given)
+            last = err.getvalue().strip().splitlines()[-1]
+            word = "a number" if bad == "ten" else "a finite number"
+            assert (e.value.code, last) == (2, f"tour {name}: error: argument "
+                                               f"{'/'.join(a.option_strings)}: give {word}, not {bad!r}")
 
 
 def test_the_golden_lines_are_what_the_generator_makes_today():

@@ -134,7 +134,8 @@ MODULES: dict[str, Module] = {
                   skip="test_running_out_of_memory_is_one_line"
                        " or test_ctrl_c_is_one_line_and_exit_130"),
     "cli-parser": Module("tour/cli.py", ("tests/test_cli_parser.py",),
-                         ("tour.cli.x_parser__mutmut_*", "tour.cli.x__view_options__mutmut_*")),
+                         ("tour.cli.x_parser__mutmut_*", "tour.cli.x__view_options__mutmut_*",
+                          "tour.cli.x__number__mutmut_*")),
 }
 
 SHOWN = 60   # survivors whose diffs survivors.txt shows (mutmut show takes a second each)

@@ -12,6 +12,17 @@ import sys
 from .errors import TourError, printable
 
 
+def _number(text: str) -> float:
+    """A finite number: nan and inf parse as floats but mean no angle, size or exposure."""
+    try:
+        x = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"give a number, not {text!r}") from None
+    if x != x or x in (float("inf"), float("-inf")):
+        raise argparse.ArgumentTypeError(f"give a finite number, not {text!r}")
+    return x
+
+
 def _size(text: str) -> tuple[int, int]:
     try:
         w, h = (int(v) for v in text.lower().split("x"))
@@ -44,10 +55,10 @@ def _frame(text: str) -> tuple[int, int]:
 
 def _view_options(p: argparse.ArgumentParser) -> None:
     g = p.add_argument_group("view (degrees; default: the node's initial view)")
-    g.add_argument("--yaw", type=float, help="clockwise from north (+y)")
-    g.add_argument("--pitch", type=float, help="up from the horizon, -90..90")
-    g.add_argument("--roll", type=float, help="positive turns the camera's up to its right")
-    g.add_argument("--fov", type=float, help="vertical field of view")
+    g.add_argument("--yaw", type=_number, help="clockwise from north (+y)")
+    g.add_argument("--pitch", type=_number, help="up from the horizon, -90..90")
+    g.add_argument("--roll", type=_number, help="positive turns the camera's up to its right")
+    g.add_argument("--fov", type=_number, help="vertical field of view")
 
 
 def _view_args(a) -> dict:
@@ -67,7 +78,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--size", type=_size, default=(1280, 720), help="window WxH (default 1280x720)")
     p.add_argument("--fullscreen", action="store_true")
     p.add_argument("--construction", action="store_true", help="draw the cube's edges")
-    p.add_argument("--step", type=float, default=5.0, help="degrees per arrow key (default 5)")
+    p.add_argument("--step", type=_number, default=5.0, help="degrees per arrow key (default 5)")
     p.add_argument("--transition", choices=("fly", "fade", "none"), default="fly",
                    help="a jump: fly (where both nodes have depth, else fade), fade or none")
     p.add_argument("--cache-mb", type=int, default=None,
@@ -93,7 +104,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--to-naming", help="output file naming (default px nx py ny pz nz)")
     p.add_argument("--convention", help="orientation convention of the input faces")
     p.add_argument("--to-convention", help="orientation convention of the output faces")
-    p.add_argument("--exposure", type=float, default=0.0,
+    p.add_argument("--exposure", type=_number, default=0.0,
                    help="EV added: HDR output is scaled by 2^EV, 8-bit output tone mapped after it")
     p.add_argument("--interpolation", choices=("nearest", "bilinear", "bicubic"), default="bilinear")
 
@@ -102,8 +113,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("-o", "--output", required=True, metavar="DIR")
     where = p.add_mutually_exclusive_group()
     where.add_argument("--tour", help="place nodes as in this tour file")
-    where.add_argument("--grid", type=float, metavar="SPACING", help="place nodes on a grid (metres)")
-    p.add_argument("--eye", type=float, default=1.6, metavar="HEIGHT", help="eye height (default 1.6 m)")
+    where.add_argument("--grid", type=_number, metavar="SPACING", help="place nodes on a grid (metres)")
+    p.add_argument("--eye", type=_number, default=1.6, metavar="HEIGHT", help="eye height (default 1.6 m)")
     p.add_argument("--size", type=_bake_size, default=None,
                    help="face size N (default 1024); with --object a frame size WxH (default 1024x768)")
     p.add_argument("--renderer", choices=("vtk", "povray", "radiance"), help="default: by file type")
@@ -130,17 +141,17 @@ def parser() -> argparse.ArgumentParser:
                    help="vtk: an equirectangular HDR panorama around the model (default: a sky)")
     o = p.add_argument_group("object node (frames around the model, as QuickTime VR object movies)")
     o.add_argument("--object", metavar="ID", help="bake object node ID instead of the nodes' faces")
-    o.add_argument("--center", type=float, nargs=3, metavar=("X", "Y", "Z"),
+    o.add_argument("--center", type=_number, nargs=3, metavar=("X", "Y", "Z"),
                    help="the point the frames look at (default: the model's box centre)")
-    o.add_argument("--radius", type=float, metavar="R",
+    o.add_argument("--radius", type=_number, metavar="R",
                    help="metres from the centre to the camera (default: the box fits every frame)")
     o.add_argument("--columns", type=int, default=36, help="frames around, every 360°/C (default 36)")
     o.add_argument("--rows", type=int, default=5, help="tilt steps (default 5)")
-    o.add_argument("--tilt", type=float, nargs=2, default=(60.0, -20.0), metavar=("A", "B"),
+    o.add_argument("--tilt", type=_number, nargs=2, default=(60.0, -20.0), metavar=("A", "B"),
                    help="tilt of the first and last row, degrees down: 60 -20 unless given")
-    o.add_argument("--frame-fov", type=float, default=40.0, metavar="DEG",
+    o.add_argument("--frame-fov", type=_number, default=40.0, metavar="DEG",
                    help="vertical field of view of the frames (default 40)")
-    o.add_argument("--cut", type=float, metavar="Z",
+    o.add_argument("--cut", type=_number, metavar="Z",
                    help="leave out the model above height Z (a dollhouse of a storey)")
 
     p = sub.add_parser("snapshot", help="export views of a tour, headless")
@@ -155,9 +166,9 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--overlays", action="store_true", help="draw the plan inset and hotspots")
     p.add_argument("--frame", type=_frame, metavar="C,R",
                    help="at an object node, the frame: column,row (default: its initial frame)")
-    p.add_argument("--exposure", type=float, default=0.0, metavar="EV")
+    p.add_argument("--exposure", type=_number, default=0.0, metavar="EV")
     p.add_argument("--toward", metavar="NODE", help="a frame of the flight from --node toward NODE")
-    p.add_argument("--at", type=float, default=0.5, metavar="T",
+    p.add_argument("--at", type=_number, default=0.5, metavar="T",
                    help="with --toward: the eye at T of the way, 0..1 (default 0.5)")
     p.add_argument("-o", "--output", required=True, metavar="PATH")
 
@@ -166,9 +177,9 @@ def parser() -> argparse.ArgumentParser:
     which = p.add_mutually_exclusive_group()
     which.add_argument("--node", help="pan at this node (default: the tour's start)")
     which.add_argument("--path", help="comma-separated node ids to walk through")
-    p.add_argument("--turns", type=float, default=1.0)
-    p.add_argument("--seconds", type=float, default=12.0)
-    p.add_argument("--fps", type=float, default=30.0)
+    p.add_argument("--turns", type=_number, default=1.0)
+    p.add_argument("--seconds", type=_number, default=12.0)
+    p.add_argument("--fps", type=_number, default=30.0)
     p.add_argument("--size", type=_size, default=(1280, 720))
     _view_options(p)
     p.add_argument("-o", "--output", required=True, metavar="OUT", help="OUT.mp4, OUT.gif or DIR/")
@@ -185,7 +196,7 @@ def parser() -> argparse.ArgumentParser:
                        help="face size on the page (default: as they are, at most 2048)")
         p.add_argument("--quality", type=int, default=90, help="JPEG quality of the faces (default 90)")
         p.add_argument("--title", help="the page's title (default: the tour's name)")
-        p.add_argument("--exposure", type=float, default=0.0, metavar="EV",
+        p.add_argument("--exposure", type=_number, default=0.0, metavar="EV",
                        help="EV added when HDR faces are tone-mapped")
         p.add_argument("--transition", choices=("fade", "none"), default="fade",
                        help="how a jump looks (a 400 ms fade by default)")
