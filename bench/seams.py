@@ -22,9 +22,12 @@ disagreeing (its residual over the limit, 1 = disagreeing).
 
     PYTHONPATH=. nice -n 10 python bench/seams.py --sweep [--no-demo]
 
-Last run (branch seam, load 6): 5009 broken cubes, none called clean; the
-printed fix makes 99.3 % of the photo cubes, all 677 of the engines' and the
-earth's, and 93.9 % of the demo's clean, the rest named "seams disagree".
+Last run (24 Dec, main, load 2-7): 5237 broken cubes in 1145 s; one called clean,
+vrml/sunset with sunset_bottom.png mirrored top-bottom: a nearly black ground (at most
+15 of 255), whose mirror moves no edge past 0.43 of its agreement limit, so no edge
+disagrees, mirrored or not. The printed fix makes 99.3 % of the photo cubes, 847 of
+the engines' 848 (99.9 %), all 57 of the earth's and 93.9 % of the demo's clean, the
+rest named "seams disagree".
 """
 
 import itertools
