@@ -115,6 +115,9 @@ def run_dask(jobs: list[NodeJob], address) -> Iterator[dict]:
     except OSError as e:
         raise TourError(f"cannot reach the Dask scheduler at {address} ({e}); "
                         "check the address and that the scheduler runs") from None
+    except ValueError as e:  # Dask's words for an address it cannot parse
+        raise TourError(f"--scheduler {address}: not a Dask scheduler address ({e}); "
+                        "give one like tcp://host:8786") from None
     try:
         with _sigterm_interrupts():
             futures = client.map(render_node, jobs, pure=False)
