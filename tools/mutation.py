@@ -121,7 +121,7 @@ MODULES: dict[str, Module] = {
     # text) are left out: every test runs them, so each of their mutants costs a run
     # of the whole file (about two hours here); cli-parser scores them on its own,
     # against the fast tests/test_cli_parser.py (golden --help and command lines).
-    "cli": Module("tour/cli.py", ("tests/test_cli_inprocess.py",),
+    "cli": Module("tour/cli.py", ("tests/test_cli_inprocess.py", "tests/test_cli_paths.py"),
                   ("tour.cli.x_dispatch__mutmut_*", "tour.cli.x_main__mutmut_*",
                    "tour.cli.x__os_fix__mutmut_*", "tour.cli.x__size__mutmut_*",
                    "tour.cli.x__view_args__mutmut_*", "tour.cli.x__version__mutmut_*",
