@@ -13,29 +13,13 @@ from PIL import Image
 
 import tour
 from object_tours import write_object_tour
-from scene_models import walls_model
 from test_bake_run import rendered
-from test_cli_inprocess import image, refused, run
-from tours import make_tour
+# walls: two rooms side by side (x -0.2..8.2, y -0.2..4.2, z -0.2..2.8), a door off
+# centre; plan: one node a at (1, 1); rooms: three direction rooms of 16² faces, n0 n1 n2
+from test_cli_inprocess import image, plan, refused, rooms, run, walls  # noqa: F401 (fixtures)
 from tour import depth
 from tour.formats import export_tour, import_tour
 from tour.images import read_image
-
-ONE_NODE = "name: t\nnodes:\n  - id: a\n    position: [1, 1]\n    faces: a/\n"
-
-
-@pytest.fixture(scope="module")
-def walls(tmp_path_factory):
-    """Two rooms side by side (x -0.2..8.2, y -0.2..4.2, z -0.2..2.8): no symmetry
-    across the door wall's plane (the door is off centre in y only)."""
-    return walls_model(tmp_path_factory.mktemp("scene") / "walls.obj")
-
-
-@pytest.fixture
-def plan(tmp_path):
-    path = tmp_path / "plan.yaml"
-    path.write_text(ONE_NODE)
-    return path
 
 
 def grid_of(tour_file, node="m") -> dict:
@@ -225,11 +209,6 @@ def test_bake_environment_and_open_reach_the_bake(capsys, walls, plan, tmp_path)
 
 
 # ---- snapshot --toward --at --frame ----------------------------------------------------
-
-@pytest.fixture(scope="module")
-def rooms(tmp_path_factory):
-    return make_tour(tmp_path_factory.mktemp("rooms"), count=3, n=16)
-
 
 def test_snapshot_toward_and_at_draw_that_frame_of_the_flight(capsys, rooms, tmp_path):
     size = (32, 24)
