@@ -112,7 +112,9 @@ def served(tour_file, *options):
     """`tour serve TOUR --port 0` running; yields (address, folder served).
     Stopped by Ctrl-C (SIGINT), which must end it with status 0, no
     traceback, and the temporary folder gone."""
-    proc = subprocess.Popen([sys.executable, "-m", "tour", "serve", str(tour_file), "--port", "0",
+    # -X faulthandler: SIGABRT prints every thread's stack, should Ctrl-C not stop it
+    proc = subprocess.Popen([sys.executable, "-X", "faulthandler", "-m", "tour", "serve",
+                             str(tour_file), "--port", "0",
                              *map(str, options)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             text=True, env={**os.environ, "PYTHONPATH": str(ROOT)})
     folder = None
@@ -128,8 +130,9 @@ def served(tour_file, *options):
         try:
             out, err = proc.communicate(timeout=20)
         except subprocess.TimeoutExpired:
-            proc.kill()
-            raise AssertionError("tour serve did not stop on Ctrl-C")
+            proc.send_signal(signal.SIGABRT)
+            out, err = proc.communicate(timeout=20)
+            raise AssertionError(f"tour serve did not stop on Ctrl-C within 20 s; where it was:\n{err}")
     assert proc.returncode == 0 and "Traceback" not in err, (proc.returncode, err)
     assert not folder.exists(), f"tour serve left {folder} behind"
 
