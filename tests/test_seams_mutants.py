@@ -1,13 +1,14 @@
 """When the search for a fix (seams._best_fix) forgives a steady step as a
 real edge of the scene, and when a cube whose edges all agree is still
 searched: a room's edge 45° from the eye on cubes of 16 and 32 px, and a
-correct cube of a noisy sky whose edges all meet well within their limits."""
+correct cube of a noisy sky whose edges all meet well within their limits;
+and a face turned beside a uniform one, whose edges cannot be judged."""
 
 import numpy as np
 import pytest
 
 from directions import unit
-from scenes import scene_colour
+from scenes import photo_cube, scene_colour
 from tour import geometry as g
 from tour import seams
 
@@ -98,3 +99,23 @@ def test_a_correct_cube_whose_edges_meet_within_half_their_limit_is_clean_though
     assert mirrored.cost(touched) < seams.QUIET_IMPROVEMENT * s.cost(touched)
     assert all(mirrored.agrees(e) for e in touched)
     assert seams.problems(cube) == []
+
+
+@pytest.mark.parametrize("n", [16, 32, 64])
+def test_beside_a_black_floor_every_turned_or_mirrored_face_gets_the_fix_that_restores_it(n):
+    # The floor's four edges disagree however the face beside it lies (black
+    # meets nothing), so they are left out of judging a change of that face;
+    # judged, they made every such change fail (13 % of single mistakes beside
+    # a uniform face were called clean).
+    cube = {**photo_cube(n, 0).faces}
+    cube["nz"] = np.zeros_like(cube["nz"])
+    assert [p.kind for p in seams.problems(cube)] == ["unchecked"]
+    for face in ("px", "nx", "py", "ny", "pz"):
+        for t in seams.TRANSFORMS:
+            if t == "identity":
+                continue
+            broken = dict(cube, **{face: np.ascontiguousarray(seams.TRANSFORMS[t](cube[face]))})
+            found = [p for p in seams.problems(broken) if p.kind != "unchecked"]
+            assert [(p.kind, p.files) for p in found] == [("turn", (f"face {face}",))], (face, t)
+            fixed = found[0].apply({f"face {f}": a for f, a in broken.items()})
+            assert all(np.array_equal(fixed[f"face {f}"], cube[f]) for f in g.FACES), (face, t)

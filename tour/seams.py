@@ -401,7 +401,13 @@ def _best_fix(faces, files, flat=()):
         if best is None or s.cost() < best[0].cost():
             best = (s, config, changed, problem)
     s, config, changed, problem = best
-    touched = [e for e in EDGES if e.a in changed or e.b in changed]
+    # The edges the change moves, less those that join a uniform face it
+    # leaves in place: a plain face meets nothing, so they disagree however
+    # the face beside it is turned (a uniform face moved is judged: its new
+    # neighbours show whether it belongs there).
+    plain = set(flat) - set(changed)
+    touched = [e for e in EDGES if (e.a in changed or e.b in changed)
+               and e.a not in plain and e.b not in plain]
     if loud:
         if (s.cost(touched) < IMPROVEMENT * given.cost(touched)
                 and all(s.agrees(e, lenient=True) for e in touched)):
