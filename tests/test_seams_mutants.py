@@ -119,3 +119,24 @@ def test_beside_a_black_floor_every_turned_or_mirrored_face_gets_the_fix_that_re
             assert [(p.kind, p.files) for p in found] == [("turn", (f"face {face}",))], (face, t)
             fixed = found[0].apply({f"face {f}": a for f, a in broken.items()})
             assert all(np.array_equal(fixed[f"face {f}"], cube[f]) for f in g.FACES), (face, t)
+
+
+def test_a_correct_32_px_cube_with_a_uniform_wall_is_told_only_that_the_wall_cannot_be_checked():
+    # No exchange with the plain wall is made up: the edges a change leaves
+    # disagreeing must still agree, or be a scene edge before the change.
+    cube = {**photo_cube(32, 0).faces}
+    cube["py"] = np.full_like(cube["py"], 200)
+    assert [(p.kind, p.files) for p in seams.problems(cube)] == [("unchecked", ("face py",))]
+
+
+def test_a_32_px_room_with_a_uniform_wall_and_its_floor_turned_gets_a_turn_that_makes_it_clean():
+    # The steps along the plain wall's edges are left out of the scene edges
+    # after the change too, or there are more than three and none is forgiven.
+    cube = room(32, 1, axis=1)
+    cube["py"] = np.full_like(cube["py"], 200)
+    assert [p.kind for p in seams.problems(cube)] == ["unchecked"]
+    turned = dict(cube, nz=np.ascontiguousarray(np.rot90(cube["nz"], -1)))
+    found = seams.problems(turned)
+    assert [(p.kind, p.files) for p in found] == [("turn", ("face nz",)), ("unchecked", ("face py",))]
+    fixed = found[0].apply({f"face {f}": a for f, a in turned.items()})
+    assert [p.kind for p in seams.problems({f: fixed[f"face {f}"] for f in g.FACES})] == ["unchecked"]
