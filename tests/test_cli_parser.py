@@ -168,8 +168,7 @@ def test_the_golden_files_cover_every_command():
         [f"help-{n}.txt" for n in names] + ["help-tour.txt"])
 
 
-@pytest.mark.parametrize("name", ["tour", "run", "validate", "info", "schema", "convert", "bake",
-                                  "snapshot", "movie", "web", "serve"])
+@pytest.mark.parametrize("name", ["tour", *commands()])
 def test_help_is_as_reviewed(name):
     written = WRITTEN_ON.read_text(encoding="utf-8").strip()
     if written != "%d.%d" % sys.version_info[:2]:
