@@ -306,6 +306,28 @@ def test_all_writes_the_nodes_before_one_that_cannot_be_read(tmp_path):
     assert [p.name for p in (tmp_path / "all").iterdir()] == ["n0.png"]
 
 
+def test_all_says_why_the_viewer_could_not_show_a_node_whose_files_read_well(tmp_path, monkeypatch):
+    # The viewer's own decode fails (memory running out, a file changed
+    # between two reads), reproduced by failing it for n1: the files read
+    # well, so the line is the viewer's reason, with the node named.
+    from tour.viewer.cache import FaceCache
+
+    path = make_tour(tmp_path / "t", count=3, n=32)
+    get, load_now, preview = FaceCache.get, FaceCache.load_now, FaceCache.preview
+
+    def failing(self, node_id):
+        raise TourError(f"node {node_id}: out of memory while decoding its faces")
+
+    monkeypatch.setattr(FaceCache, "get", lambda self, n: None if n == "n1" else get(self, n))
+    monkeypatch.setattr(FaceCache, "preview", lambda self, n: None if n == "n1" else preview(self, n))
+    monkeypatch.setattr(FaceCache, "load_now",
+                        lambda self, n: failing(self, n) if n == "n1" else load_now(self, n))
+    text = message(s.snapshot_command, path, tmp_path / "all", every=True, size=SIZE)
+    assert text.startswith("node n1: cannot go to ") and text.endswith(
+        "node n1: out of memory while decoding its faces"), text
+    assert [p.name for p in (tmp_path / "all").iterdir()] == ["n0.png"]
+
+
 # --- output_size ---------------------------------------------------------------
 
 def test_the_cross_of_a_tiny_width_has_faces_of_one_pixel():
