@@ -372,11 +372,14 @@ def test_a_huge_exposure_is_white_wherever_the_faces_are_not_black(room, tmp_pat
     assert not tour.snapshot(room, projection="cross", size=SIZE, exposure=-2000.0).any()
 
 
-def test_the_command_line_says_so_in_one_line(room, tmp_path, capsys):
+def test_the_command_line_refuses_it_as_it_parses_the_options(room, tmp_path, capsys):
+    # Every number option refuses nan and inf (tour.cli._number) before any
+    # work; snapshot()'s own refusal is for callers of the API.
     from tour import cli
 
-    assert cli.main(["snapshot", str(room), "--exposure", "nan", "-o", str(tmp_path / "x.png")]) == 2
+    with pytest.raises(SystemExit) as e:
+        cli.main(["snapshot", str(room), "--exposure", "nan", "-o", str(tmp_path / "x.png")])
     out, err = capsys.readouterr()
-    assert (out, err) == ("", "tour snapshot: --exposure nan is not a number of stops; give a "
-                              "finite EV such as 1 or -0.5\n")
+    assert (e.value.code, out, err.splitlines()[-1]) == (
+        2, "", "tour snapshot: error: argument --exposure: give a finite number, not 'nan'")
     assert list(tmp_path.iterdir()) == []
