@@ -120,8 +120,7 @@ def _why_clean(s) -> tuple[int, int, float]:
     strips = seams._Strips(faces)
     flat = {f for f in faces if seams._spread(strips, f) < seams.UNIFORM}
     sc = seams.score(faces, strips=strips)
-    plain = [e for e in sc.disagreeing() if e.a not in flat and e.b not in flat]
-    forgiven = sc.scene_edges(plain) if faces["px"].shape[0] >= seams.SCENE_EDGE_SIZE else []
+    plain, forgiven = seams._judged(sc, flat, faces["px"].shape[0])
     worst = max(sc.residual[e] / (seams.AGREE_STEPS * sc.inner[e]
                                   + seams.AGREE_CONTRAST * sc.contrast) for e in seams.EDGES)
     return len(plain), len(forgiven), worst

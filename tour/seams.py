@@ -352,9 +352,7 @@ def problems(faces, files: dict | None = None, limit: int = 3) -> list[Problem]:
         config, problem = fix
         found.append(problem)
         faces = {slot: TRANSFORMS[t](faces[src]) for slot, (src, t) in config.items()}
-    s = score(faces)
-    left = [e for e in s.disagreeing() if e.a not in flat and e.b not in flat]
-    scene = s.scene_edges(left) if faces["px"].shape[0] >= SCENE_EDGE_SIZE else []
+    left, scene = _judged(score(faces), flat, faces["px"].shape[0])
     left = [e for e in left if e not in scene]
     if left:
         pairs = [(files[e.a][0], files[e.b][0]) for e in left]
@@ -382,16 +380,23 @@ def _spread(strips: _Strips, face: str) -> float:
                                  for s in SIDES]).std())
 
 
+def _judged(s: Seams, flat, n: int) -> tuple[list[Edge], list[Edge]]:
+    """The edges of ``s`` that disagree between faces that are not uniform
+    (``flat``), and those of them a real edge of the scene explains (none on
+    faces of ``n`` < SCENE_EDGE_SIZE px)."""
+    edges = [e for e in s.disagreeing() if e.a not in flat and e.b not in flat]
+    return edges, (s.scene_edges(edges) if n >= SCENE_EDGE_SIZE else [])
+
+
 def _best_fix(faces, files, flat=()):
     """(arrangement, Problem) of the single change that explains the
     disagreeing edges (or, none disagreeing, makes the edges it changes meet
     clearly better: QUIET_IMPROVEMENT), or None."""
     strips = _Strips(faces)
     given = score(faces, strips=strips)
-    loud = [e for e in given.disagreeing() if e.a not in flat and e.b not in flat]
     # A real edge of the scene is no mistake to fix, but a quiet mistake may
     # lie beside it (the demo's floor0-22, its ceiling mirrored).
-    scene = given.scene_edges(loud) if faces["px"].shape[0] >= SCENE_EDGE_SIZE else []
+    loud, scene = _judged(given, flat, faces["px"].shape[0])
     loud = [e for e in loud if e not in scene]
     if not loud and max(given.residual[e] / given.limit(e) for e in EDGES) < NEAR:
         return None
@@ -416,7 +421,7 @@ def _best_fix(faces, files, flat=()):
         # A touched edge may disagree after the change where a scene edge
         # explains it, before the change or after it (the change may bring
         # a room's edge back onto the cube edge it lies along).
-        after = s.scene_edges([e for e in s.disagreeing() if e.a not in flat and e.b not in flat])
+        after = _judged(s, flat, faces["px"].shape[0])[1]
         if all(s.agrees(e) or e in scene or e in after for e in touched):
             return config, problem
     return None
