@@ -82,7 +82,7 @@ MODULES: dict[str, Module] = {
         "tests/test_images.py", "tests/test_tone_map_exact.py"),
         ("tour.images.x_tone_map__mutmut_*", "tour.images.x_srgb_encode__mutmut_*",
          "tour.images.x_srgb_decode__mutmut_*", "tour.images.x__srgb_levels__mutmut_*",
-         "tour.images.x__srgb_decode64__mutmut_*")),
+         "tour.images.x__srgb_decode64__mutmut_*", "tour.images.x_exposure_scale__mutmut_*")),
     "projections": Module("tour/export/projections.py", (
         "tests/test_export_projections.py", "tests/test_projections_exact.py")),
     "snapshot": Module("tour/export/snapshot.py", (

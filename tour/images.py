@@ -221,6 +221,12 @@ def _read_exr(path: Path) -> np.ndarray:
 # --- tone mapping ----------------------------------------------------------
 
 
+def exposure_scale(exposure: float) -> np.float32:
+    """2**exposure as a float32 factor for 8-bit output, capped: 2**1000
+    overflows, and 1e30 already makes the darkest non-black 8-bit value white."""
+    return np.float32(min(2.0 ** min(exposure, 1000), 1e30))
+
+
 def tone_map(image: np.ndarray, exposure: float = 0.0) -> np.ndarray:
     """Linear HDR RGB to 8-bit sRGB: scale by 2**exposure, apply the filmic
     ACES curve fitted by Narkowicz (2015), then the sRGB transfer function.
@@ -234,7 +240,7 @@ def tone_map(image: np.ndarray, exposure: float = 0.0) -> np.ndarray:
     out = np.empty(image.shape, np.uint8)
     # The curve is 1 (after clipping) from x = 1e4 on; clamping there keeps its
     # squares finite in float32, so infinite or huge pixels warn nothing.
-    scale = np.float32(min(2.0 ** min(exposure, 1000), 1e30))
+    scale = exposure_scale(exposure)
     row = max(1, image[:1].size)
     step = max(1, TONE_BAND // row)
     for r in range(0, image.shape[0], step):

@@ -188,12 +188,9 @@ def _to_8bit(image: np.ndarray, exposure: float) -> np.ndarray:
     if np.issubdtype(image.dtype, np.floating):
         return tone_map(image, exposure)
     if exposure:
-        from ..images import srgb_decode, srgb_encode
+        from ..images import exposure_scale, srgb_decode, srgb_encode
 
-        # capped as tone_map caps it: 2**1000 overflows, and 1e30 already
-        # makes the darkest non-black 8-bit value white
-        scale = np.float32(min(2.0 ** min(exposure, 1000), 1e30))
-        linear = np.clip(srgb_decode(image) * scale, 0, 1)
+        linear = np.clip(srgb_decode(image) * exposure_scale(exposure), 0, 1)
         return np.rint(srgb_encode(linear) * 255).astype(np.uint8)
     return image
 
