@@ -12,7 +12,7 @@ import pytest
 
 import tour
 from scene_models import walls_model
-from test_run_e2e import display, xdotool, wait_for  # noqa: F401  (the fixture)
+from test_run_e2e import display, press, wait_for, xdotool  # noqa: F401  (the fixture)
 from tour.bake import bake
 from tour.bake.objects import bake_object
 from tour.viewer import Viewer
@@ -73,13 +73,7 @@ def test_drag_the_dollhouse_and_click_into_a_room(display, dollhouse, tmp_path):
         time.sleep(0.2)
         xdotool(env, "click", 1)
         wait_for(env, f"tour: walls - {target}$")
-        # just after the jump X can answer BadWindow to a key sent to the
-        # window for a moment (X_SendEvent; seen on 93cd231 too): sent again
-        for _ in range(50):
-            if subprocess.run(["xdotool", "key", "--window", window, "q"], env=env,
-                              capture_output=True).returncode == 0 or proc.poll() is not None:
-                break
-            time.sleep(0.1)
+        press(env, window, "q", proc)    # X may answer BadWindow just after the jump
         _, err = proc.communicate(timeout=60)
     finally:
         if proc.poll() is None:

@@ -29,6 +29,21 @@ def xdotool(env, *args):
                           capture_output=True, text=True, timeout=30).stdout
 
 
+def press(env, window, key, proc, seconds=5.0):
+    """Send ``key`` to ``window`` as a person presses it again when nothing
+    happens: just after the window is made, fitted or a jump, X can answer
+    BadWindow to the event for a moment (X_SendEvent; seen on 93cd231 too)."""
+    end = time.monotonic() + seconds
+    while True:
+        r = subprocess.run(["xdotool", "key", "--window", str(window), key], env=env,
+                           capture_output=True, text=True, timeout=30)
+        if r.returncode == 0 or proc.poll() is not None:
+            return
+        if time.monotonic() > end:
+            raise AssertionError(f"xdotool key {key} to window {window} failed: {r.stderr.strip()}")
+        time.sleep(0.1)
+
+
 def wait_for(env, title, seconds=60):
     """Block until the viewer's window title says it shows ``title``'s node
     (the viewer names the node in its title): no fixed sleeps that a loaded
@@ -123,7 +138,7 @@ def test_a_window_larger_than_the_screen_is_fitted_to_it_with_a_notice(display, 
         geometry = xdotool(env, "getwindowgeometry", window)
         w, h = map(int, geometry.split("Geometry:")[1].split()[0].split("x"))
         assert (w, h) == (1472, 920), geometry      # 1600x1000 less 80 px, shape kept
-        xdotool(env, "key", "--window", window, "q")
+        press(env, window, "q", proc)
         _, stderr = proc.communicate(timeout=60)
     finally:
         if proc.poll() is None:
