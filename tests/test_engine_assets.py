@@ -86,22 +86,26 @@ def test_real_sky_box_meets_on_every_edge_in_its_engines_convention(folder):
 
 @pytest.mark.parametrize("folder", [f for f in CASES if f != "vrml/sunset"])
 def test_every_single_mistake_is_reported_and_its_fix_makes_it_clean(folder):
-    every_single_mistake_is_reported_and_fixed(sources(folder, CASES[folder]))
+    assert every_single_mistake_is_reported_and_fixed(sources(folder, CASES[folder])) == []
 
 
-def test_sunsets_mistakes_are_reported_but_one_no_seam_can_see():
+def test_sunsets_mistakes_are_reported_and_the_one_no_seam_can_see_is_named():
     # Castle's sunset has a nearly black ground (mean 4, sigma 3 grey levels)
     # almost symmetric top to bottom: mirrored so, it differs by 1.1 grey
-    # levels on average and every seam still agrees, so nothing can report
-    # it. Every other mistake on it is reported and fixed.
-    every_single_mistake_is_reported_and_fixed(sources("vrml/sunset", "vrml"),
-                                               invisible={"mirror tb sunset_bottom.png"})
+    # levels on average and every seam still agrees, mirrored or not. It is
+    # named as a face its seams cannot check, with that mirror; every other
+    # mistake on it is reported and fixed.
+    s = sources("vrml/sunset", "vrml")
+    assert every_single_mistake_is_reported_and_fixed(s) == ["mirror tb sunset_bottom.png"]
+    note = [p for p in seam_problems(s) if p.files == ("sunset_bottom.png",)]
+    assert [(p.kind, p.transform) for p in note] == [("unchecked", "flipud")]
 
 
-def every_single_mistake_is_reported_and_fixed(s: faceio.Sources, invisible=frozenset()):
-    """Each face of ``s`` turned or mirrored, each pair exchanged: all
-    reported, and the printed fix makes at least 95 % of them clean. A
-    mistake named in ``invisible`` must leave every seam agreeing instead."""
+def every_single_mistake_is_reported_and_fixed(s: faceio.Sources) -> list[str]:
+    """Each face of ``s`` turned or mirrored, each pair exchanged: none is
+    called clean, and the printed fix makes at least 95 % of them clean.
+    Returns the mistakes named only as a face whose seams cannot show it
+    (an "unchecked" note on the changed file, with a change it cannot see)."""
     folder = s.paths[0].parent.name
     files = by_label(s)
     # Turning a uniform face (philo's black ground) changes no pixel: no mistake.
@@ -110,15 +114,16 @@ def every_single_mistake_is_reported_and_fixed(s: faceio.Sources, invisible=froz
                 if not np.array_equal(change(files[label]), files[label])]
     mistakes += [(f"exchange {a} {b}", {**files, a: files[b], b: files[a]})
                  for a, b in itertools.combinations(files, 2)]
-    fixed, unexplained = 0, []
-    for what in invisible:
-        wrong = dict(mistakes)[what]
-        assert not seams.score(with_files(s, wrong).cube().faces).disagreeing(), what
-    mistakes = [(what, wrong) for what, wrong in mistakes if what not in invisible]
+    fixed, unexplained, blind = 0, [], []
     for what, wrong in mistakes:
         found = seam_problems(with_files(s, wrong))
-        found = [p for p in found if p.kind != "unchecked"]  # philo's black ground
-        assert found, f"{folder}: {what} was called clean"
+        changed = {label for label in files if wrong[label] is not files[label]}
+        if not [p for p in found if p.kind != "unchecked"]:  # philo's black ground
+            assert [p for p in found if p.transform and set(p.files) <= changed], \
+                f"{folder}: {what} was called clean"
+            blind.append(what)
+            continue
+        found = [p for p in found if p.kind != "unchecked"]
         assert f"convention: {s.convention}'" not in found[0].message, ("in force", found[0])
         if found[0].kind == "convention":
             after = with_files(s, wrong, convention=found[0].files[0])
@@ -133,6 +138,7 @@ def every_single_mistake_is_reported_and_fixed(s: faceio.Sources, invisible=froz
             unexplained.append(what)
     assert len(mistakes) >= 40
     assert fixed >= 0.95 * len(mistakes), unexplained
+    return blind
 
 
 @pytest.mark.parametrize("folder", ["threejs/SwedishRoyalCastle", "opengl/qtboxes",

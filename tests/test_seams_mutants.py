@@ -57,18 +57,13 @@ def test_a_correct_16_px_cube_with_a_room_edge_is_told_its_seams_disagree_with_n
     assert [p.kind for p in seams.problems(cube)] == ["disagree"]
 
 
-@pytest.mark.parametrize("across, broken", [(1, "cw90"), (1, "ccw90"), (1, "transpose"),
-                                            (1, "antitranspose"), pytest.param(
-    -1, "flipud", marks=pytest.mark.xfail(strict=True, reason=(
-        "known gap: the floor mirrored top-bottom leaves the same two edges disagreeing as "
-        "the correct cube (py-nz, ny-pz, both steady) and mirroring it back raises the "
-        "touched edges' cost (x1.009): the seam score cannot see this mistake")))])
-def test_a_32_px_cube_with_a_room_edge_and_its_floor_turned_or_mirrored_gets_the_fix(across, broken):
+@pytest.mark.parametrize("broken", ["cw90", "ccw90", "transpose", "antitranspose"])
+def test_a_32_px_cube_with_a_room_edge_and_its_floor_turned_or_mirrored_gets_the_fix(broken):
     # The wrong floor moves the steps onto px-nz and nx-nz, where they look
     # steady and are forgiven; the change back brings a step onto ny-nz (or
     # py-nz), which agreed before it: a scene edge after the change is
     # forgiven too, or the cube would be called clean.
-    cube = room(32, across, axis=1)   # steps along py-pz and ny-nz (across -1: py-nz, ny-pz)
+    cube = room(32, 1, axis=1)   # steps along py-pz and ny-nz
     assert seams.problems(cube) == []
     turned = dict(cube, nz=np.ascontiguousarray(seams.TRANSFORMS[broken](cube["nz"])))
     s = seams.score(turned)
@@ -77,6 +72,29 @@ def test_a_32_px_cube_with_a_room_edge_and_its_floor_turned_or_mirrored_gets_the
     assert [(p.kind, p.files) for p in found] == [("turn", ("face nz",))]
     fixed = found[0].apply({f"face {f}": a for f, a in turned.items()})
     assert all(np.array_equal(fixed[f"face {f}"], cube[f]) for f in g.FACES)
+
+
+def test_a_floor_that_meets_as_well_mirrored_is_named_as_unchecked_mirrored_or_not():
+    # With the room's edge across the other diagonal (steps along py-nz and
+    # ny-pz, steady, forgiven) the floor mirrored top-bottom leaves the same
+    # two edges disagreeing, and mirroring it back would even raise the
+    # touched edges' cost (x1.009): no seam can tell the two apart. Neither
+    # cube is called clean: the floor is named, with the change its seams
+    # cannot see, whichever way it lies.
+    cube = room(32, -1, axis=1)
+    s = seams.score(cube)
+    assert pairs(s.disagreeing()) == pairs(s.scene_edges(s.disagreeing())) == {
+        ("py", "nz"), ("ny", "pz")}
+    blind = ("unchecked", ("face nz",), "flipud")
+    assert [(p.kind, p.files, p.transform) for p in seams.problems(cube)] == [blind]
+    mirrored = dict(cube, nz=np.ascontiguousarray(cube["nz"][::-1]))
+    found = seams.problems(mirrored)
+    assert [(p.kind, p.files, p.transform) for p in found] == [blind]
+    assert found[0].message == ("face nz would meet its neighbours as well mirrored "
+                                "top-bottom: its seams cannot show which way it lies, "
+                                "so check it by eye")
+    # what it names is the change that undoes the mistake
+    assert np.array_equal(seams.TRANSFORMS[found[0].transform](mirrored["nz"]), cube["nz"])
 
 
 def sky(n: int, noise: float, seed: int) -> dict:
@@ -98,7 +116,10 @@ def test_a_correct_cube_whose_edges_meet_within_half_their_limit_is_clean_though
     touched = [e for e in seams.EDGES if "px" in (e.a, e.b)]
     assert mirrored.cost(touched) < seams.QUIET_IMPROVEMENT * s.cost(touched)
     assert all(mirrored.agrees(e) for e in touched)
-    assert seams.problems(cube) == []
+    # No fix is made up; the seams of a sky that is the same all round cannot
+    # show how a face lies, and the faces are named so, never called right.
+    found = seams.problems(cube)
+    assert {p.kind for p in found} == {"unchecked"} and all(p.transform for p in found)
 
 
 @pytest.mark.parametrize("n", [16, 32, 64])
@@ -132,11 +153,15 @@ def test_a_correct_32_px_cube_with_a_uniform_wall_is_told_only_that_the_wall_can
 def test_a_32_px_room_with_a_uniform_wall_and_its_floor_turned_gets_a_turn_that_makes_it_clean():
     # The steps along the plain wall's edges are left out of the scene edges
     # after the change too, or there are more than three and none is forgiven.
+    # With py plain, the floor's edge to it is not judged, and the floor
+    # mirrored top-bottom would leave one steady step as now: it is named.
     cube = room(32, 1, axis=1)
     cube["py"] = np.full_like(cube["py"], 200)
-    assert [p.kind for p in seams.problems(cube)] == ["unchecked"]
+    notes = [("unchecked", ("face nz",), "flipud"), ("unchecked", ("face py",), None)]
+    assert [(p.kind, p.files, p.transform) for p in seams.problems(cube)] == notes
     turned = dict(cube, nz=np.ascontiguousarray(np.rot90(cube["nz"], -1)))
     found = seams.problems(turned)
     assert [(p.kind, p.files) for p in found] == [("turn", ("face nz",)), ("unchecked", ("face py",))]
     fixed = found[0].apply({f"face {f}": a for f, a in turned.items()})
-    assert [p.kind for p in seams.problems({f: fixed[f"face {f}"] for f in g.FACES})] == ["unchecked"]
+    after = seams.problems({f: fixed[f"face {f}"] for f in g.FACES})
+    assert [(p.kind, p.files, p.transform) for p in after] == notes

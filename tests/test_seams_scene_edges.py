@@ -160,14 +160,18 @@ def test_a_quiet_mistake_beside_a_scene_edge_is_reported():
                                      "mirror face pz left-right"]
 
 
-@pytest.mark.xfail(strict=True, reason="known gap: at 32 px floor0-22's room corner makes both "
-                   "its disagreeing edges (px/ny, px/py), forgiven as scene edges, and its "
-                   "ceiling mirrored breaks no edge of its own, so the seam check sees nothing")
-def test_a_mirrored_ceiling_beside_a_room_corner_at_32_px_is_reported():
+def test_at_32_px_floor0_22s_ceiling_mirrored_is_no_change_and_turned_is_reported():
+    # The ceiling is symmetric left to right: mirrored, its 32-px copy moves by
+    # 0.018 grey levels on average (one level at most), less than UNSEEN, so
+    # there is nothing to see and nothing is said of it, as of the ceiling as
+    # it is (its room corner's two disagreeing edges are a scene edge). Turned,
+    # it is reported.
     import cv2
 
     faces = {f: cv2.resize(a, (32, 32), interpolation=cv2.INTER_AREA)
              for f, a in demo_faces("floor0-22").items()}
-    assert seams.problems(faces) == []
-    wrong = dict(faces, pz=np.ascontiguousarray(faces["pz"][:, ::-1]))
-    assert seams.problems(wrong) != []
+    mirrored = np.ascontiguousarray(faces["pz"][:, ::-1])
+    assert np.abs(seams._signal(mirrored) - seams._signal(faces["pz"])).mean() < seams.UNSEEN
+    assert seams.problems(faces) == seams.problems(dict(faces, pz=mirrored)) == []
+    turned = dict(faces, pz=np.ascontiguousarray(np.rot90(faces["pz"])))
+    assert [p.kind for p in seams.problems(turned)] in (["turn"], ["disagree"])

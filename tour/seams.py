@@ -57,6 +57,10 @@ DO = {"cw90": "rotate {} 90° clockwise", "ccw90": "rotate {} 90° counter-clock
 #: A face whose border pixels spread less than this (in 0..1) is uniform.
 UNIFORM = 0.002
 
+#: A change that moves a face's pixels less than this on average (in 0..1)
+#: leaves it as it was: a symmetric face, turned, differs by its noise.
+UNSEEN = 0.002
+
 _PROBE = np.arange(9).reshape(3, 3)
 
 
@@ -80,7 +84,9 @@ class Problem:
     ``kind`` is "turn" (apply ``transform`` to ``files[0]``), "exchange"
     (swap the contents of ``files[0]`` and ``files[1]``), "disagree" (the
     seams between each pair in ``files`` disagree and no single change
-    explains it) or "unchecked" (``files`` are uniform: nothing to compare).
+    explains it) or "unchecked": ``files`` are uniform, nothing to compare,
+    or (with a ``transform``) ``files[0]`` would meet its neighbours as well
+    changed by ``transform``, so its seams cannot show which way it lies.
     """
 
     message: str
@@ -361,6 +367,8 @@ def problems(faces, files: dict | None = None, limit: int = 3) -> list[Problem]:
             + " disagree, and no single turn, mirror or exchange of a file explains it: "
             "check that the six files are one cube, in the convention the node names",
             "disagree", tuple(pairs)))
+    if not found:
+        found = _blind(faces, files, flat)
     if flat:
         names = [files[f][0] for f in flat]
         found.append(Problem(
@@ -386,6 +394,43 @@ def _judged(s: Seams, flat, n: int) -> tuple[list[Edge], list[Edge]]:
     faces of ``n`` < SCENE_EDGE_SIZE px)."""
     edges = [e for e in s.disagreeing() if e.a not in flat and e.b not in flat]
     return edges, (s.scene_edges(edges) if n >= SCENE_EDGE_SIZE else [])
+
+
+def _blind(faces, files, flat) -> list[Problem]:
+    """The faces of a cube whose seams all agree that could be turned or
+    mirrored with no seam showing it: a face faint at its edges (a nearly
+    black ground), or one whose only disagreeing edges are a real edge of
+    the scene, reads as well one way as the other. Each is named, with the
+    change it would hide, as "unchecked": the seams do not say it is right.
+    A change that leaves the face as it is (a symmetric face) hides nothing."""
+    strips = _Strips(faces)
+    given = score(faces, strips=strips)
+    n = faces["px"].shape[0]
+    same = {f: (f, "identity") for f in g.FACES}
+    out = []
+    for f in g.FACES:
+        if f in flat:
+            continue
+        label, r = files[f]
+        touched = [e for e in EDGES if f in (e.a, e.b) and e.a not in flat and e.b not in flat]
+        for t in TRANSFORMS:
+            ours = then(then(INVERSE[r], t), r)  # the file changed by t, as our face
+            if t == "identity":
+                continue
+            s = score(faces, {**same, f: (f, ours)}, strips)
+            loud, scene = _judged(s, flat, n)
+            if [e for e in loud if e not in scene]:
+                continue  # the change would break a seam: it shows
+            if (max(s.residual[e] / s.limit(e) for e in EDGES) >= NEAR
+                    and given.cost(touched) < QUIET_IMPROVEMENT * s.cost(touched)):
+                continue  # the faces as they are would meet clearly better: it shows
+            if float(np.abs(_signal(TRANSFORMS[ours](faces[f])) - _signal(faces[f])).mean()) < UNSEEN:
+                continue  # a symmetric face: the change leaves it as it is
+            out.append(Problem(
+                f"{label} would meet its neighbours as well {LOOKS[t]}: its seams cannot "
+                f"show which way it lies, so check it by eye", "unchecked", (label,), t))
+            break
+    return out
 
 
 def _best_fix(faces, files, flat=()):
