@@ -158,3 +158,23 @@ def test_ctrl_c_during_rendering_waits_for_the_check_between_frames():
     assert signal.getsignal(signal.SIGINT) is before
     with DeferredInterrupt() as ctrl_c:
         ctrl_c.check()                             # nothing pending: no interrupt
+
+
+def test_a_walk_between_nodes_with_depth_flies_every_frame_as_the_snapshot_of_that_moment(tmp_path):
+    from depth_rooms import room_tour
+    from tour.export.movie import movie_frames
+
+    t = tour.load(room_tour(tmp_path / "room", n=64))
+    size = (64, 48)
+    walk = dict(path="a,b", turns=1, seconds=4, fps=10, view={"yaw": 0, "fov": 80})
+    steps = plan_frames(t, **walk)
+    fly = [i for i, s in enumerate(steps) if s[2] is not None and s[2][2:] == ("fly",)]
+    assert len(fly) >= 4
+    frames = list(movie_frames(t, size=size, **walk))
+    assert len(frames) == len(steps)
+    for i in fly:
+        node, v, (before, at, _) = steps[i]
+        want = tour.snapshot(t, node=before, toward=node, at=at, size=size, **v)
+        assert psnr(frames[i], want) >= 40, (i, at)
+    # the eye moves: no two frames of the flight alike
+    assert all(np.abs(frames[i].astype(int) - frames[j]).mean() > 0.5 for i, j in zip(fly, fly[1:]))

@@ -101,8 +101,9 @@ def _render(t, steps, size) -> Iterator[np.ndarray]:
                     viewer.flight.finish()
                     _look(viewer, before, v)
                     frame_toward(viewer, node_id, at, stay=True)
-                viewer.flight.paused = at
                 viewer.look(**v)
+                viewer.flight.paused = at
+                viewer.flight.step()  # the eye to ``at``: a screenshot alone poses nothing
                 yield viewer.screenshot()
                 continue
             viewer.flight.finish()
