@@ -1,7 +1,7 @@
 """Make the README screenshots: a small furnished room modelled in VTK,
 its faces rendered at three eye positions and its plan from above, then the
 viewer showing it with hotspots and the plan inset; and the demo house as
-``tour run tours/house.yaml`` opens it, one Right key later, as ``s`` saves it.
+``tour run tours/house.yaml`` opens it (as ``tour snapshot --overlays`` writes it).
 
     PYTHONPATH=. python docs/screenshots.py     # writes docs/viewer-*.png, docs/house-start.png
 """
@@ -145,13 +145,12 @@ def main() -> int:
 
 
 def house_start() -> None:
-    """The demo house at its start node, one Right key later, without the HUD."""
+    """The demo house's start view without the HUD, as `tour snapshot
+    tours/house.yaml --overlays` writes it (the README's caption)."""
     import tour
 
     v = Viewer(tour.load(HERE.parent / "tours" / "house.yaml"), size=(1280, 720),
                offscreen=True, transition="none")
-    v.settle()
-    v.press("Right")
     v.settle()
     Image.fromarray(v.screenshot()).save(HERE / "house-start.png")
     v.close()

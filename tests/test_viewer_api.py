@@ -177,6 +177,21 @@ def test_help_overlay_is_drawn_in_the_hud(viewer):
     assert np.array_equal(viewer.screenshot(), bare)  # the HUD is left out of screenshot()
 
 
+def test_the_help_keeps_clear_of_the_plan_inset_in_a_1280_by_720_window(node_cubes):
+    v = Viewer(four_node_tour(two_floors=True), size=(1280, 720), offscreen=True,
+               transition="none", loader=loader(node_cubes))
+    try:
+        v.press("h")
+        plain = v.screenshot(chrome=True)
+        b = [0.0] * 4
+        v.scene.hud.help.GetBoundingBox(v.scene.hud.renderer, b)
+        x, _ = v.scene.hud.help.GetPositionCoordinate().GetComputedDisplayValue(v.scene.hud.renderer)
+        (px0, _, _, _), = v.scene.plan.keepouts()
+        assert plain.shape == (720, 1280, 3) and x + b[1] < px0, (x + b[1], px0)
+    finally:
+        v.close()
+
+
 def test_number_keys_follow_links_and_backspace_goes_back(viewer):
     viewer.look(yaw=33, pitch=-12, fov=70)
     viewer.press("1")

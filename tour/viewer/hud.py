@@ -20,10 +20,10 @@ def _text(size: int, corner: str) -> vtk.vtkTextActor:
     tp.SetColor(1, 1, 1)
     tp.SetBackgroundColor(0, 0, 0)
     tp.SetBackgroundOpacity(0.55)
-    tp.SetFontFamilyToCourier() if corner == "centre" else tp.SetFontFamilyToArial()
+    tp.SetFontFamilyToCourier() if corner == "left" else tp.SetFontFamilyToArial()
     a.GetPositionCoordinate().SetCoordinateSystemToNormalizedViewport()
     x, y, hj, vj = {"top-left": (0.01, 0.985, 0, 2), "top-right": (0.99, 0.985, 2, 2),
-                    "bottom-left": (0.01, 0.015, 0, 0), "centre": (0.3, 0.5, 0, 1),
+                    "bottom-left": (0.01, 0.015, 0, 0), "left": (0.01, 0.5, 0, 1),
                     "bottom-centre": (0.5, 0.08, 1, 0)}[corner]
     a.SetPosition(x, y)
     tp.SetJustification(hj)
@@ -39,7 +39,7 @@ class Hud:
         self.title = _text(20, "top-left")
         self.fps = _text(16, "top-right")
         self.message = _text(18, "bottom-left")
-        self.help = _text(15, "centre")
+        self.help = _text(15, "left")  # clear of the plan inset (bottom right)
         self.prompt = _text(20, "bottom-centre")
         self.help.SetInput(help_text())
         for a in self.actors:

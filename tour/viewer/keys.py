@@ -69,6 +69,8 @@ def typed_char(keysym: str) -> str | None:
 
 def help_text() -> str:
     """Every key and mouse action, one a line."""
-    lines = ["Keys"] + [f"  {label:<10} {text}" for _, label, _, text in BINDINGS]
-    lines += ["Mouse"] + [f"  {what:<16} {text}" for what, text in MOUSE_HELP]
+    rows = [(label, text) for _, label, _, text in BINDINGS]
+    width = max(len(label) for label, _ in rows + MOUSE_HELP)  # one column for both
+    lines = ["Keys"] + [f"  {label:<{width}}  {text}" for label, text in rows]
+    lines += ["Mouse"] + [f"  {what:<{width}}  {text}" for what, text in MOUSE_HELP]
     return "\n".join(lines)
