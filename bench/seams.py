@@ -135,13 +135,24 @@ def sweep(demo: bool = True):
     print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
           f"load {os.getloadavg()[0]:.1f}")
     outcome, called_clean, t0 = Counter(), [], time.perf_counter()
+    noted = Counter()  # correct cubes with a face named as one its seams cannot check
     for name, s in _bases(demo):
         assert clean(s), (name, seam_problems(s))
         group = name.split(" ")[0] if " " in name else "engine"
-        for what, wrong in _mistakes(by_label(s)):
+        noted[group] += any(p.transform for p in seam_problems(s))
+        noted[group, "cubes"] += 1
+        files = by_label(s)
+        for what, wrong in _mistakes(files):
             broken = with_files(s, wrong)
-            found = [p for p in seam_problems(broken) if p.kind != "unchecked"]
-            if not found:
+            everything = seam_problems(broken)
+            found = [p for p in everything if p.kind != "unchecked"]
+            changed = {label for label in files if wrong[label] is not files[label]}
+            if not found and any(p.transform and set(p.files) <= changed for p in everything):
+                outcome[group, "named as a face its seams cannot check"] += 1
+            elif not found and max(float(np.abs(seams._signal(wrong[k]) - seams._signal(files[k])).mean())
+                                   for k in changed) < seams.UNSEEN:
+                outcome[group, "called clean, a change under UNSEEN (a symmetric face)"] += 1
+            elif not found:
                 outcome[group, "called clean"] += 1
                 called_clean.append((name, what, *_why_clean(broken)))
                 continue
@@ -161,6 +172,8 @@ def sweep(demo: bool = True):
         n = sum(v for (g, _), v in outcome.items() if g == group)
         print(f"  {group:7s} {n:5d}: " + ", ".join(
             f"{k} {v} ({100 * v / n:.1f} %)" for (g, k), v in sorted(outcome.items()) if g == group))
+    print("correct cubes with a face named as one its seams cannot check: " + ", ".join(
+        f"{g} {noted[g]} of {noted[g, 'cubes']}" for g in sorted({k for k in noted if isinstance(k, str)})))
     plain = [c for c in called_clean if c[2]]
     print(f"called clean: {len(called_clean)}; with an edge disagreeing by the plain score: "
           f"{len(plain)} (of those forgiven as scene edges: {sum(c[3] > 0 for c in plain)})")

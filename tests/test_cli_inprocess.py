@@ -451,7 +451,10 @@ def test_run_without_a_display_is_one_line(capsys, rooms, monkeypatch):
     for args in ((), ("--node", "n2", "--cache-mb", "16", "--step", "1", "--fov", "30",
                       "--pitch", "-90", "--size", "64x48", "--fullscreen", "--construction",
                       "--transition", "none")):
-        assert "needs a display and DISPLAY is not set" in refused(capsys, "run", rooms, *args)
+        said = refused(capsys, "run", rooms, *args)
+        # the tour is not what is wrong: not named; the way out is
+        assert "needs a display and DISPLAY is not set" in said and "xvfb-run -a" in said
+        assert str(rooms) not in said.split("tour run:", 1)[-1]
 
 
 def test_run_reads_the_start_nodes_faces_before_any_window(capsys, rooms):
