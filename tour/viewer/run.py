@@ -51,7 +51,7 @@ def run(tour_path, node=None, view=None, size=(1280, 720), fullscreen=False,
     if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY")
                                                  or os.environ.get("WAYLAND_DISPLAY")):
         cache.close()
-        raise TourError("tour run needs a display and DISPLAY is not set: run it in a desktop "
+        raise TourError("the window needs a display and DISPLAY is not set: run it in a desktop "
                         "session, on a virtual one (xvfb-run -a tour run ...), or export views "
                         "with tour snapshot")
     size = fitted_to_screen(size)
