@@ -263,7 +263,8 @@ def test_import_prints_its_report_and_writes_the_tour(capsys, rooms, tmp_path):
     assert out == "".join(f"{line}\n" for line in report).replace(str(lib.parent),
                                                                    str(mine.parent))
     assert sorted(tour.load(mine).nodes) == ["n0", "n1", "n2"]
-    # --from reaches import_tour: a marzipano site's config is its data.js
+    # --from reaches import_tour, which tells the format the site is in
     assert refused(capsys, "import", site, "-o", tmp_path / "x.yaml", "--from", "marzipano") == (
-        f"tour import: {site / 'data.js'}: No such file or directory; check that the path exists\n")
+        f"tour import: {site}: is a pannellum tour, not a marzipano one: give --from pannellum, "
+        "or leave --from out\n")
     assert not (tmp_path / "x.yaml").exists()

@@ -60,6 +60,11 @@ def import_tour(source, output, fmt: str | None = None) -> tuple[Path, list[str]
     if not path.exists():
         raise TourError(f"{path}: no such file or folder; check the path")
     name = fmt if fmt is not None else detect(path)
+    if not module(name, False).detect(path):
+        other = next((n for n in IMPORTS if module(n, False).detect(path)), None)
+        if other is not None:
+            raise TourError(f"{path}: is a {other} tour, not a {name} one: "
+                            f"give --from {other}, or leave --from out")
     src = module(name, False).read(path)
     return write_tour(src, Path(output))
 
