@@ -51,14 +51,10 @@ def bright(tmp_path_factory, room):
 @pytest.fixture(scope="module")
 def objects(tmp_path_factory):
     """The four-node test house and an object node "obj" (initial frame (0, 1))
-    whose 64×48 frames tell their (column, row); without hotspots, which the
-    viewer draws on a frame with or without --overlays, so that a frame's
-    picture is the frame's file pixel for pixel."""
-    path = write_object_tour(tmp_path_factory.mktemp("obj"), size=SIZE, faces=32)
-    t = load(path)
-    grid = dataclasses.replace(t.nodes["obj"].object, hotspots=[])
-    t.nodes["obj"] = dataclasses.replace(t.nodes["obj"], object=grid)
-    return save(t, path)
+    whose 64×48 frames tell their (column, row), with its hotspots (which a
+    snapshot without --overlays leaves out: a frame's picture is the frame's
+    file pixel for pixel)."""
+    return write_object_tour(tmp_path_factory.mktemp("obj"), size=SIZE, faces=32)
 
 
 def flight(path, node, toward, at, look=LOOK, overlays=False):
@@ -195,6 +191,16 @@ def test_a_frame_is_that_frame_s_picture(objects, tmp_path):
                                   size=SIZE)
     assert frame_shown(read_image(other)) == (5, 2)
     assert not np.array_equal(read_image(other), read_image(out))
+
+
+def test_an_object_node_s_hotspots_are_drawn_only_with_overlays(objects):
+    # as at a cube node: --overlays adds the hotspots, without it the frame's own picture
+    path = objects
+    assert load(path).nodes["obj"].object.hotspots
+    bare = tour.snapshot(path, node="obj", frame=(2, 1), size=SIZE)
+    assert np.array_equal(bare, frame_image(2, 1, SIZE))
+    drawn = tour.snapshot(path, node="obj", frame=(2, 1), size=SIZE, overlays=True)
+    assert (np.abs(drawn.astype(int) - bare).max(-1) > 40).mean() > 0.005
 
 
 def test_without_frame_the_node_s_initial_frame(objects, tmp_path):

@@ -68,6 +68,7 @@ class ObjectView:
         self._drawn = None
         self.hovered: str | None = None
         self.titles: dict[str, str] = {}
+        self.spots_shown = True   # off for a snapshot without overlays
 
     @property
     def active(self) -> bool:
@@ -265,7 +266,7 @@ class ObjectView:
         out = np.empty((H, W, 3), np.uint8)
         out[:] = image[0, 0]   # around a frame of another shape: its own background
         out[q["top"]:q["top"] + q["h"], q["left"]:q["left"] + q["w"]] = crop
-        spots = self.spots(size)
+        spots = self.spots(size) if self.spots_shown else []
         for target, x, y in spots:          # labels first: no label hides a spot
             self._draw_label(out, target, x, y)
         for target, x, y in spots:
@@ -296,7 +297,7 @@ class ObjectView:
 
     def draw(self, size) -> None:
         """Upload the picture if what it shows changed (frame, zoom, hover, size)."""
-        key = (self.column, self.row, self.zoom, self.hovered, tuple(size))
+        key = (self.column, self.row, self.zoom, self.hovered, self.spots_shown, tuple(size))
         if key == self._drawn:
             return
         picture = self.picture(size)

@@ -96,6 +96,7 @@ class Viewer:
         self.measuring = Measuring(self)
         self.scene.set_construction(construction)
         self.scene.hotspots.set_visible(hotspots)
+        self.scene.objects.spots_shown = hotspots
         self.node = start
         self.floor = tour.nodes[start].floor
         self._jump(start, strict=True, pyramid=first)
