@@ -1,5 +1,6 @@
 """Equirect 4096×2048 ⇄ six 1024² faces: tour against py360convert, same run;
-then `tour convert` of a 2048² HDR cube to an 8-bit cross and panorama.
+then `tour convert` of a 2048² HDR cube to an 8-bit cross and panorama, and
+`tour info` on a node of those faces.
 
     python bench/bench_convert.py [--repeat 30] [--hdr-only]
 
@@ -103,16 +104,31 @@ def hdr_faces(folder: Path, n: int = 2048) -> str:
     return str(folder / "sky_{face}.hdr")
 
 
-def run_measured(args) -> tuple[float, float, float]:
-    """Wall seconds, CPU seconds and peak resident MB of one child process."""
-    t = time.perf_counter()
-    child = subprocess.Popen(args)
-    _, status, usage = os.wait4(child.pid, 0)
-    wall = time.perf_counter() - t
-    child.returncode = os.waitstatus_to_exitcode(status)
-    if child.returncode:
-        raise SystemExit(f"{' '.join(args)} failed with {child.returncode}")
-    return wall, usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1024
+#: Run in the child before tour's command line: at exit it writes its own
+#: peak resident memory (VmHWM, of the process as it runs after exec; the
+#: rusage ru_maxrss of a child also counts the parent's pages it was forked
+#: with, this script's included) to the file named by the first argument.
+_PEAK = ("import atexit, sys\n"
+         "def peak(path=sys.argv.pop(1)):\n"
+         "    line = next(l for l in open('/proc/self/status') if l.startswith('VmHWM'))\n"
+         "    open(path, 'w').write(line.split()[1])\n"
+         "atexit.register(peak)\n"
+         "from tour.cli import main\n"
+         "sys.exit(main(sys.argv[1:]))\n")
+
+
+def run_measured(args, quiet: bool = False) -> tuple[float, float, float]:
+    """Wall seconds, CPU seconds and peak resident MB of one child process
+    running ``tour ARGS`` (its output thrown away if ``quiet``)."""
+    with tempfile.NamedTemporaryFile("r", suffix=".peak") as peak:
+        t = time.perf_counter()
+        child = subprocess.Popen([sys.executable, "-c", _PEAK, peak.name, *args],
+                                 stdout=subprocess.DEVNULL if quiet else None)
+        _, status, usage = os.wait4(child.pid, 0)
+        wall = time.perf_counter() - t
+        if os.waitstatus_to_exitcode(status):
+            raise SystemExit(f"tour {' '.join(args)} failed with {os.waitstatus_to_exitcode(status)}")
+        return wall, usage.ru_utime + usage.ru_stime, int(peak.read()) / 1024
 
 
 def _against(wall: float, peak: float, seconds: tuple, mb) -> str:
@@ -131,10 +147,16 @@ def bench_hdr() -> None:
     with tempfile.TemporaryDirectory(prefix="bench-hdr-") as tmp:
         source = hdr_faces(Path(tmp))
         for out, what, previous in HDR_CASES:
-            wall, cpu, peak = run_measured([sys.executable, "-m", "tour", "convert", source,
-                                            "-o", str(Path(tmp) / out)])
+            wall, cpu, peak = run_measured(["convert", source, "-o", str(Path(tmp) / out)])
             print(f"{what:26} {wall:7.2f} {cpu:6.2f} {peak:8.0f}   "
                   + "; ".join(_against(wall, peak, *p) for p in previous))
+        # `tour info` reads the faces' headers for their size, not the faces
+        tour = Path(tmp) / "sky.yaml"
+        tour.write_text(f"name: sky\nstart: a\nnodes:\n- id: a\n  position: [0, 0]\n"
+                        f"  faces: {source}\n")
+        wall, cpu, peak = run_measured(["info", str(tour)], quiet=True)
+        print(f"{'tour info, HDR node':26} {wall:7.2f} {cpu:6.2f} {peak:8.0f}   "
+              + _against(wall, peak, (2.5, 2.5), 455) + " (target 0.3 s)")
     print(f"load average after: {', '.join(f'{v:.2f}' for v in os.getloadavg())} "
           f"(shared machine: wall time grows with load, CPU time much less)")
 

@@ -147,14 +147,16 @@ def sweep(demo: bool = True):
             everything = seam_problems(broken)
             found = [p for p in everything if p.kind != "unchecked"]
             changed = {label for label in files if wrong[label] is not files[label]}
-            if not found and any(p.transform and set(p.files) <= changed for p in everything):
-                outcome[group, "named as a face its seams cannot check"] += 1
-            elif not found and max(float(np.abs(seams._signal(wrong[k]) - seams._signal(files[k])).mean())
-                                   for k in changed) < seams.UNSEEN:
-                outcome[group, "called clean, a change under UNSEEN (a symmetric face)"] += 1
-            elif not found:
-                outcome[group, "called clean"] += 1
-                called_clean.append((name, what, *_why_clean(broken)))
+            if not found:
+                moved = max(float(np.abs(seams._signal(wrong[k]) - seams._signal(files[k])).mean())
+                            for k in changed)
+                if any(p.transform and set(p.files) <= changed for p in everything):
+                    outcome[group, "named as a face its seams cannot check"] += 1
+                elif moved < seams.UNSEEN:
+                    outcome[group, "called clean, a change under UNSEEN (a symmetric face)"] += 1
+                else:
+                    outcome[group, "called clean"] += 1
+                    called_clean.append((name, what, *_why_clean(broken)))
                 continue
             p = found[0]
             if p.kind == "convention":
