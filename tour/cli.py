@@ -65,14 +65,28 @@ def _view_args(a) -> dict:
     return {k: getattr(a, k) for k in ("yaw", "pitch", "roll", "fov") if getattr(a, k) is not None}
 
 
+TOUR_HELP = "the tour file (YAML)"
+
+
+class _Commands:
+    """The subcommands, each with its one-line help as the description its
+    own --help opens with."""
+
+    def __init__(self, sub):
+        self.sub = sub
+
+    def add_parser(self, name: str, help: str) -> argparse.ArgumentParser:
+        return self.sub.add_parser(name, help=help, description=help[0].upper() + help[1:] + ".")
+
+
 def parser() -> argparse.ArgumentParser:
     top = argparse.ArgumentParser(
         prog="tour", description="Walk through precomputed cube-map renderings.")
     top.add_argument("--version", action="version", version=_version())
-    sub = top.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    sub = _Commands(top.add_subparsers(dest="command", required=True, metavar="COMMAND"))
 
     p = sub.add_parser("run", help="open a tour in a window")
-    p.add_argument("tour")
+    p.add_argument("tour", help=TOUR_HELP)
     p.add_argument("--node", help="node to start at (default: the tour's start)")
     _view_options(p)
     p.add_argument("--size", type=_size, default=(1280, 720), help="window WxH (default 1280x720)")
@@ -85,10 +99,10 @@ def parser() -> argparse.ArgumentParser:
                    help="decoded-face cache in MB (default 256: a node and eight neighbours of 1024² faces)")
 
     p = sub.add_parser("validate", help="check a tour's structure, assets and seams")
-    p.add_argument("tour")
+    p.add_argument("tour", help=TOUR_HELP)
 
     p = sub.add_parser("info", help="nodes, links, face sizes and floors of a tour")
-    p.add_argument("tour")
+    p.add_argument("tour", help=TOUR_HELP)
 
     sub.add_parser("schema", help="print the JSON Schema of tour files")
 
@@ -155,7 +169,7 @@ def parser() -> argparse.ArgumentParser:
                    help="leave out the model above height Z (a dollhouse of a storey)")
 
     p = sub.add_parser("snapshot", help="export views of a tour, headless")
-    p.add_argument("tour")
+    p.add_argument("tour", help=TOUR_HELP)
     which = p.add_mutually_exclusive_group()
     which.add_argument("--node")
     which.add_argument("--all", action="store_true", help="one file per node, named by its id")
@@ -173,7 +187,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("-o", "--output", required=True, metavar="PATH")
 
     p = sub.add_parser("movie", help="a 360° pan at a node, or a walk along nodes")
-    p.add_argument("tour")
+    p.add_argument("tour", help=TOUR_HELP)
     which = p.add_mutually_exclusive_group()
     which.add_argument("--node", help="pan at this node (default: the tour's start)")
     which.add_argument("--path", help="comma-separated node ids to walk through")
@@ -187,7 +201,7 @@ def parser() -> argparse.ArgumentParser:
     for name, what in (("web", "write the tour as a static web page that opens from disk"),
                        ("serve", "serve the tour's web page on 127.0.0.1 for a quick look")):
         p = sub.add_parser(name, help=what)
-        p.add_argument("tour")
+        p.add_argument("tour", help=TOUR_HELP)
         if name == "web":
             p.add_argument("-o", "--output", required=True, metavar="DIR")
         else:
@@ -211,7 +225,7 @@ def parser() -> argparse.ArgumentParser:
                    help="marzipano, pannellum, krpano or psv (default: detected)")
 
     p = sub.add_parser("export", help="write a tour for another viewer or renderer")
-    p.add_argument("tour")
+    p.add_argument("tour", help=TOUR_HELP)
     p.add_argument("--to", dest="to_format", required=True, metavar="FORMAT",
                    help="marzipano, pannellum, krpano, psv, vrml, geomview, gltf or radiance")
     p.add_argument("-o", "--output", required=True, metavar="DIR")
