@@ -394,3 +394,19 @@ def test_marzipano_opens_at_the_start_its_first_scene(tours, tmp_path):
 
     site = export_tour(rooms(tmp_path, 3, n=16, start="n1"), "marzipano", tmp_path / "site")
     assert load(import_tour(site, tmp_path / "back.yaml")[0]).start == "n1"
+
+
+def test_an_import_to_a_relative_path_writes_paths_from_the_tour_file(tours, tmp_path, monkeypatch):
+    # -o sub/t.yaml from the folder above: the faces' and the plan's paths in
+    # t.yaml are relative to sub/, where the tour file is (they were relative
+    # to the working folder, "sub/t-faces/...", and nothing could be read)
+    site = export_tour(tours["rooms"], "marzipano", tmp_path / "site")
+    (tmp_path / "sub").mkdir()
+    monkeypatch.chdir(tmp_path)
+    import_tour(site, Path("sub") / "t.yaml")
+    text = (tmp_path / "sub" / "t.yaml").read_text()
+    assert "sub/" not in text and "t-faces/" in text
+    monkeypatch.chdir(tmp_path / "sub")
+    t = load("t.yaml")
+    assert all(n.load_cube() is not None for n in t.nodes.values())
+    assert main(["validate", "t.yaml"]) == 0

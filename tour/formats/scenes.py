@@ -148,9 +148,11 @@ def write_tour(src: Source, out: Path) -> tuple[Path, list[str]]:
         raise TourError(f"-o {out}: name a tour file ending in .yaml")
     if not out.parent.is_dir():
         raise TourError(f"-o {out}: the folder {out.parent} does not exist; create it first")
-    final = out.parent / f"{out.stem}-faces"
+    # absolute: the tour file's paths are written relative to its own folder
+    final = out.parent.absolute() / f"{out.stem}-faces"
     if out.exists() or final.exists():
-        raise TourError(f"-o {out}: {out if out.exists() else final} exists; name a new tour "
+        raise TourError(f"-o {out}: {out if out.exists() else out.parent / final.name} exists; "
+                        "name a new tour "
                         "file (nothing is overwritten)")
     check(src)
     fd, temp = temp_beside(out.parent, f".{out.stem}-faces.", "")
