@@ -339,6 +339,26 @@ def test_krpano_lat_lng_give_positions(tours, tmp_path):
     assert [round(n.x - got.nodes["n0"].x, 3) for n in got.nodes.values()] == [0, 2, 4]
 
 
+def test_a_krpano_tour_as_its_tools_write_it_with_empty_lat_lng_heading_is_read(tours, tmp_path):
+    # krpano's vtour tools write lat="" lng="" heading="" on every scene (as in
+    # the real tour.xml that PyPI's krpano-xml 0.1.0, MIT, keeps as a golden):
+    # empty is absent; positions are then solved from the hotspots.
+    import re
+
+    site = export_tour(tours["rooms"], "krpano", tmp_path / "site")
+    xml = site / "tour.xml"
+    text = re.sub(r'heading="[^"]*" tour_x="[^"]*" tour_y="[^"]*" (tour_z="[^"]*")?',
+                  'lat="" lng="" heading="" ', xml.read_text())
+    xml.write_text(text)
+    assert text.count('lat="" lng="" heading=""') == 3 and "tour_x" not in text
+    back, report = import_tour(xml, tmp_path / "t.yaml")
+    got = load(back)
+    assert len(report) == 3 and all(n.yaw_offset == 0 for n in got.nodes.values())
+    want = load(tours["rooms"])
+    assert [round(n.x - got.nodes["n0"].x, 1) for n in got.nodes.values()] == [
+        round(n.x - want.nodes["n0"].x, 1) for n in want.nodes.values()]
+
+
 @pytest.mark.parametrize("fmt", ["pannellum", "marzipano", "psv"])
 def test_the_export_page_loads_only_files_it_holds_with_the_viewers_licence(tmp_path, fmt):
     # A hostile tour name must stay text: no </script> or markup gets through.

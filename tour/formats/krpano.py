@@ -57,8 +57,10 @@ def _parse(path: Path):
 
 
 def _num(el, key: str, where: str, default=None):
+    """A number attribute; absent or empty (krpano's tools write lat="" lng=""
+    heading="" on every scene) gives ``default``."""
     value = el.get(key)
-    if value is None:
+    if value is None or not value.strip():
         return default
     try:
         x = float(value)
@@ -106,8 +108,8 @@ def read(path: Path) -> Source:
             z = _num(el, "tour_z", where)
             s.position = xy + ((z,) if z is not None else ())
             s.floor = el.get("tour_floor")
-        elif el.get("lat") is not None and el.get("lng") is not None:
-            gps[s.id] = (_num(el, "lat", where), _num(el, "lng", where))
+        elif None not in (lat := _num(el, "lat", where), lng := _num(el, "lng", where)):
+            gps[s.id] = (lat, lng)
         view = el.find("view")
         if view is not None:
             s.view = View(yaw=_num(view, "hlookat", where, 0.0),
