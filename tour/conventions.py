@@ -288,11 +288,13 @@ CONVENTIONS["marzipano"] = Convention(
 # Marzipano's: the up face's lower edge meets the front face, the down face's
 # upper edge meets it (krpano documentation, <cube url="..%s.."> with l f r b u d).
 # krpano is closed source: there is no engine file to cite, and no krpanotools
-# tour found on GitHub carries a licence, so none is in the suite. The npm
-# packages around it (vue-krpano 1.5.3, react-krpano-hooks 2.1.0,
-# react-krpano-toolkit 1.0.5, @0xllllh/react-krpano 0.1.5, @kris7chan/krpano
-# 2.1.0, krpano 0.0.1) ship no tour images (krpano's test.jpg is an
-# equirectangular input), and no Debian package holds l f r b u d faces.
+# tour found on GitHub carries a licence. The npm packages around it
+# (vue-krpano 1.5.3, react-krpano-hooks 2.1.0, react-krpano-toolkit 1.0.5,
+# @0xllllh/react-krpano 0.1.5, @kris7chan/krpano 2.1.0, krpano 0.0.1) ship no
+# tour images, and no Debian package holds l f r b u d faces. Proved instead on
+# the faces that npm's @krpano/js-tools 1.1.18 (MIT; "cuts as krpano's tools
+# do") makes for krpano of a real panorama (tests/test_engine_krpano.py): they
+# meet in this convention and equal our own cube of that panorama.
 CONVENTIONS["krpano"] = Convention(
     "krpano", ("l", "f", "r", "b", "u", "d"), _CUBE_FACES, MARZIPANO_WORLD,
     "krpano's documented cube faces l f r b u d (the common cube-face layout: up "
