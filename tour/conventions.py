@@ -277,7 +277,12 @@ MARZIPANO_WORLD = np.array([[1, 0, 0], [0, 0, 1], [0, -1, 0]])
 # tiles (their demos load them from marzipano.net; marzipano 0.5.2, 0.7.2,
 # 0.9.0 and 0.10.2 checked), nor do the npm wrappers react-marzipano 0.0.3,
 # react-marzipano-component 0.1.3, rarzipano 0.1.0, @greener-games/vue-marzipano
-# 0.2.0; no Debian package holds Marzipano tiles.
+# 0.2.0; no Debian package holds Marzipano tiles. Checked outside the suite
+# (24 Dec): Google's Marzipano Tool (All Rights Reserved; a copy of its page
+# run in headless Chromium, offline) exported a CC BY-SA photo and a longitude/
+# latitude-coded panorama; `tour import` of its data.js and tiles reads each
+# as our own cube of the same panorama, 40-46 dB a face (a face turned 90°:
+# 12-19 dB), and validate is clean. Neither the tool nor its output can be kept.
 _CUBE_FACES = {"f": (-Z, X, Y), "r": (X, Z, Y), "b": (Z, -X, Y), "l": (-X, -Z, Y),
                "u": (Y, X, Z), "d": (-Y, X, -Z)}
 CONVENTIONS["marzipano"] = Convention(
