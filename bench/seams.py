@@ -22,12 +22,13 @@ disagreeing (its residual over the limit, 1 = disagreeing).
 
     PYTHONPATH=. nice -n 10 python bench/seams.py --sweep [--no-demo]
 
-Last run (24 Dec, main, load 2-7): 5237 broken cubes in 1145 s; one called clean,
-vrml/sunset with sunset_bottom.png mirrored top-bottom: a nearly black ground (at most
-15 of 255), whose mirror moves no edge past 0.43 of its agreement limit, so no edge
-disagrees, mirrored or not. The printed fix makes 99.3 % of the photo cubes, 847 of
-the engines' 848 (99.9 %), all 57 of the earth's and 93.9 % of the demo's clean, the
-rest named "seams disagree".
+Last run (24 Dec 11:06, main, load 2-3): 5237 broken cubes in 1371 s; none called
+clean. One is named instead as a face its seams cannot check: vrml/sunset with
+sunset_bottom.png mirrored top-bottom (a nearly black ground, at most 15 of 255, which
+meets its neighbours as well either way); the correct sunset gets the same note, and no
+other correct cube does (demo 0 of 46, photo 0 of 30, engines 1 of 15). The printed fix
+makes 99.3 % of the photo cubes, 847 of the engines' 848, all 57 of the earth's and
+93.9 % of the demo's clean, the rest named "seams disagree".
 """
 
 import itertools
