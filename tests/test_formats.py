@@ -152,6 +152,21 @@ def test_a_krpano_hotspot_running_an_action_is_refused(tours, tmp_path, capsys):
     assert "scene n0" in err and "lookto" in err
 
 
+@pytest.mark.parametrize("image, said", [
+    ('<cube url="t/%s/l%l/%v/l%l_%s_%v_%h.jpg" multires="512,big"/>',
+     "multires='512,big' is not a list of whole numbers"),
+    ('<cube url="t/%s/l%l/%v/l%l_%s_%v_%h.jpg" multires="512"/>', "names no level size"),
+    ('<cube url="t/%s/l%l/%0v/l%l_%s_%0v_%0h.jpg" multires="512,640"/>',
+     "needs %s, %v and %h and no other placeholder"),
+    ('<cube url="t/%s/l%l/%v/l%l_%s_%v_%h.jpg" multires="512,640"/>',
+     "t/l/l1/1/l1_l_1_1.jpg is missing; make the tour again with all its tiles")])
+def test_a_krpano_multires_image_that_cannot_be_read_is_one_line(tmp_path, capsys, image, said):
+    xml = tmp_path / "tour.xml"
+    xml.write_text(f'<krpano><scene name="a" title="a"><image>{image}</image></scene></krpano>')
+    err = refused(capsys, tmp_path, xml)
+    assert "scene a" in err and said in err, err
+
+
 def multires(folder, tour_file, drop=None):
     """A Pannellum multires scene (two levels of 16-pixel tiles) made from a
     node's faces, as generate.py lays them out."""

@@ -72,6 +72,60 @@ def _num(el, key: str, where: str, default=None):
     return x
 
 
+def _largest_level(image, cube, where: str):
+    """(url, face size, tile size) of the largest level of a multiresolution
+    cube, or None for a plain one. Two forms, as krpano's tools write them:
+    ``<cube url="…%s…l%l…%v…%h…" multires="TILE,SIZE1,SIZE2,…">`` (levels
+    smallest first, %l counting them from 1) and ``<image multires="true"
+    tilesize="TILE"><level tiledimagewidth="SIZE"><cube url="…%s…%v…%h…"/>``."""
+    def sizes(text: str, what: str) -> list[int]:
+        try:
+            out = [int(v) for v in text.split(",")]
+        except ValueError:
+            raise TourError(f"{where}: {what}={text!r} is not a list of whole numbers "
+                            "(TILE,SIZE1,SIZE2,…)") from None
+        if not out or min(out) <= 0 or max(out) > 16384:
+            raise TourError(f"{where}: {what}={text!r} has a size out of 1…16384")
+        return out
+
+    if cube is not None and cube.get("multires"):
+        tile, *levels = sizes(cube.get("multires"), "multires")
+        if not levels:
+            raise TourError(f"{where}: multires={cube.get('multires')!r} names no level size")
+        url = cube.get("url", "").replace("%l", str(len(levels)))
+        return url, levels[-1], tile
+    found = [] if image is None else image.findall("level")
+    if not found:
+        return None
+    (tile,) = sizes(image.get("tilesize", ""), "tilesize")
+    best = max(found, key=lambda lv: sizes(lv.get("tiledimagewidth", ""), "tiledimagewidth")[0])
+    if best.find("cube") is None:
+        raise TourError(f"{where}: its largest <level> holds no <cube url>; only cube "
+                        "levels are read")
+    return best.find("cube").get("url", ""), int(best.get("tiledimagewidth")), tile
+
+
+def _tiled_faces(path: Path, where: str, url: str, size: int, tile: int) -> dict:
+    """The six faces of a multiresolution level, each put together from its
+    tiles (%v the row and %h the column, from 1)."""
+    from .common import assemble
+
+    if "%s" not in url or "%v" not in url or "%h" not in url or \
+            "%" in url.replace("%s", "").replace("%v", "").replace("%h", ""):
+        raise TourError(f"{where}: the tile url {url!r} needs %s, %v and %h and no other "
+                        "placeholder (such as %0v) to be read")
+    faces = {}
+    for k in ("l", "f", "r", "b", "u", "d"):
+        def tile_path(y, x, k=k):
+            return path.parent / (url.replace("%s", k).replace("%v", str(y + 1))
+                                  .replace("%h", str(x + 1)))
+        try:
+            faces[k] = assemble(size, tile, tile_path, "make the tour again with all its tiles")
+        except TourError as e:
+            raise TourError(f"{where}: {e}") from None
+    return faces
+
+
 def read(path: Path) -> Source:
     path = _xml_path(Path(path))
     root = _parse(path)
@@ -91,15 +145,19 @@ def read(path: Path) -> Source:
         image = el.find("image")
         cube = image.find("cube") if image is not None else None
         sphere = image.find("sphere") if image is not None else None
-        if cube is not None and "%s" in cube.get("url", ""):
+        level = _largest_level(image, cube, where)
+        if level is not None:
+            s.arrays = _tiled_faces(path, where, *level)
+        elif cube is not None and "%s" in cube.get("url", ""):
             url = cube.get("url")
             s.files = [path.parent / url.replace("%s", k) for k in ("l", "f", "r", "b", "u", "d")]
         elif sphere is not None and sphere.get("url"):
             s.files, s.layout, s.convention = [path.parent / sphere.get("url")], "equirect", None
         else:
-            raise TourError(f"{where}: its <image> is neither <cube url=\"…%s…\"> nor "
-                            "<sphere url>; multiresolution and other images are not read")
-        if "%" in "".join(str(p) for p in s.files).replace("%s", ""):
+            raise TourError(f"{where}: its <image> is neither <cube url=\"…%s…\"> (one "
+                            "image a face, or multires tiles) nor <sphere url>; other images "
+                            "are not read")
+        if s.files and "%" in "".join(str(p) for p in s.files).replace("%s", ""):
             raise TourError(f"{where}: the image url uses placeholders other than %s "
                             "(levels, tiles), which are not read")
         s.yaw_offset = _num(el, "heading", where)
