@@ -165,3 +165,19 @@ def test_a_32_px_room_with_a_uniform_wall_and_its_floor_turned_gets_a_turn_that_
     fixed = found[0].apply({f"face {f}": a for f, a in turned.items()})
     after = seams.problems({f: fixed[f"face {f}"] for f in g.FACES})
     assert [(p.kind, p.files, p.transform) for p in after] == notes
+
+
+def test_a_ground_unchanged_by_one_turn_is_still_named_for_the_mirror_its_seams_cannot_see():
+    # sunset's ground made the same turned 180°: that turn hides nothing (it
+    # moves no pixel), and the looking goes on to the mirrors, which change
+    # it (0.003 on average) and which no seam can see.
+    from test_engine_assets import by_label, sources, with_files
+    from tour.validate import seam_problems
+
+    s = sources("vrml/sunset", "vrml")
+    files = by_label(s)
+    ground = files["sunset_bottom.png"].astype(float)
+    same = np.rint((ground + np.rot90(ground, 2)) / 2).astype(np.uint8)
+    found = seam_problems(with_files(s, {**files, "sunset_bottom.png": same}))
+    assert [(p.kind, p.files, p.transform) for p in found] == [
+        ("unchecked", ("sunset_bottom.png",), "fliplr")]
