@@ -240,7 +240,9 @@ def _edge_score(strips: _Strips, config: dict, e: Edge) -> tuple[float, float, f
     inner_a, inner_b = a[0] - a[1], b[1] - b[0]
     residual = (b[0] - a[0]) - (inner_a + inner_b) / 2
     w = max(3, residual.shape[0] // 32)
-    c = np.cumsum(np.pad(residual, ((w // 2, w - 1 - w // 2), (0, 0)), mode="edge"), axis=0)
+    # the residual extended by its end values (np.pad's "edge", without its overhead)
+    c = np.cumsum(np.concatenate([np.repeat(residual[:1], w // 2, axis=0), residual,
+                                  np.repeat(residual[-1:], w - 1 - w // 2, axis=0)]), axis=0)
     slow = (c[w - 1:] - np.concatenate([np.zeros_like(c[:1]), c[:-w]])) / w
     local = np.abs(residual - slow)
     out = (float(np.abs(residual).mean()),
