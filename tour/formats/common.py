@@ -57,6 +57,19 @@ def finite_json(value) -> str:
     return json.dumps(value, indent=1, ensure_ascii=False, allow_nan=False)
 
 
+def assemble_faces(where: str, keys, size: int, tile: int, tile_path, missing: str) -> dict:
+    """Each face of ``keys`` put together from its tiles by assemble(), with
+    ``tile_path(key, y, x)`` naming each file (y, x from 0); a problem is
+    said of ``where`` (the scene)."""
+    faces = {}
+    for key in keys:
+        try:
+            faces[key] = assemble(size, tile, lambda y, x: tile_path(key, y, x), missing)
+        except TourError as e:
+            raise TourError(f"{where}: {e}") from None
+    return faces
+
+
 def assemble(size: int, tile: int, tile_path, missing: str):
     """One face of ``size`` pixels from its tiles of ``tile`` pixels (the last
     row and column may be smaller); ``tile_path(y, x)`` names each file and

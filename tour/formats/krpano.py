@@ -17,11 +17,13 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
+from .. import conventions
 from ..errors import TourError
 from ..model import View
 from .scenes import Hotspot, Scene, Source, slug
 
 CONVENTION = "krpano"
+KEYS = conventions.get(CONVENTION).keys  # its cube's %s: l f r b u d
 METRES_PER_DEGREE = 111319.49  # of latitude; of longitude times cos(latitude)
 LOADSCENE = re.compile(r"^\s*loadscene\(\s*['\"]?([^,'\")]+)['\"]?\s*(,[^;]*)?\)\s*;?\s*$")
 
@@ -98,32 +100,29 @@ def _largest_level(image, cube, where: str):
     if not found:
         return None
     (tile,) = sizes(image.get("tilesize", ""), "tilesize")
-    best = max(found, key=lambda lv: sizes(lv.get("tiledimagewidth", ""), "tiledimagewidth")[0])
-    if best.find("cube") is None:
+    size, best = max(((sizes(lv.get("tiledimagewidth", ""), "tiledimagewidth")[0], k)
+                      for k, lv in enumerate(found)), key=lambda w: w[0])  # the first largest
+    cube = found[best].find("cube")
+    if cube is None:
         raise TourError(f"{where}: its largest <level> holds no <cube url>; only cube "
                         "levels are read")
-    return best.find("cube").get("url", ""), int(best.get("tiledimagewidth")), tile
+    return cube.get("url", ""), size, tile
 
 
 def _tiled_faces(path: Path, where: str, url: str, size: int, tile: int) -> dict:
     """The six faces of a multiresolution level, each put together from its
     tiles (%v the row and %h the column, from 1)."""
-    from .common import assemble
+    from .common import assemble_faces
 
     if "%s" not in url or "%v" not in url or "%h" not in url or \
             "%" in url.replace("%s", "").replace("%v", "").replace("%h", ""):
         raise TourError(f"{where}: the tile url {url!r} needs %s, %v and %h and no other "
                         "placeholder (such as %0v) to be read")
-    faces = {}
-    for k in ("l", "f", "r", "b", "u", "d"):
-        def tile_path(y, x, k=k):
-            return path.parent / (url.replace("%s", k).replace("%v", str(y + 1))
-                                  .replace("%h", str(x + 1)))
-        try:
-            faces[k] = assemble(size, tile, tile_path, "make the tour again with all its tiles")
-        except TourError as e:
-            raise TourError(f"{where}: {e}") from None
-    return faces
+    return assemble_faces(
+        where, KEYS, size, tile,
+        lambda k, y, x: path.parent / (url.replace("%s", k).replace("%v", str(y + 1))
+                                       .replace("%h", str(x + 1))),
+        "make the tour again with all its tiles")
 
 
 def read(path: Path) -> Source:
@@ -150,7 +149,7 @@ def read(path: Path) -> Source:
             s.arrays = _tiled_faces(path, where, *level)
         elif cube is not None and "%s" in cube.get("url", ""):
             url = cube.get("url")
-            s.files = [path.parent / url.replace("%s", k) for k in ("l", "f", "r", "b", "u", "d")]
+            s.files = [path.parent / url.replace("%s", k) for k in KEYS]
         elif sphere is not None and sphere.get("url"):
             s.files, s.layout, s.convention = [path.parent / sphere.get("url")], "equirect", None
         else:

@@ -79,17 +79,12 @@ def _scene(path: Path, sc) -> Scene:
     size, tile = sizes[z]
     if not (0 < tile and 0 < size <= 16384):
         raise TourError(f"{where}: level {z} has size {size}, tileSize {tile}")
-    from .common import assemble
+    from .common import assemble_faces
 
-    arrays = {}
-    for f in CONVENTION_KEYS:
-        def tile_path(y, x, f=f):
-            return path.parent / "tiles" / sid / str(z) / f / str(y) / f"{x}.jpg"
-        try:
-            arrays[f] = assemble(size, tile, tile_path, "export the tour again from the "
-                                 "Marzipano Tool with its tiles folder")
-        except TourError as e:
-            raise TourError(f"{where}: {e}") from None
+    arrays = assemble_faces(
+        where, CONVENTION_KEYS, size, tile,
+        lambda f, y, x: path.parent / "tiles" / sid / str(z) / f / str(y) / f"{x}.jpg",
+        "export the tour again from the Marzipano Tool with its tiles folder")
     v = sc.get("initialViewParameters") or {}
     view = View(yaw=math.degrees(number(v.get("yaw", 0), where, "initial yaw")),
                 pitch=-math.degrees(number(v.get("pitch", 0), where, "initial pitch")),

@@ -97,7 +97,7 @@ def _scene(path: Path, sid: str, sc: dict) -> Scene:
 
 def _multires(path: Path, where: str, base: Path, m) -> dict[str, np.ndarray]:
     """The six faces of a multires scene from the tiles of its top level."""
-    from .common import assemble
+    from .common import assemble_faces
 
     if not isinstance(m, dict):
         raise TourError(f"{where}: a multires scene needs multiRes: {{basePath, path, ...}}")
@@ -111,17 +111,15 @@ def _multires(path: Path, where: str, base: Path, m) -> dict[str, np.ndarray]:
         raise TourError(f"{where}: multiRes sizes make no sense (cubeResolution {size}, "
                         f"tileResolution {tile}, maxLevel {top})")
     root = base / str(m.get("basePath", ""))
-    faces = {}
-    for key, letter in zip(("front", "right", "back", "left", "up", "down"), MULTIRES_FACES):
-        def tile_path(y, x, letter=letter):
-            return root / (pattern.replace("%l", str(top)).replace("%s", letter)
-                           .replace("%y", str(y)).replace("%x", str(x)) + "." + ext).lstrip("/")
-        try:
-            faces[key] = assemble(size, tile, tile_path, f"multires level {top} is incomplete: "
-                                  "generate the tiles again (pannellum's generate.py)")
-        except TourError as e:
-            raise TourError(f"{where}: {e}") from None
-    return faces
+    letters = dict(zip(("front", "right", "back", "left", "up", "down"), MULTIRES_FACES))
+
+    def tile_path(key, y, x):
+        return root / (pattern.replace("%l", str(top)).replace("%s", letters[key])
+                       .replace("%y", str(y)).replace("%x", str(x)) + "." + ext).lstrip("/")
+
+    return assemble_faces(where, letters, size, tile, tile_path,
+                          f"multires level {top} is incomplete: generate the tiles again "
+                          "(pannellum's generate.py)")
 
 
 # --- export -------------------------------------------------------------------
